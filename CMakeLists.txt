@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(bedload VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release by default: the engine's speed is part of its contract.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+add_compile_options(-Wall -Wextra -Wpedantic)
+# No -ffast-math: results must not depend on the compiler's reassociation.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+
+option(BEDLOAD_BUILD_TESTS "Build the CTest suite" ON)
+option(BEDLOAD_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(GSL REQUIRED)
+
+# version and git describe, refreshed at every build
+add_custom_target(bedload_version
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/version.hpp
+          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/version.hpp)
+
+add_subdirectory(engine)
+add_subdirectory(analysis)
+
+if(BEDLOAD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(BEDLOAD_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

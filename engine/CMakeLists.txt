@@ -1,0 +1,13 @@
+add_library(bedload_engine STATIC
+  params.cpp manifest.cpp fluid.cpp scene.cpp neighbors.cpp step.cpp observables.cpp run.cpp
+  output_h5.cpp)
+target_include_directories(bedload_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                                                 ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(bedload_engine PUBLIC nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES})
+target_include_directories(bedload_engine PUBLIC ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(bedload_engine PUBLIC ${HDF5_DEFINITIONS})
+add_dependencies(bedload_engine bedload_version)
+
+add_executable(bedload main.cpp)
+target_link_libraries(bedload PRIVATE bedload_engine)
+add_dependencies(bedload bedload_version)

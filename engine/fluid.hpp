@@ -1,0 +1,67 @@
+// Fluid laws (Eqs. 11-16) as pure functions, and the per-step flow profile.
+//
+// Drag (Eqs. 14-15) with C_D = 24/Re_p + 0.4 and Re_p = 2 rho_w |U| R / eta_w
+// expands to F = 6 pi eta_w R U + 0.2 rho_w pi R^2 |U| U: a Stokes and a
+// Newton part, finite as |U| -> 0 (no division by Re_p).
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+namespace bedload {
+
+struct DragLaw {
+  double stokes;  // 6 pi eta_w R, kg/s
+  double newton;  // 0.2 rho_w pi R^2, kg/m
+};
+
+// Drag force factor: F = drag_factor * U (vector U), kg/s.
+inline double drag_factor(const DragLaw& law, double ux, double uy, double uz) {
+  return law.stokes + law.newton * std::sqrt(ux * ux + uy * uy + uz * uz);
+}
+
+// Eq. 11: V_f = (U*/kappa) ln(z/z0) above z0, 0 below (clamp).
+inline double log_profile(double z, double u_star, double kappa, double z0) {
+  return z > z0 ? u_star / kappa * std::log(z / z0) : 0.0;
+}
+
+// Volume of a sphere of radius r centred at c lying below the plane z = h.
+inline double sphere_volume_below(double h, double c, double r) {
+  const double t = h - (c - r);  // height of the cap above the sphere's bottom
+  if (t <= 0) return 0.0;
+  if (t >= 2 * r) return 4.1887902047863905 * r * r * r;
+  return 1.0471975511965976 * t * t * (3 * r - t);  // pi t^2 (3r - t) / 3
+}
+
+// Adds the volume of a sphere to slices [k h, (k+1) h), k = 0..size-1 (parts
+// below z = 0 or above the top are dropped).
+inline void deposit_sphere(std::vector<double>& volume, double slice, double c, double r) {
+  const int n = static_cast<int>(volume.size());
+  int k0 = static_cast<int>(std::floor((c - r) / slice));
+  int k1 = static_cast<int>(std::floor((c + r) / slice));
+  if (k0 < 0) k0 = 0;
+  if (k1 > n - 1) k1 = n - 1;
+  double below = sphere_volume_below(k0 * slice, c, r);
+  for (int k = k0; k <= k1; ++k) {
+    const double next = sphere_volume_below((k + 1) * slice, c, r);
+    volume[k] += next - below;
+    below = next;
+  }
+}
+
+// V_f(z) tabulated on a fine grid per step: the log is evaluated once per
+// node at setup, the feedback mask (slice flowing or not) per step.
+struct FlowProfile {
+  double dz = 0;                  // table spacing, m
+  std::vector<double> log_speed;  // (nodes) (U*/kappa) ln(z/z0), 0 below z0, m/s
+  std::vector<double> speed;      // (nodes) V_f with the feedback mask applied, m/s
+  int nodes_per_slice = 0;
+
+  void setup(double height, double slice, int per_slice, double u_star, double kappa, double z0);
+  // speed[] = log_speed[] where flowing[slice], else 0
+  void apply_mask(const std::vector<unsigned char>& flowing);
+  // V_f at z by linear interpolation within a slice (never across a mask step)
+  double at(double z) const;
+};
+
+}  // namespace bedload

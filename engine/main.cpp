@@ -1,0 +1,260 @@
+// bedload: the command-line front end. Parse, validate, run, write.
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "manifest.hpp"
+#include "output_h5.hpp"
+#include "run.hpp"
+#include "version.hpp"
+
+using namespace bedload;
+using nlohmann::json;
+
+namespace {
+
+// The one piece of global state: a signal handler can only reach a global.
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+
+const char* kUsage = R"(bedload - DEM of pebbles carried by a turbulent flow over rough bedrock
+(Aubert, Langlois & Allemand 2016, restated in shared/paper/MODEL.md)
+
+usage:
+  bedload run MANIFEST.json [--out FILE.h5] [--summary FILE.json] [--set key=value ...] [--quiet]
+  bedload validate MANIFEST.json [--set key=value ...]
+  bedload info MANIFEST.json [--set key=value ...] [--json]
+  bedload keys [--markdown]
+  bedload --help | --version
+
+run       simulate and write FILE.h5 (default: MANIFEST with .h5) and a summary
+          (default: FILE with .summary.json); progress goes to stderr
+validate  check the manifest only; exit 0, or 2 with a message naming the key
+info      print the derived quantities (N, N_b, m, U*, Gamma, T_coll, e, dt/T_coll, steps)
+keys      list every manifest key with its default, range and unit
+
+exit codes: 0 ok, 1 runtime error, 2 bad usage or manifest, 3 numerical blow-up,
+            4 interrupted (partial results written)
+)";
+
+struct Cli {
+  std::string command, manifest, out, summary;
+  std::vector<std::string> sets;
+  bool quiet = false, as_json = false, markdown = false;
+};
+
+Cli parse(int argc, char** argv) {
+  Cli c;
+  std::vector<std::string> a(argv + 1, argv + argc);
+  if (a.empty()) throw ManifestError("no command given (see bedload --help)");
+  c.command = a[0];
+  for (size_t i = 1; i < a.size(); ++i) {
+    auto value = [&](const char* flag) {
+      if (i + 1 >= a.size()) throw ManifestError(std::string(flag) + " needs a value");
+      return a[++i];
+    };
+    if (a[i] == "--out") c.out = value("--out");
+    else if (a[i] == "--summary") c.summary = value("--summary");
+    else if (a[i] == "--set") c.sets.push_back(value("--set"));
+    else if (a[i].rfind("--set=", 0) == 0) c.sets.push_back(a[i].substr(6));
+    else if (a[i] == "--quiet") c.quiet = true;
+    else if (a[i] == "--json") c.as_json = true;
+    else if (a[i] == "--markdown") c.markdown = true;
+    else if (!a[i].empty() && a[i][0] == '-') throw ManifestError("unknown option " + a[i]);
+    else if (c.manifest.empty()) c.manifest = a[i];
+    else throw ManifestError("unexpected argument " + a[i]);
+  }
+  return c;
+}
+
+std::string replace_extension(const std::string& path, const std::string& ext) {
+  const auto slash = path.find_last_of('/');
+  const auto dot = path.find_last_of('.');
+  if (dot != std::string::npos && (slash == std::string::npos || dot > slash))
+    return path.substr(0, dot) + ext;
+  return path + ext;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Loaded {
+  std::string text;
+  json resolved;
+  Params params;
+  Derived derived;
+};
+
+Loaded load(const Cli& c) {
+  if (c.manifest.empty()) throw ManifestError("no manifest given (see bedload --help)");
+  Loaded l;
+  json input = load_json_file(c.manifest);
+  for (const auto& s : c.sets) apply_override(input, s);
+  l.text = read_text(c.manifest);
+  l.resolved = resolve_manifest(input, c.manifest);
+  l.params = params_from_resolved(l.resolved, c.manifest);
+  l.derived = derive(l.params);
+  check_consistency(l.params, l.derived, c.manifest);
+  return l;
+}
+
+std::string iso_now() {
+  char buf[32];
+  std::time_t t = std::time(nullptr);
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+json provenance(const Cli& c, const Params& p) {
+  char host[256] = "unknown";
+  gethostname(host, sizeof host - 1);
+  const char* user = std::getenv("USER");
+  std::string sets;
+  for (const auto& s : c.sets) sets += (sets.empty() ? "" : " ") + s;
+  return {{"program", "bedload"},     {"version", BEDLOAD_VERSION},
+          {"git_describe", BEDLOAD_GIT_DESCRIBE}, {"compiler", __VERSION__},
+          {"host", host},              {"user", user ? user : "unknown"},
+          {"started_utc", iso_now()},  {"manifest_path", c.manifest},
+          {"overrides", sets},         {"seed", p.seed}};
+}
+
+void write_json_atomic(const std::string& path, const json& j) {
+  const std::string tmp = path + ".tmp." + std::to_string(getpid());
+  {
+    std::ofstream out(tmp);
+    if (!out) throw std::runtime_error("cannot write " + tmp);
+    out << j.dump(2) << "\n";
+    if (!out) throw std::runtime_error("cannot write " + tmp);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw std::runtime_error("cannot rename " + tmp + " to " + path);
+}
+
+void print_info(const Loaded& l, bool as_json) {
+  const json d = derived_json(l.params, l.derived);
+  if (as_json) {
+    std::cout << d.dump(2) << "\n";
+    return;
+  }
+  const Params& p = l.params;
+  const Derived& v = l.derived;
+  std::printf("pebbles N            %d  (sigma = %.4f)\n", v.n_pebbles, d["sigma_actual"].get<double>());
+  std::printf("roughness spheres    %d  (chi = %.4f, centres at z = %.4g m)\n", v.n_bedrock,
+              d["chi_actual"].get<double>(), v.z_roughness);
+  std::printf("pebble mass m        %.6g kg   inertia %.6g kg m^2\n", v.mass, v.inertia);
+  std::printf("immersed weight      %.6g N\n", v.weight);
+  std::printf("Shields Theta        %.6g  ->  U* = %.6g m/s  (z0 = %.4g m, slice %.4g m)\n",
+              p.shields, v.u_star, v.z0, v.slice);
+  std::printf("damping mode         %s   (k = %.4g N/m)\n", damping_mode_name(p.damping_mode),
+              p.stiffness);
+  std::printf("%-22s %10s %12s %10s %12s %10s\n", "contact type", "m* (kg)", "Gamma (kg/s)", "e",
+              "T_coll (s)", "dt/T_coll");
+  auto row = [&](const char* name, const ContactType& c) {
+    std::printf("%-22s %10.5g %12.6g %10.5f %12.5g %10.4g\n", name, c.mass_eff, c.gamma,
+                c.restitution, c.duration, p.dt / c.duration);
+  };
+  row("pebble-pebble", v.pebble_pebble);
+  row("pebble-sphere", v.pebble_sphere);
+  row("pebble-plane", v.pebble_plane);
+  std::printf("time step dt         %.4g s  (stability bound %.4g s; %.1f steps per shortest contact)\n",
+              p.dt, stable_dt_bound(p, v), v.steps_per_collision);
+  std::printf("steps                %lld  (%.4g s simulated, transient %.4g s)\n", v.n_steps,
+              p.duration, p.transient);
+}
+
+int run_command(const Cli& c) {
+  Loaded l = load(c);
+  const std::string out = c.out.empty() ? replace_extension(c.manifest, ".h5") : c.out;
+  const std::string summary_path = c.summary.empty() ? replace_extension(out, ".summary.json") : c.summary;
+  Params p = l.params;
+  if (c.quiet) p.progress = false;
+  const json prov = provenance(c, p);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  RunOptions opt;
+  opt.stop = &g_stop;
+  if (p.progress)
+    std::fprintf(stderr, "bedload: %d pebbles, %d roughness spheres, %lld steps -> %s\n",
+                 l.derived.n_pebbles, l.derived.n_bedrock, l.derived.n_steps, out.c_str());
+  RunResult r = run_simulation(p, opt);
+  json prov_done = prov;
+  prov_done["wall_s"] = r.wall_seconds;
+  prov_done["finished_utc"] = iso_now();
+  json summary = r.summary;
+  summary["parameters"] = l.resolved;
+  summary["derived"] = derived_json(p, l.derived);
+  summary["provenance"] = prov_done;
+  summary["output_h5"] = out;
+  r.summary = summary;
+  write_run_h5(out, r, {l.text, l.resolved, prov_done});
+  write_json_atomic(summary_path, summary);
+  if (p.progress || r.status != "completed") {
+    const json& s = r.summary;
+    std::fprintf(stderr,
+                 "bedload: %s in %.1f s (%.1f ns per particle-step); Q_s = %.4g +- %.2g kg/(m s), "
+                 "Phi_E = %.4g +- %.2g W/m^2, C = %.3g +- %.2g\n",
+                 r.status.c_str(), r.wall_seconds, r.ns_per_particle_step,
+                 s["Q_s"]["mean"].get<double>(), s["Q_s"]["stderr"].get<double>(),
+                 s["Phi_E"]["mean"].get<double>(), s["Phi_E"]["stderr"].get<double>(),
+                 s["cover"]["mean"].get<double>(), s["cover"]["stderr"].get<double>());
+  }
+  if (r.status.rfind("failed", 0) == 0) return 3;
+  if (r.status == "interrupted") return 4;
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    if (argc >= 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
+                      std::string(argv[1]) == "help")) {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (argc >= 2 && std::string(argv[1]) == "--version") {
+      std::cout << "bedload " << BEDLOAD_VERSION << " (" << BEDLOAD_GIT_DESCRIBE << ")\n";
+      return 0;
+    }
+    const Cli c = parse(argc, argv);
+    if (c.command == "run") return run_command(c);
+    if (c.command == "validate") {
+      const Loaded l = load(c);
+      std::cout << c.manifest << ": ok (" << l.derived.n_pebbles << " pebbles, "
+                << l.derived.n_steps << " steps)\n";
+      return 0;
+    }
+    if (c.command == "info") {
+      print_info(load(c), c.as_json);
+      return 0;
+    }
+    if (c.command == "keys") {
+      if (c.markdown) {
+        std::cout << keys_markdown();
+      } else {
+        for (const auto& k : manifest_keys())
+          std::cout << k.name << " = " << k.fallback << "  [" << k.unit << "]  " << k.doc << "\n";
+      }
+      return 0;
+    }
+    throw ManifestError("unknown command '" + c.command + "' (see bedload --help)");
+  } catch (const ManifestError& e) {
+    std::cerr << "bedload: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "bedload: error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,306 @@
+// The key table (defaults, units, ranges, sources) and the JSON front end.
+#include "manifest.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+namespace bedload {
+
+using nlohmann::json;
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = 3.14159265358979323846;
+}  // namespace
+
+// Defaults follow ../shared/paper/MODEL.md (the paper restated); "MODEL" below.
+const std::vector<KeySpec>& manifest_keys() {
+  static const std::vector<KeySpec> keys = {
+      {"box.length_x", KeyType::Number, "2.0", 0.3, 1000, "m", "box length along the flow (periodic); MODEL Scene", nullptr},
+      {"box.width_y", KeyType::Number, "1.0", 0.3, 1000, "m", "box width (periodic); MODEL Scene", nullptr},
+      {"box.height_z", KeyType::Number, "2.0", 0.2, 1000, "m", "box height (no lid: pebbles above it are reported)", nullptr},
+      {"pebble.radius", KeyType::Number, "0.05", 1e-4, 1.0, "m", "R, pebbles and roughness spheres; MODEL Scene", nullptr},
+      {"pebble.density", KeyType::Number, "2500", 1, 30000, "kg/m^3", "rho_s; MODEL Scene", nullptr},
+      {"sediment.sigma", KeyType::Number, "0.6", 0, 10, "-", "sediment supply sigma = N pi R^2/(WL), Eq. 5", nullptr},
+      {"sediment.count", KeyType::Integer, "-1", -1, 1e7, "-", "N directly (-1: from sediment.sigma; give one of the two)", nullptr},
+      {"bedrock.chi", KeyType::Number, "0.36", 0, 0.54, "-", "roughness density chi = N_b pi R^2/(WL), Eq. 4 (RSA below jamming)", nullptr},
+      {"bedrock.height", KeyType::Number, "0.04", 0, 0.1, "m", "h_b, top of the roughness spheres (centres at h_b - R)", nullptr},
+      {"fluid.density", KeyType::Number, "1000", 0, 30000, "kg/m^3", "rho_w", nullptr},
+      {"fluid.viscosity", KeyType::Number, "1e-3", 0, 1e6, "Pa s", "eta_w", nullptr},
+      {"gravity", KeyType::Number, "9.8", 0, 100, "m/s^2", "g", nullptr},
+      {"flow.shields", KeyType::Number, "0.083", 0, 1, "-", "Shields number Theta, sets U* by Eq. 13", nullptr},
+      {"flow.kappa", KeyType::Number, "0.41", 0.01, 1, "-", "von Karman constant, Eq. 11", nullptr},
+      {"flow.z0_over_radius", KeyType::Number, "0.0666666666666666667", 1e-6, 1, "-", "z0/R (paper z0 = R/15), Eq. 11", nullptr},
+      {"flow.feedback", KeyType::Boolean, "true", 0, 0, "-", "V_f = 0 in slices where phi >= phi_b (Sect. 2.3)", nullptr},
+      {"flow.feedback_counts_fixed", KeyType::Boolean, "false", 0, 0, "-", "roughness spheres count in phi (MODEL: mobile only)", nullptr},
+      {"flow.phi_b", KeyType::Number, "0.5", 0, 1, "-", "solid-fraction threshold phi_b", nullptr},
+      {"flow.slice_over_radius", KeyType::Number, "0.285714285714285714", 0.01, 10, "-", "slice height / R (paper R/3.5)", nullptr},
+      {"contact.stiffness", KeyType::Number, "2e8", 1e2, 1e12, "N/m", "k, Eq. 8", nullptr},
+      {"contact.damping_mode", KeyType::Choice, "\"bedrock_restitution\"", 0, 0, "-", "how Gamma is set (MODEL Contacts)", "bedrock_restitution|per_pair_restitution|literal"},
+      {"contact.restitution", KeyType::Number, "0.3", 0.001, 0.999, "-", "e for the restitution modes, Eq. 9", nullptr},
+      {"contact.damping", KeyType::Number, "2e4", 0, 1e9, "kg/s", "Gamma for damping_mode literal (paper's printed value)", nullptr},
+      {"contact.friction", KeyType::Number, "0.6", 0, 10, "-", "mu, Coulomb cap of Eq. 10", nullptr},
+      {"contact.tangential_damping", KeyType::Number, "5", 0, 1e9, "kg/s", "G, regularisation of Eq. 10 (paper's printed value)", nullptr},
+      {"time.dt", KeyType::Number, "1e-6", 1e-9, 1e-2, "s", "time step (paper 1e-6)", nullptr},
+      {"time.duration", KeyType::Number, "20", 0, 1e6, "s", "simulated time", nullptr},
+      {"time.transient", KeyType::Number, "5", 0, 1e6, "s", "time discarded before the means (< duration)", nullptr},
+      {"time.force_dt", KeyType::Boolean, "false", 0, 0, "-", "accept a dt beyond the stability bound", nullptr},
+      {"neighbors.skin_over_radius", KeyType::Number, "0.1", 0.001, 2, "-", "Verlet-list skin / R", nullptr},
+      {"output.window", KeyType::Number, "0.1", 1e-5, 1e6, "s", "q_s window delta t, Eq. 17 (paper 100 ms)", nullptr},
+      {"output.sample_interval", KeyType::Number, "0.01", 1e-6, 1e6, "s", "cover, profile and health sampling", nullptr},
+      {"output.snapshot_interval", KeyType::Number, "1.0", 0, 1e6, "s", "particle snapshots (0: final state only)", nullptr},
+      {"output.cover_threshold", KeyType::Number, "0.1", 0, 1, "-", "static if speed < this x the largest speed, Eq. 18", nullptr},
+      {"output.progress", KeyType::Boolean, "true", 0, 0, "-", "progress lines on stderr for runs longer than a few seconds", nullptr},
+      {"seed", KeyType::Integer, "1", 0, 9.007199254740992e15, "-", "random seed (roughness placement)", nullptr},
+  };
+  return keys;
+}
+
+namespace {
+
+void flatten(const json& j, const std::string& prefix, std::map<std::string, json>& out) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
+    if (it.value().is_object())
+      flatten(it.value(), key, out);
+    else
+      out[key] = it.value();
+  }
+}
+
+const KeySpec* find_key(const std::string& name) {
+  for (const auto& k : manifest_keys())
+    if (name == k.name) return &k;
+  return nullptr;
+}
+
+std::string range_text(const KeySpec& k) {
+  std::ostringstream s;
+  switch (k.type) {
+    case KeyType::Boolean: return "true or false";
+    case KeyType::Choice: s << "one of " << k.choices; return s.str();
+    case KeyType::Integer: s << "an integer in [" << k.min << ", " << k.max << "]"; return s.str();
+    case KeyType::Number: s << "a number in [" << k.min << ", " << k.max << "]"; return s.str();
+  }
+  return "";
+}
+
+[[noreturn]] void reject(const std::string& origin, const KeySpec& k, const json& v,
+                         const std::string& why) {
+  throw ManifestError(origin + ": key '" + k.name + "' = " + v.dump() + ": " + why +
+                      "; allowed: " + range_text(k) + " (" + k.unit + ")");
+}
+
+void check_value(const std::string& origin, const KeySpec& k, const json& v) {
+  switch (k.type) {
+    case KeyType::Boolean:
+      if (!v.is_boolean()) reject(origin, k, v, "not a boolean");
+      return;
+    case KeyType::Choice: {
+      if (!v.is_string()) reject(origin, k, v, "not a string");
+      const std::string s = v.get<std::string>();
+      std::string all = k.choices;
+      std::stringstream ss(all);
+      std::string c;
+      while (std::getline(ss, c, '|'))
+        if (c == s) return;
+      reject(origin, k, v, "unknown choice");
+    }
+    case KeyType::Integer:
+    case KeyType::Number: {
+      if (!v.is_number()) reject(origin, k, v, "not a number");
+      const double x = v.get<double>();
+      if (!std::isfinite(x)) reject(origin, k, v, "not finite");
+      if (k.type == KeyType::Integer && std::floor(x) != x) reject(origin, k, v, "not an integer");
+      if (x < k.min || x > k.max) reject(origin, k, v, "out of range");
+      return;
+    }
+  }
+}
+
+}  // namespace
+
+json load_json_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ManifestError(path + ": cannot open manifest");
+  try {
+    return json::parse(in, nullptr, true, /*ignore_comments=*/true);
+  } catch (const json::parse_error& e) {
+    throw ManifestError(path + ": not valid JSON: " + e.what());
+  }
+}
+
+void apply_override(json& input, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ManifestError("--set '" + assignment + "': expected key.path=value");
+  const std::string key = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  json value;
+  try {
+    value = json::parse(text);
+  } catch (const json::parse_error&) {
+    value = text;  // bare words are strings: --set contact.damping_mode=literal
+  }
+  // Write as a flat key; resolve_manifest flattens nested input first, so a
+  // flat override wins over a nested value.
+  input["__overrides__"][key] = value;
+}
+
+json resolve_manifest(const json& input, const std::string& origin) {
+  if (!input.is_object()) throw ManifestError(origin + ": a manifest is a JSON object");
+  std::map<std::string, json> given;
+  json body = input;
+  json overrides = json::object();
+  if (body.contains("__overrides__")) {
+    overrides = body["__overrides__"];
+    body.erase("__overrides__");
+  }
+  // Keys starting with '_' are comments or provenance (e.g. "_comment", "_study").
+  for (auto it = body.begin(); it != body.end();) {
+    if (!it.key().empty() && it.key()[0] == '_')
+      it = body.erase(it);
+    else
+      ++it;
+  }
+  flatten(body, "", given);
+  for (auto it = overrides.begin(); it != overrides.end(); ++it) {
+    if (!find_key(it.key()))
+      throw ManifestError("--set: unknown key '" + it.key() + "' (see 'bedload keys')");
+    given[it.key()] = it.value();
+  }
+  for (const auto& [name, v] : given) {
+    const KeySpec* k = find_key(name);
+    if (!k) throw ManifestError(origin + ": unknown key '" + name + "' (see 'bedload keys')");
+    check_value(origin, *k, v);
+  }
+  if (given.count("sediment.sigma") && given.count("sediment.count") &&
+      given["sediment.count"].get<double>() >= 0)
+    throw ManifestError(origin + ": give one of 'sediment.sigma' and 'sediment.count', not both");
+  json resolved = json::object();
+  for (const auto& k : manifest_keys()) {
+    auto it = given.find(k.name);
+    resolved[k.name] = it != given.end() ? it->second : json::parse(k.fallback);
+  }
+  return resolved;
+}
+
+Params params_from_resolved(const json& r, const std::string& origin) {
+  Params p;
+  auto num = [&](const char* key) { return r.at(key).get<double>(); };
+  auto flag = [&](const char* key) { return r.at(key).get<bool>(); };
+  p.box_x = num("box.length_x");
+  p.box_y = num("box.width_y");
+  p.box_z = num("box.height_z");
+  p.radius = num("pebble.radius");
+  p.density_solid = num("pebble.density");
+  p.sigma = num("sediment.sigma");
+  p.pebble_count = static_cast<int>(num("sediment.count"));
+  p.chi = num("bedrock.chi");
+  p.bedrock_height = num("bedrock.height");
+  p.density_fluid = num("fluid.density");
+  p.viscosity = num("fluid.viscosity");
+  p.gravity = num("gravity");
+  p.shields = num("flow.shields");
+  p.kappa = num("flow.kappa");
+  p.z0_over_radius = num("flow.z0_over_radius");
+  p.feedback = flag("flow.feedback");
+  p.feedback_counts_fixed = flag("flow.feedback_counts_fixed");
+  p.phi_b = num("flow.phi_b");
+  p.slice_over_radius = num("flow.slice_over_radius");
+  p.stiffness = num("contact.stiffness");
+  const std::string mode = r.at("contact.damping_mode").get<std::string>();
+  p.damping_mode = mode == "literal"                ? DampingMode::Literal
+                   : mode == "per_pair_restitution" ? DampingMode::PerPairRestitution
+                                                    : DampingMode::BedrockRestitution;
+  p.restitution = num("contact.restitution");
+  p.damping_literal = num("contact.damping");
+  p.friction = num("contact.friction");
+  p.tangential_damping = num("contact.tangential_damping");
+  p.dt = num("time.dt");
+  p.duration = num("time.duration");
+  p.transient = num("time.transient");
+  p.force_dt = flag("time.force_dt");
+  p.skin_over_radius = num("neighbors.skin_over_radius");
+  p.window = num("output.window");
+  p.sample_interval = num("output.sample_interval");
+  p.snapshot_interval = num("output.snapshot_interval");
+  p.cover_threshold = num("output.cover_threshold");
+  p.progress = flag("output.progress");
+  p.seed = r.at("seed").get<std::uint64_t>();
+  (void)origin;
+  return p;
+}
+
+void check_consistency(const Params& p, const Derived& d, const std::string& origin) {
+  auto fail = [&](const std::string& msg) { throw ManifestError(origin + ": " + msg); };
+  if (p.density_solid <= p.density_fluid)
+    fail("pebble.density must exceed fluid.density (immersed weight would not pull down)");
+  if (p.transient >= p.duration && p.duration > 0)
+    fail("time.transient = " + std::to_string(p.transient) +
+         " must be below time.duration = " + std::to_string(p.duration));
+  if (p.window < p.dt) fail("output.window must be at least time.dt");
+  if (p.sample_interval < p.dt) fail("output.sample_interval must be at least time.dt");
+  if (p.bedrock_height > 2 * p.radius)
+    fail("bedrock.height must be at most 2 pebble.radius (roughness spheres sit on z = 0)");
+  // neighbour grid needs 3 cells per periodic direction
+  const double cutoff = 2 * p.radius * (1 + 0.5 * p.skin_over_radius);
+  if (p.box_x < 3 * cutoff || p.box_y < 3 * cutoff)
+    fail("box.length_x and box.width_y must each be at least " + std::to_string(3 * cutoff) +
+         " m (3 neighbour cells of 2R + skin)");
+  // lattice capacity: layers of spacing 2.02 R from z = 8 cm (scaled with R) up to the lid
+  const double a = 2.02 * p.radius;
+  const long per_layer = static_cast<long>(std::floor(p.box_x / a)) *
+                         static_cast<long>(std::floor(p.box_y / a));
+  const double z_first = 1.6 * p.radius;  // 8 cm for R = 5 cm (paper Sect. 2.5)
+  const long layers = static_cast<long>(std::floor((p.box_z - p.radius - z_first) / a)) + 1;
+  // a site may be skipped where it would touch a roughness sphere; keep a margin
+  const long capacity = std::max(0L, layers) * per_layer;
+  if (d.n_pebbles > 0.85 * capacity) {
+    std::ostringstream s;
+    s << "sediment supply too large for the box: N = " << d.n_pebbles << " pebbles (sigma = "
+      << d.n_pebbles * kPi * p.radius * p.radius / (p.box_x * p.box_y)
+      << ") but the initial lattice holds about " << static_cast<long>(0.85 * capacity)
+      << "; allowed sediment.sigma up to "
+      << 0.85 * capacity * kPi * p.radius * p.radius / (p.box_x * p.box_y)
+      << " for this box (raise box.height_z)";
+    fail(s.str());
+  }
+  if (d.pebble_pebble.restitution == 0 || d.pebble_plane.restitution == 0)
+    fail("contact damping is overdamped for some contact type (Gamma^2 >= 4 m* k): lower "
+         "contact.damping or raise contact.restitution");
+  const double bound = stable_dt_bound(p, d);
+  if (p.dt > bound && !p.force_dt) {
+    std::ostringstream s;
+    s << "time.dt = " << p.dt << " s exceeds the stability bound " << bound
+      << " s for contact.stiffness = " << p.stiffness
+      << " (see doc/numerics.md); lower time.dt or set time.force_dt = true";
+    fail(s.str());
+  }
+}
+
+std::string keys_markdown() {
+  std::ostringstream s;
+  s << "| key | default | allowed | unit | meaning |\n|---|---|---|---|---|\n";
+  for (const auto& k : manifest_keys()) {
+    s << "| `" << k.name << "` | `" << json::parse(k.fallback).dump() << "` | ";
+    switch (k.type) {
+      case KeyType::Boolean: s << "true, false"; break;
+      case KeyType::Choice: {
+        std::string c = k.choices;
+        for (auto& ch : c)
+          if (ch == '|') ch = ',';
+        s << c;
+        break;
+      }
+      default: s << "[" << k.min << ", " << k.max << "]";
+    }
+    s << " | " << k.unit << " | " << k.doc << " |\n";
+  }
+  return s.str();
+}
+
+}  // namespace bedload

@@ -1,0 +1,51 @@
+// JSON manifest -> Params: the one boundary where input is checked.
+// Keys are dotted paths ("flow.shields"); a manifest may nest them as objects
+// or write them flat. Unknown keys, wrong types and out-of-range values throw
+// ManifestError naming the file, the key, the value and the allowed range.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "params.hpp"
+
+namespace bedload {
+
+struct ManifestError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+enum class KeyType { Number, Integer, Boolean, Choice };
+
+// One manifest key: documentation and validation in one line of the table.
+struct KeySpec {
+  const char* name;     // dotted path
+  KeyType type;
+  const char* fallback;  // default, as JSON text
+  double min, max;      // allowed closed range (numbers, integers)
+  const char* unit;
+  const char* doc;      // meaning and source
+  const char* choices;  // for KeyType::Choice: '|'-separated
+};
+
+const std::vector<KeySpec>& manifest_keys();
+
+// Flattened, fully resolved manifest (every key, defaults filled in).
+nlohmann::json resolve_manifest(const nlohmann::json& input, const std::string& origin);
+
+// Apply "--set key=value" overrides (value parsed as JSON, else as a string).
+void apply_override(nlohmann::json& input, const std::string& assignment);
+
+Params params_from_resolved(const nlohmann::json& resolved, const std::string& origin);
+
+// Cross-field checks that need derived quantities (sigma too large for the box...).
+void check_consistency(const Params& p, const Derived& d, const std::string& origin);
+
+nlohmann::json load_json_file(const std::string& path);
+
+// README table of keys, generated from the table (tests compare it with README.md).
+std::string keys_markdown();
+
+}  // namespace bedload

@@ -1,0 +1,25 @@
+// Verlet lists with a skin, rebuilt when any pebble may have moved skin/2.
+//
+// The build bins pebbles into a cell grid that spans the periodic box in x, y
+// but only the occupied height in z, so a 2 m tall box with a thin bed costs
+// nothing above the bed. Roughness spheres sit in a static 2-D grid built once.
+#pragma once
+
+#include <vector>
+
+#include "params.hpp"
+#include "state.hpp"
+
+namespace bedload {
+
+NeighborGrid make_neighbor_grid(const Params& p, const Bedrock& bed);
+
+// Wraps positions into the box, rebuilds both pair lists, resets drift_bound.
+void build_neighbors(const Params& p, State& s);
+
+// True when the list may miss a contact: 2 * drift_bound >= skin.
+inline bool neighbors_stale(const State& s) {
+  return 2.0 * s.nl.drift_bound >= s.grid.skin;
+}
+
+}  // namespace bedload

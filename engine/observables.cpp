@@ -1,0 +1,178 @@
+// Observable accumulation and the blocking analysis (see observables.hpp).
+#include "observables.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace bedload {
+
+namespace {
+long long steps_of(double interval, double dt) {
+  return std::max(1LL, static_cast<long long>(std::llround(interval / dt)));
+}
+}  // namespace
+
+Recorder make_recorder(const Model& m, const State& s) {
+  Recorder r;
+  r.window_steps = steps_of(m.p.window, m.p.dt);
+  r.sample_steps = steps_of(m.p.sample_interval, m.p.dt);
+  r.next_window_step = s.step + r.window_steps;
+  r.next_sample_step = s.step + r.sample_steps;
+  // cells of side 2R (Eq. 18): 20 x 10 for the paper's box
+  r.cover_nx = std::max(1, static_cast<int>(std::lround(m.p.box_x / (2 * m.p.radius))));
+  r.cover_ny = std::max(1, static_cast<int>(std::lround(m.p.box_y / (2 * m.p.radius))));
+  r.covered.assign(static_cast<size_t>(r.cover_nx) * r.cover_ny, 0);
+  const size_t ns = s.phi.size();
+  Profiles& p = r.profiles;
+  p.z.resize(ns);
+  for (size_t k = 0; k < ns; ++k) p.z[k] = (k + 0.5) * m.d.slice;
+  p.phi_mobile.assign(ns, 0.0);
+  p.phi_fixed = s.phi_fixed;
+  p.v_fluid.assign(ns, 0.0);
+  p.v_pebble.assign(ns, 0.0);
+  p.volume_sum.assign(ns, 0.0);
+  p.vx_volume_sum.assign(ns, 0.0);
+  return r;
+}
+
+double kinetic_energy(const Model& m, const State& s) {
+  const Pebbles& b = s.peb;
+  double t = 0, w = 0;
+  for (int i = 0; i < b.n; ++i) {
+    t += b.vx[i] * b.vx[i] + b.vy[i] * b.vy[i] + b.vz[i] * b.vz[i];
+    w += b.wx[i] * b.wx[i] + b.wy[i] * b.wy[i] + b.wz[i] * b.wz[i];
+  }
+  return 0.5 * m.d.mass * t + 0.5 * m.d.inertia * w;
+}
+
+double static_cover(const Model& m, const State& s, Recorder& r, double* max_speed) {
+  const Pebbles& b = s.peb;
+  double vmax2 = 0;
+  for (int i = 0; i < b.n; ++i)
+    vmax2 = std::max(vmax2, b.vx[i] * b.vx[i] + b.vy[i] * b.vy[i] + b.vz[i] * b.vz[i]);
+  if (max_speed) *max_speed = std::sqrt(vmax2);
+  const double thr2 = m.p.cover_threshold * m.p.cover_threshold * vmax2;
+  std::fill(r.covered.begin(), r.covered.end(), 0);
+  const double lx = m.p.box_x, ly = m.p.box_y;
+  long n = 0;
+  for (int i = 0; i < b.n; ++i) {
+    const double v2 = b.vx[i] * b.vx[i] + b.vy[i] * b.vy[i] + b.vz[i] * b.vz[i];
+    if (!(v2 < thr2)) continue;
+    const double x = b.x[i] - lx * std::floor(b.x[i] / lx), y = b.y[i] - ly * std::floor(b.y[i] / ly);
+    const int cx = std::min(r.cover_nx - 1, static_cast<int>(x / lx * r.cover_nx));
+    const int cy = std::min(r.cover_ny - 1, static_cast<int>(y / ly * r.cover_ny));
+    unsigned char& c = r.covered[cx * r.cover_ny + cy];
+    n += c ^ 1;
+    c = 1;
+  }
+  return static_cast<double>(n) / r.covered.size();
+}
+
+static void sample_profiles(const Model& m, const State& s, Profiles& p) {
+  const Pebbles& b = s.peb;
+  const double rad = m.p.radius, h = m.d.slice;
+  const int ns = static_cast<int>(p.z.size());
+  for (int i = 0; i < b.n; ++i) {
+    const double c = b.z[i];
+    const int k0 = std::max(0, static_cast<int>(std::floor((c - rad) / h)));
+    const int k1 = std::min(ns - 1, static_cast<int>(std::floor((c + rad) / h)));
+    double below = sphere_volume_below(k0 * h, c, rad);
+    for (int k = k0; k <= k1; ++k) {
+      const double next = sphere_volume_below((k + 1) * h, c, rad);
+      p.volume_sum[k] += next - below;
+      p.vx_volume_sum[k] += (next - below) * b.vx[i];
+      below = next;
+    }
+  }
+  for (int k = 0; k < ns; ++k) p.v_fluid[k] += s.flow.at(p.z[k]);
+  ++p.samples;
+}
+
+void record(const Model& m, State& s, Recorder& r) {
+  if (s.step >= r.next_sample_step) {
+    r.next_sample_step += r.sample_steps;
+    double vmax = 0;
+    r.cover_sum += static_cover(m, s, r, &vmax);
+    r.kinetic_sum += kinetic_energy(m, s);
+    r.max_speed = std::max(r.max_speed, vmax);
+    ++r.samples_in_window;
+    if (s.time >= m.p.transient) sample_profiles(m, s, r.profiles);
+  }
+  if (s.step >= r.next_window_step) {
+    r.next_window_step += r.window_steps;
+    const double span = r.window_steps * m.p.dt, area = m.p.box_x * m.p.box_y;
+    const double per = 1.0 / (span * area);
+    Accumulators& a = s.acc;
+    WindowSeries& w = r.series;
+    w.t_end.push_back(s.time);
+    w.q_s.push_back(a.momentum_x_dt * per);
+    w.phi_e.push_back(a.bed_damping_work * per);
+    w.bed_friction.push_back(a.bed_friction_work * per);
+    w.pair_dissipation.push_back((a.pair_damping_work + a.pair_friction_work) * per);
+    w.impacts.push_back(static_cast<double>(a.bed_impacts) * per);
+    const double ns = std::max(1L, r.samples_in_window);
+    w.cover.push_back(r.samples_in_window ? r.cover_sum / ns
+                                          : std::numeric_limits<double>::quiet_NaN());
+    w.kinetic.push_back(r.samples_in_window ? r.kinetic_sum / ns : kinetic_energy(m, s));
+    w.max_overlap.push_back(a.max_overlap);
+    w.max_speed.push_back(r.max_speed);
+    a = Accumulators{};
+    r.cover_sum = r.kinetic_sum = r.max_speed = 0;
+    r.samples_in_window = 0;
+  }
+}
+
+Mean block_mean(const std::vector<double>& x, size_t first) {
+  Mean out;
+  if (first >= x.size()) {
+    out.value = out.stderr_ = std::numeric_limits<double>::quiet_NaN();
+    return out;
+  }
+  std::vector<double> b(x.begin() + first, x.end());
+  out.n = static_cast<long>(b.size());
+  double sum = 0;
+  for (double v : b) sum += v;
+  out.value = sum / b.size();
+  if (b.size() < 2) {
+    out.stderr_ = std::numeric_limits<double>::quiet_NaN();
+    return out;
+  }
+  double best = -1;
+  long block = 1, best_block = 1;
+  while (b.size() >= 8 || block == 1) {
+    const size_t n = b.size();
+    double mean = 0;
+    for (double v : b) mean += v;
+    mean /= n;
+    double var = 0;
+    for (double v : b) var += (v - mean) * (v - mean);
+    const double se = std::sqrt(var / (static_cast<double>(n) * (n - 1)));
+    if (se > best) {
+      best = se;
+      best_block = block;
+    }
+    if (n < 16) break;
+    std::vector<double> c(n / 2);
+    for (size_t i = 0; i < n / 2; ++i) c[i] = 0.5 * (b[2 * i] + b[2 * i + 1]);
+    b.swap(c);
+    block *= 2;
+  }
+  out.stderr_ = best;
+  out.block = best_block;
+  return out;
+}
+
+void drop_last_window(WindowSeries& w) {
+  for (auto* v : {&w.t_end, &w.q_s, &w.phi_e, &w.bed_friction, &w.pair_dissipation, &w.impacts,
+                  &w.cover, &w.kinetic, &w.max_overlap, &w.max_speed})
+    if (!v->empty()) v->pop_back();
+}
+
+size_t first_window_after(const WindowSeries& w, double window, double t0) {
+  for (size_t i = 0; i < w.t_end.size(); ++i)
+    if (w.t_end[i] - window >= t0 - 1e-12) return i;
+  return w.t_end.size();
+}
+
+}  // namespace bedload

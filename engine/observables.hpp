@@ -1,0 +1,82 @@
+// Observables (Eqs. 17-20, Fig. 5) and their time means with block-averaged
+// standard errors.
+//
+// Every time series is per window of output.window (delta t of Eq. 17):
+// the flux, the bedrock energy flux and the friction and pair dissipation are
+// window integrals divided by W L delta t; the cover and the kinetic energy
+// are means over the samples taken inside the window.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "step.hpp"
+
+namespace bedload {
+
+struct WindowSeries {
+  std::vector<double> t_end;         // s, end of window
+  std::vector<double> q_s;           // kg/(m s), Eq. 17
+  std::vector<double> phi_e;         // W/m^2, Eqs. 19-20 (normal damping on the bedrock)
+  std::vector<double> bed_friction;  // W/m^2, tangential work on the bedrock (reported apart)
+  std::vector<double> pair_dissipation;  // W/m^2, pebble-pebble normal + tangential
+  std::vector<double> impacts;       // bedrock contacts begun in the window, 1/(m^2 s)
+  std::vector<double> cover;         // -, Eq. 18, mean over the window's samples
+  std::vector<double> kinetic;       // J, translational + rotational, window mean
+  std::vector<double> max_overlap;   // m, largest overlap in the window
+  std::vector<double> max_speed;     // m/s, largest pebble speed in the window's samples
+};
+
+struct Profiles {
+  std::vector<double> z;            // (slices) slice centre, m
+  std::vector<double> phi_mobile;   // (slices) time mean, pebbles
+  std::vector<double> phi_fixed;    // (slices) roughness spheres (static)
+  std::vector<double> v_fluid;      // (slices) time mean V_f at the slice centre, m/s
+  std::vector<double> v_pebble;     // (slices) volume-weighted mean pebble v_x, m/s (NaN: none)
+  std::vector<double> volume_sum;   // (slices) accumulated pebble volume (weights), m^3
+  std::vector<double> vx_volume_sum;  // (slices) accumulated v_x * volume
+  long samples = 0;
+};
+
+// A time mean over the permanent regime with its block-averaged error.
+struct Mean {
+  double value = 0;
+  double stderr_ = 0;
+  long n = 0;          // windows used
+  long block = 0;      // block size (windows) at which the error was read
+};
+
+struct Recorder {
+  WindowSeries series;
+  Profiles profiles;
+  // window-local sample sums
+  double cover_sum = 0, kinetic_sum = 0, max_speed = 0;
+  long samples_in_window = 0;
+  long long next_window_step = 0, next_sample_step = 0;
+  long long window_steps = 0, sample_steps = 0;
+  int cover_nx = 0, cover_ny = 0;
+  std::vector<unsigned char> covered;  // (cover_nx * cover_ny) scratch
+};
+
+Recorder make_recorder(const Model& m, const State& s);
+
+// Call after each step: samples and closes windows when their step comes.
+void record(const Model& m, State& s, Recorder& r);
+
+// Static cover fraction right now (Eq. 18); also returns the largest speed.
+double static_cover(const Model& m, const State& s, Recorder& r, double* max_speed);
+
+double kinetic_energy(const Model& m, const State& s);
+
+// Standard error of the mean of a correlated series: the blocking method of
+// Flyvbjerg & Petersen (1989); the largest estimate over block sizes that
+// still leave at least 8 blocks (a conservative plateau reading).
+Mean block_mean(const std::vector<double>& x, size_t first);
+
+// Removes the last window (the one in which a run failed).
+void drop_last_window(WindowSeries& w);
+
+// First window whose start is at or after t0.
+size_t first_window_after(const WindowSeries& w, double window, double t0);
+
+}  // namespace bedload

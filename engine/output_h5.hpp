@@ -1,0 +1,21 @@
+// The HDF5 writer: one file per run, laid out in the spirit of H5MD
+// (see README, "Output layout"). Written under a temporary name, then renamed,
+// so a crash never leaves a truncated file under the final name.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "run.hpp"
+
+namespace bedload {
+
+struct OutputMeta {
+  std::string manifest_text;        // the input file as given
+  nlohmann::json resolved;          // every key, defaults filled in
+  nlohmann::json provenance;        // version, git describe, host, seed, wall time...
+};
+
+void write_run_h5(const std::string& path, const RunResult& r, const OutputMeta& meta);
+
+}  // namespace bedload

@@ -1,0 +1,112 @@
+// Constant run parameters: everything a manifest can set, in SI units.
+// Defaults live in manifest.cpp's key table (one line per key, with unit,
+// range and source); this struct only holds values. Derived quantities
+// (N, N_b, m, U*, damping) are computed once by derive().
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace bedload {
+
+enum class DampingMode {
+  BedrockRestitution,  // one Gamma for all contacts, from e at a bedrock impact (m* = m)
+  PerPairRestitution,  // Gamma per contact type, so that every type has restitution e
+  Literal              // the paper's printed Gamma (contact.damping), whatever e it gives
+};
+
+struct Params {
+  // box (periodic in x and y)
+  double box_x = 0, box_y = 0, box_z = 0;  // m
+
+  // pebbles
+  double radius = 0;         // m, pebbles and roughness spheres alike (paper Table 1)
+  double density_solid = 0;  // kg/m^3
+  double sigma = 0;          // sediment supply, Eq. 5 (used when pebble_count < 0)
+  int pebble_count = -1;     // N given directly; -1: derived from sigma
+
+  // bedrock
+  double chi = 0;             // roughness surface density, Eq. 4
+  double bedrock_height = 0;  // h_b, m: top of the roughness spheres
+
+  // fluid
+  double density_fluid = 0;  // kg/m^3
+  double viscosity = 0;      // Pa s
+  double gravity = 0;        // m/s^2
+
+  // flow
+  double shields = 0;              // Theta, Eq. 13
+  double kappa = 0;                // von Karman constant
+  double z0_over_radius = 0;       // z0 / R
+  bool feedback = true;            // V_f = 0 in slices where phi >= phi_b
+  bool feedback_counts_fixed = false;  // roughness spheres count in phi
+  double phi_b = 0;                // solid-fraction threshold
+  double slice_over_radius = 0;    // slice height / R
+
+  // contacts
+  double stiffness = 0;  // k, N/m
+  DampingMode damping_mode = DampingMode::BedrockRestitution;
+  double restitution = 0;      // e target for the restitution modes
+  double damping_literal = 0;  // Gamma for DampingMode::Literal, kg/s
+  double friction = 0;         // mu
+  double tangential_damping = 0;  // G, kg/s (Eq. 10)
+
+  // numerics
+  double dt = 0;            // s
+  double duration = 0;      // s of simulated time
+  double transient = 0;     // s discarded before time means
+  double skin_over_radius = 0;  // Verlet-list skin / R
+  bool force_dt = false;    // allow dt beyond the stability bound
+
+  // observables and output
+  double window = 0;           // q_s window delta t, s (Eq. 17)
+  double sample_interval = 0;  // cover / profiles / health sampling, s
+  double snapshot_interval = 0;  // particle snapshots, s (0: final state only)
+  double cover_threshold = 0;  // speed fraction for "static" (Eq. 18)
+  bool progress = true;        // progress lines on stderr
+
+  std::uint64_t seed = 1;
+};
+
+// One contact type's damped linear oscillator (Eq. 9).
+struct ContactType {
+  double mass_eff = 0;     // m*, kg
+  double gamma = 0;        // Gamma, kg/s
+  double restitution = 0;  // e from Eq. 9 (0 if overdamped)
+  double duration = 0;     // T_coll, s (inf if overdamped)
+};
+
+// Quantities computed once from Params.
+struct Derived {
+  int n_pebbles = 0;
+  int n_bedrock = 0;
+  double mass = 0;         // kg
+  double inertia = 0;      // kg m^2
+  double weight = 0;       // immersed weight, N (positive number, acts along -z)
+  double u_star = 0;       // shear velocity, m/s (Eq. 13)
+  double z0 = 0;           // m
+  double slice = 0;        // m
+  double z_roughness = 0;  // centre height of roughness spheres, m
+  ContactType pebble_pebble, pebble_sphere, pebble_plane;
+  double steps_per_collision = 0;  // T_coll(min) / dt
+  long long n_steps = 0;
+};
+
+Derived derive(const Params& p);
+
+// Closed forms of Eq. 9 for a linear spring-dashpot of mass m*.
+double restitution_of(double mass_eff, double k, double gamma);
+double contact_duration_of(double mass_eff, double k, double gamma);
+// Inverse: the Gamma that gives restitution e.
+double gamma_for_restitution(double mass_eff, double k, double e);
+// Shields number <-> shear velocity (Eq. 13).
+double u_star_of(double shields, double rho_w, double rho_s, double g, double radius);
+double shields_of(double u_star, double rho_w, double rho_s, double g, double radius);
+
+// The largest dt the engine accepts without force_dt: a fraction of the
+// shortest contact's undamped period (see doc/numerics.md).
+double stable_dt_bound(const Params& p, const Derived& d);
+
+const char* damping_mode_name(DampingMode m);
+
+}  // namespace bedload

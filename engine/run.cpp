@@ -1,0 +1,168 @@
+// The time loop: steps, observables, snapshots, health, progress.
+#include "run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "scene.hpp"
+
+namespace bedload {
+
+using nlohmann::json;
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void take_snapshot(const State& s, Snapshots& snap) {
+  const Pebbles& b = s.peb;
+  snap.step.push_back(s.step);
+  snap.time.push_back(s.time);
+  for (int i = 0; i < b.n; ++i) {
+    snap.position.insert(snap.position.end(), {b.x[i], b.y[i], b.z[i]});
+    snap.velocity.insert(snap.velocity.end(), {b.vx[i], b.vy[i], b.vz[i]});
+    snap.angular_velocity.insert(snap.angular_velocity.end(), {b.wx[i], b.wy[i], b.wz[i]});
+  }
+}
+
+json mean_json(const Mean& m) {
+  return {{"mean", m.value}, {"stderr", m.stderr_}, {"windows", m.n}, {"block_windows", m.block}};
+}
+
+std::string format_duration(double s) {
+  char buf[32];
+  if (s < 120) std::snprintf(buf, sizeof buf, "%.0f s", s);
+  else if (s < 7200) std::snprintf(buf, sizeof buf, "%.1f min", s / 60);
+  else std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
+  return buf;
+}
+}  // namespace
+
+void check_finite(const State& s) {
+  const Pebbles& b = s.peb;
+  for (int i = 0; i < b.n; ++i) {
+    const double v[] = {b.x[i], b.y[i], b.z[i], b.vx[i], b.vy[i], b.vz[i], b.wx[i], b.wy[i], b.wz[i]};
+    for (double x : v)
+      if (!std::isfinite(x)) {
+        std::ostringstream m;
+        m << "numerical blow-up at step " << s.step << " (t = " << s.time << " s): pebble " << i
+          << " has a non-finite position or velocity; lower time.dt";
+        throw NumericalError(m.str());
+      }
+  }
+}
+
+json derived_json(const Params& p, const Derived& d) {
+  auto contact = [&](const ContactType& c) {
+    return json{{"mass_eff_kg", c.mass_eff}, {"gamma_kg_per_s", c.gamma},
+                {"restitution", c.restitution}, {"duration_s", c.duration},
+                {"dt_over_duration", p.dt / c.duration}};
+  };
+  return {{"n_pebbles", d.n_pebbles},
+          {"n_bedrock_spheres", d.n_bedrock},
+          {"sigma_actual", d.n_pebbles * M_PI * p.radius * p.radius / (p.box_x * p.box_y)},
+          {"chi_actual", d.n_bedrock * M_PI * p.radius * p.radius / (p.box_x * p.box_y)},
+          {"mass_kg", d.mass},
+          {"inertia_kg_m2", d.inertia},
+          {"immersed_weight_N", d.weight},
+          {"u_star_m_per_s", d.u_star},
+          {"z0_m", d.z0},
+          {"slice_m", d.slice},
+          {"roughness_centre_z_m", d.z_roughness},
+          {"damping_mode", damping_mode_name(p.damping_mode)},
+          {"pebble_pebble", contact(d.pebble_pebble)},
+          {"pebble_sphere", contact(d.pebble_sphere)},
+          {"pebble_plane", contact(d.pebble_plane)},
+          {"steps_per_shortest_collision", d.steps_per_collision},
+          {"stable_dt_bound_s", stable_dt_bound(p, d)},
+          {"steps", d.n_steps}};
+}
+
+RunResult run_simulation(const Params& p, const RunOptions& opt) {
+  RunResult res;
+  res.model = make_model(p);
+  const Model& m = res.model;
+  res.state = make_initial_state(p, m.d);
+  State& s = res.state;
+  prepare_state(m, s);
+  res.recorder = make_recorder(m, s);
+  Recorder& rec = res.recorder;
+
+  const long long n_steps = m.d.n_steps;
+  const long long snap_every =
+      p.snapshot_interval > 0 ? std::max(1LL, std::llround(p.snapshot_interval / p.dt)) : 0;
+  const double overlap_limit = 0.25 * p.radius;
+  take_snapshot(s, res.snapshots);
+  const auto t0 = std::chrono::steady_clock::now();
+  double next_report = 3.0;  // first progress line after 3 s of wall time
+  res.status = "completed";
+  try {
+    while (s.step < n_steps) {
+      step(m, s);
+      record(m, s, rec);
+      if (snap_every && s.step % snap_every == 0 && s.step < n_steps) take_snapshot(s, res.snapshots);
+      if (s.step % rec.window_steps == 0) {  // health and control once per window
+        check_finite(s);
+        if (!rec.series.max_overlap.empty() && rec.series.max_overlap.back() > overlap_limit) {
+          std::ostringstream msg;
+          msg << "numerical blow-up at step " << s.step << " (t = " << s.time
+              << " s): a contact overlap reached " << rec.series.max_overlap.back() / p.radius
+              << " R (limit 0.25 R); lower time.dt or raise contact.stiffness";
+          throw NumericalError(msg.str());
+        }
+        if (opt.stop && opt.stop->load()) {
+          res.status = "interrupted";
+          break;
+        }
+        const double wall = seconds_since(t0);
+        if (p.progress && wall >= next_report) {
+          const double rate = s.step / wall;
+          std::fprintf(stderr, "bedload: t = %.2f / %.2f s  %.3g steps/s  ETA %s\n", s.time,
+                       n_steps * p.dt, rate, format_duration((n_steps - s.step) / rate).c_str());
+          next_report = wall + 5.0;
+        }
+      }
+    }
+  } catch (const NumericalError& e) {
+    res.status = std::string("failed: ") + e.what();
+    drop_last_window(rec.series);  // it may hold non-finite sums
+  }
+  res.wall_seconds = seconds_since(t0);
+  // the final state, unless it is the non-finite one that stopped the run
+  const bool failed = res.status.rfind("failed", 0) == 0;
+  if (!failed && res.snapshots.step.back() != s.step) take_snapshot(s, res.snapshots);
+  res.ns_per_particle_step =
+      s.step > 0 && s.peb.n > 0 ? 1e9 * res.wall_seconds / (double(s.step) * s.peb.n) : 0;
+
+  // time means over the permanent regime
+  const WindowSeries& w = rec.series;
+  const size_t first = first_window_after(w, p.window, p.transient);
+  json& sum = res.summary;
+  sum["status"] = res.status;
+  sum["transient_s"] = p.transient;
+  sum["windows_total"] = w.t_end.size();
+  sum["Q_s"] = mean_json(block_mean(w.q_s, first));
+  sum["Phi_E"] = mean_json(block_mean(w.phi_e, first));
+  sum["cover"] = mean_json(block_mean(w.cover, first));
+  sum["bed_friction_power"] = mean_json(block_mean(w.bed_friction, first));
+  sum["pair_dissipation_power"] = mean_json(block_mean(w.pair_dissipation, first));
+  sum["impact_rate"] = mean_json(block_mean(w.impacts, first));
+  sum["kinetic_energy"] = mean_json(block_mean(w.kinetic, first));
+  double max_overlap = 0;
+  for (double v : w.max_overlap) max_overlap = std::max(max_overlap, v);
+  sum["max_overlap_m"] = max_overlap;
+  sum["steps"] = s.step;
+  sum["simulated_s"] = s.time;
+  sum["neighbor_builds"] = s.nl.builds;
+  sum["wall_s"] = res.wall_seconds;
+  sum["ns_per_particle_step"] = res.ns_per_particle_step;
+  sum["units"] = {{"Q_s", "kg/(m s)"}, {"Phi_E", "W/m^2"}, {"cover", "-"},
+                  {"bed_friction_power", "W/m^2"}, {"pair_dissipation_power", "W/m^2"},
+                  {"impact_rate", "1/(m^2 s)"}, {"kinetic_energy", "J"}};
+  return res;
+}
+
+}  // namespace bedload

@@ -1,0 +1,52 @@
+// A whole run: scene, time loop, health checks, progress, summary.
+#pragma once
+
+#include <atomic>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "observables.hpp"
+#include "step.hpp"
+
+namespace bedload {
+
+// The state went non-finite or a contact overlap exploded: the message names
+// the step, the pebble and the cause.
+struct NumericalError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Snapshots {
+  std::vector<long long> step;
+  std::vector<double> time;
+  std::vector<double> position, velocity, angular_velocity;  // (frames x n x 3)
+};
+
+struct RunResult {
+  Model model;
+  State state;
+  Recorder recorder;
+  Snapshots snapshots;
+  std::string status;  // "completed", "interrupted" or "failed: ..."
+  double wall_seconds = 0;
+  double ns_per_particle_step = 0;
+  nlohmann::json summary;
+};
+
+struct RunOptions {
+  // set by a signal handler in main; the loop stops at the next window and
+  // the run is written with status "interrupted"
+  const std::atomic<bool>* stop = nullptr;
+};
+
+RunResult run_simulation(const Params& p, const RunOptions& opt);
+
+// Health check: throws NumericalError if any pebble is non-finite.
+void check_finite(const State& s);
+
+// Derived quantities as JSON (bedload info, /parameters/derived, summary).
+nlohmann::json derived_json(const Params& p, const Derived& d);
+
+}  // namespace bedload

@@ -1,0 +1,109 @@
+// Scene construction (MODEL.md, Scene).
+#include "scene.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace bedload {
+
+void Pebbles::resize(int count) {
+  n = count;
+  for (auto* a : {&x, &y, &z, &vx, &vy, &vz, &px, &py, &pz, &wx, &wy, &wz, &pwx, &pwy, &pwz, &fx,
+                  &fy, &fz, &tx, &ty, &tz})
+    a->assign(count, 0.0);
+  on_bed.assign(count, 0);
+  was_on_bed.assign(count, 0);
+}
+
+namespace {
+// squared periodic distance in the horizontal plane
+double periodic_dist2(double ax, double ay, double bx, double by, double lx, double ly) {
+  double dx = bx - ax, dy = by - ay;
+  dx -= lx * std::round(dx / lx);
+  dy -= ly * std::round(dy / ly);
+  return dx * dx + dy * dy;
+}
+}  // namespace
+
+Bedrock place_bedrock(const Params& p, const Derived& d, Rng& rng) {
+  Bedrock b;
+  b.n = d.n_bedrock;
+  const double min2 = 4 * p.radius * p.radius;
+  // a coarse grid of cell side 2R makes each test O(1)
+  const int gx = std::max(1, static_cast<int>(p.box_x / (2 * p.radius)));
+  const int gy = std::max(1, static_cast<int>(p.box_y / (2 * p.radius)));
+  std::vector<std::vector<int>> grid(static_cast<size_t>(gx) * gy);
+  const long long max_attempts = 2000LL * std::max(1, d.n_bedrock) + 100000;
+  long long attempts = 0;
+  while (static_cast<int>(b.x.size()) < d.n_bedrock) {
+    if (++attempts > max_attempts)
+      throw std::runtime_error("bedrock.chi = " + std::to_string(p.chi) +
+                               ": random sequential addition placed only " +
+                               std::to_string(b.x.size()) + " of " +
+                               std::to_string(d.n_bedrock) + " roughness spheres");
+    const double x = rng.uniform() * p.box_x, y = rng.uniform() * p.box_y;
+    const int cx = std::min(gx - 1, static_cast<int>(x / p.box_x * gx));
+    const int cy = std::min(gy - 1, static_cast<int>(y / p.box_y * gy));
+    bool ok = true;
+    for (int ox = -1; ox <= 1 && ok; ++ox)
+      for (int oy = -1; oy <= 1 && ok; ++oy) {
+        const int nx = (cx + ox + gx) % gx, ny = (cy + oy + gy) % gy;
+        for (int k : grid[nx * gy + ny])
+          if (periodic_dist2(x, y, b.x[k], b.y[k], p.box_x, p.box_y) < min2) {
+            ok = false;
+            break;
+          }
+      }
+    if (!ok) continue;
+    grid[cx * gy + cy].push_back(static_cast<int>(b.x.size()));
+    b.x.push_back(x);
+    b.y.push_back(y);
+    b.z.push_back(d.z_roughness);
+  }
+  return b;
+}
+
+Pebbles place_pebbles(const Params& p, const Derived& d, const Bedrock& bed) {
+  Pebbles peb;
+  peb.resize(d.n_pebbles);
+  const double a = 2.02 * p.radius;  // lattice spacing, slightly above 2R
+  const int nx = static_cast<int>(std::floor(p.box_x / a));
+  const int ny = static_cast<int>(std::floor(p.box_y / a));
+  const double z_first = 1.6 * p.radius;  // 8 cm for R = 5 cm (paper Sect. 2.5)
+  const double clear2 = (2.02 * p.radius) * (2.02 * p.radius);
+  int placed = 0;
+  for (int layer = 0; placed < d.n_pebbles; ++layer) {
+    const double z = z_first + layer * a;
+    if (z + p.radius > p.box_z)
+      throw std::runtime_error("the box holds only " + std::to_string(placed) + " of " +
+                               std::to_string(d.n_pebbles) +
+                               " pebbles on the initial lattice; raise box.height_z");
+    for (int i = 0; i < nx && placed < d.n_pebbles; ++i)
+      for (int j = 0; j < ny && placed < d.n_pebbles; ++j) {
+        const double x = (i + 0.5) * p.box_x / nx, y = (j + 0.5) * p.box_y / ny;
+        bool touches = false;
+        if (z - d.z_roughness < 2.02 * p.radius)
+          for (int k = 0; k < bed.n && !touches; ++k) {
+            const double dz = z - bed.z[k];
+            touches = periodic_dist2(x, y, bed.x[k], bed.y[k], p.box_x, p.box_y) + dz * dz < clear2;
+          }
+        if (touches) continue;
+        peb.x[placed] = x;
+        peb.y[placed] = y;
+        peb.z[placed] = z;
+        ++placed;
+      }
+  }
+  return peb;
+}
+
+State make_initial_state(const Params& p, const Derived& d) {
+  State s;
+  Rng rng(p.seed);
+  s.bed = place_bedrock(p, d, rng);
+  s.peb = place_pebbles(p, d, s.bed);
+  return s;
+}
+
+}  // namespace bedload

@@ -1,0 +1,79 @@
+// Everything that changes during a run, as structures of arrays.
+// Positions are wrapped into the periodic box only when the neighbour list is
+// rebuilt, so the image shift stored with each pair stays valid in between.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "fluid.hpp"
+
+namespace bedload {
+
+struct Pebbles {
+  int n = 0;
+  std::vector<double> x, y, z;         // (n) m, centre
+  std::vector<double> vx, vy, vz;      // (n) m/s: full step at step start, half step after kick
+  std::vector<double> px, py, pz;      // (n) m/s, velocity predicted at the new time (forces use it)
+  std::vector<double> wx, wy, wz;      // (n) rad/s, angular velocity (same staging as v)
+  std::vector<double> pwx, pwy, pwz;   // (n) rad/s, predicted angular velocity
+  std::vector<double> fx, fy, fz;      // (n) N, total force at the current positions
+  std::vector<double> tx, ty, tz;      // (n) N m, total torque
+  std::vector<std::uint8_t> on_bed;    // (n) touching the bedrock this step (impact counting)
+  std::vector<std::uint8_t> was_on_bed;  // (n) ... and the step before
+
+  void resize(int count);
+};
+
+// Roughness spheres glued to the plane z = 0; they never move.
+struct Bedrock {
+  int n = 0;
+  std::vector<double> x, y, z;  // (n) m
+};
+
+// Pair lists valid until any pebble has moved skin/2 (neighbors.cpp).
+struct NeighborList {
+  std::vector<int> pi, pj;            // pebble-pebble pairs, i < j
+  std::vector<double> psx, psy;       // image shift added to r_j - r_i, m
+  std::vector<int> bi, bk;            // pebble - roughness-sphere pairs
+  std::vector<double> bsx, bsy;       // image shift added to r_k - r_i, m
+  double drift_bound = 0;             // upper bound of any displacement since the build, m
+  long long builds = 0;
+};
+
+// Running sums of the observables over the current window (observables.cpp).
+struct Accumulators {
+  double momentum_x_dt = 0;   // sum over steps of sum_i m v_x dt, kg m
+  double bed_damping_work = 0;  // J, Eq. 19: Gamma delta_dot^2 dt on pebble-bedrock contacts
+  double bed_friction_work = 0;  // J, tangential work on the bedrock (reported apart)
+  double pair_damping_work = 0;  // J, pebble-pebble normal damping (reported apart)
+  double pair_friction_work = 0;  // J
+  long long bed_impacts = 0;     // contacts with the bedrock that began in this window
+  double max_overlap = 0;        // m, largest overlap seen in the window
+};
+
+// Scratch for the neighbour build plus the static roughness grid.
+struct NeighborGrid {
+  double cutoff = 0;  // 2R + skin, m
+  double skin = 0;    // m
+  int nx = 0, ny = 0;
+  double cell_x = 0, cell_y = 0;
+  std::vector<int> bed_start, bed_index;  // roughness spheres, (nx*ny + 1) CSR, built once
+  std::vector<int> cell_start, cell_index, cell_of;  // pebble grid, reused between builds
+};
+
+struct State {
+  Pebbles peb;
+  Bedrock bed;
+  NeighborList nl;
+  Accumulators acc;
+  NeighborGrid grid;
+  FlowProfile flow;                // V_f(z) table with the current feedback mask
+  std::vector<double> phi;         // (slices) solid fraction, slice k = [k h, (k+1) h)
+  std::vector<double> phi_fixed;   // (slices) roughness-sphere part (static)
+  std::vector<std::uint8_t> flowing;  // (slices) 1 where phi < phi_b
+  long long step = 0;
+  double time = 0;                 // s
+};
+
+}  // namespace bedload

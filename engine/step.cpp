@@ -1,0 +1,258 @@
+// The time step (see step.hpp). Hot loops run over plain arrays; each block
+// names the equation it implements.
+#include "step.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "neighbors.hpp"
+
+namespace bedload {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kNodesPerSlice = 64;  // flow-table resolution: slice/64 (error < 1e-5 relative)
+}  // namespace
+
+Model make_model(const Params& p) {
+  Model m;
+  m.p = p;
+  m.d = derive(p);
+  m.pair_law = {p.stiffness, m.d.pebble_pebble.gamma, p.friction, p.tangential_damping};
+  m.sphere_law = {p.stiffness, m.d.pebble_sphere.gamma, p.friction, p.tangential_damping};
+  m.plane_law = {p.stiffness, m.d.pebble_plane.gamma, p.friction, p.tangential_damping};
+  m.drag = {6 * kPi * p.viscosity * p.radius, 0.2 * p.density_fluid * kPi * p.radius * p.radius};
+  m.rot_drag = 8 * kPi * p.viscosity * p.radius * p.radius * p.radius;
+  m.inv_mass = 1.0 / m.d.mass;
+  m.inv_inertia = 1.0 / m.d.inertia;
+  return m;
+}
+
+void prepare_state(const Model& m, State& s) {
+  const Params& p = m.p;
+  s.grid = make_neighbor_grid(p, s.bed);
+  const int slices = static_cast<int>(std::ceil(p.box_z / m.d.slice)) + 1;
+  s.phi.assign(slices, 0.0);
+  s.phi_fixed.assign(slices, 0.0);
+  s.flowing.assign(slices, 1);
+  // roughness spheres never move: their share of phi is computed once
+  for (int k = 0; k < s.bed.n; ++k) deposit_sphere(s.phi_fixed, m.d.slice, s.bed.z[k], p.radius);
+  const double slab = p.box_x * p.box_y * m.d.slice;
+  for (double& v : s.phi_fixed) v /= slab;
+  s.flow.setup(p.box_z, m.d.slice, kNodesPerSlice, m.d.u_star, p.kappa, m.d.z0);
+  build_neighbors(p, s);
+  // forces at t = 0 (velocities are zero; predicted = current)
+  Pebbles& b = s.peb;
+  b.px = b.vx; b.py = b.vy; b.pz = b.vz;
+  b.pwx = b.wx; b.pwy = b.wy; b.pwz = b.wz;
+  update_solid_fraction(m, s);
+  body_forces(m, s);
+  pair_forces(m, s);
+  bedrock_forces(m, s);
+  b.was_on_bed = b.on_bed;
+  s.acc = Accumulators{};
+}
+
+// x(t+dt) = x + dt v + dt^2/2 a; v_half = v + dt/2 a; predicted v = v + dt a.
+void kick_drift(const Model& m, State& s) {
+  Pebbles& b = s.peb;
+  const double dt = m.p.dt, h = 0.5 * dt;
+  const double im = m.inv_mass, ii = m.inv_inertia;
+  double vmax2 = 0;
+  for (int i = 0; i < b.n; ++i) {
+    const double ax = b.fx[i] * im, ay = b.fy[i] * im, az = b.fz[i] * im;
+    const double vx = b.vx[i] + h * ax, vy = b.vy[i] + h * ay, vz = b.vz[i] + h * az;
+    b.vx[i] = vx; b.vy[i] = vy; b.vz[i] = vz;
+    b.x[i] += dt * vx; b.y[i] += dt * vy; b.z[i] += dt * vz;
+    b.px[i] = vx + h * ax; b.py[i] = vy + h * ay; b.pz[i] = vz + h * az;
+    vmax2 = std::max(vmax2, vx * vx + vy * vy + vz * vz);
+    const double bx = b.tx[i] * ii, by = b.ty[i] * ii, bz = b.tz[i] * ii;
+    const double wx = b.wx[i] + h * bx, wy = b.wy[i] + h * by, wz = b.wz[i] + h * bz;
+    b.wx[i] = wx; b.wy[i] = wy; b.wz[i] = wz;
+    b.pwx[i] = wx + h * bx; b.pwy[i] = wy + h * by; b.pwz[i] = wz + h * bz;
+  }
+  s.nl.drift_bound += dt * std::sqrt(vmax2);
+}
+
+// Solid fraction of slices (Sect. 2.3): exact slab-sphere volumes.
+void update_solid_fraction(const Model& m, State& s) {
+  if (!m.p.feedback) return;  // the profile stays logarithmic everywhere
+  const Pebbles& b = s.peb;
+  const double r = m.p.radius, h = m.d.slice;
+  std::vector<double>& phi = s.phi;
+  if (m.p.feedback_counts_fixed)
+    std::copy(s.phi_fixed.begin(), s.phi_fixed.end(), phi.begin());
+  else
+    std::fill(phi.begin(), phi.end(), 0.0);
+  const double inv_slab = 1.0 / (m.p.box_x * m.p.box_y * h);
+  // deposit_sphere adds volumes; scale pebble volumes as they go in
+  const int ns = static_cast<int>(phi.size());
+  const double inv_h = 1.0 / h;
+  for (int i = 0; i < b.n; ++i) {
+    const double c = b.z[i];
+    int k0 = static_cast<int>(std::floor((c - r) * inv_h));
+    int k1 = static_cast<int>(std::floor((c + r) * inv_h));
+    k0 = std::max(k0, 0);
+    k1 = std::min(k1, ns - 1);
+    double below = sphere_volume_below(k0 * h, c, r);
+    for (int k = k0; k <= k1; ++k) {
+      const double next = sphere_volume_below((k + 1) * h, c, r);
+      phi[k] += (next - below) * inv_slab;
+      below = next;
+    }
+  }
+  const double phi_b = m.p.phi_b;
+  bool changed = false;
+  for (int k = 0; k < ns; ++k) {
+    const unsigned char f = phi[k] < phi_b ? 1 : 0;
+    changed |= f != s.flowing[k];
+    s.flowing[k] = f;
+  }
+  if (changed) s.flow.apply_mask(s.flowing);
+}
+
+// Immersed weight (Eq. 6), drag (Eqs. 14-15), viscous torque (Eq. 16) and
+// contacts with the plane z = 0 (a sphere of infinite radius and mass).
+void body_forces(const Model& m, State& s) {
+  Pebbles& b = s.peb;
+  const double r = m.p.radius, w = m.d.weight;
+  const ContactLaw& law = m.plane_law;
+  double max_overlap = s.acc.max_overlap;
+  double damp_work = 0, fric_work = 0;
+  for (int i = 0; i < b.n; ++i) {
+    const double ux = s.flow.at(b.z[i]) - b.px[i], uy = -b.py[i], uz = -b.pz[i];
+    const double c = drag_factor(m.drag, ux, uy, uz);
+    double fx = c * ux, fy = c * uy, fz = c * uz - w;
+    double tx = -m.rot_drag * b.pwx[i], ty = -m.rot_drag * b.pwy[i], tz = -m.rot_drag * b.pwz[i];
+    const double delta = r - b.z[i];
+    b.on_bed[i] = 0;
+    if (delta > 0) {
+      // n = -e_z; contact point velocity g = v + w x (-R e_z)
+      const double gx = b.px[i] - r * b.pwy[i], gy = b.py[i] + r * b.pwx[i], gz = b.pz[i];
+      const ContactForce cf = contact_force(law, 0, 0, -1, delta, gx, gy, gz);
+      fx += cf.fx; fy += cf.fy; fz += cf.fz;
+      // torque R n x T with n = -e_z, T = tangential part (x, y of cf)
+      tx += r * cf.fy;
+      ty -= r * cf.fx;
+      damp_work += cf.damping_power;
+      fric_work += cf.friction_power;
+      max_overlap = std::max(max_overlap, delta);
+      b.on_bed[i] = 1;
+    }
+    b.fx[i] = fx; b.fy[i] = fy; b.fz[i] = fz;
+    b.tx[i] = tx; b.ty[i] = ty; b.tz[i] = tz;
+  }
+  s.acc.bed_damping_work += damp_work * m.p.dt;
+  s.acc.bed_friction_work += fric_work * m.p.dt;
+  s.acc.max_overlap = max_overlap;
+}
+
+void pair_forces(const Model& m, State& s) {
+  Pebbles& b = s.peb;
+  const NeighborList& nl = s.nl;
+  const double r = m.p.radius, d2 = 4 * r * r;
+  const ContactLaw& law = m.pair_law;
+  double max_overlap = s.acc.max_overlap;
+  double damp_work = 0, fric_work = 0;
+  const int np = static_cast<int>(nl.pi.size());
+  for (int q = 0; q < np; ++q) {
+    const int i = nl.pi[q], j = nl.pj[q];
+    const double dx = b.x[j] - b.x[i] + nl.psx[q], dy = b.y[j] - b.y[i] + nl.psy[q],
+                 dz = b.z[j] - b.z[i];
+    const double dist2 = dx * dx + dy * dy + dz * dz;
+    if (dist2 >= d2) continue;
+    const double dist = std::sqrt(dist2), inv = 1.0 / dist;
+    const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
+    // contact-point velocity of i relative to j: v_i - v_j + R (w_i + w_j) x n
+    const double sx = b.pwx[i] + b.pwx[j], sy = b.pwy[i] + b.pwy[j], sz = b.pwz[i] + b.pwz[j];
+    const double gx = b.px[i] - b.px[j] + r * (sy * nz - sz * ny);
+    const double gy = b.py[i] - b.py[j] + r * (sz * nx - sx * nz);
+    const double gz = b.pz[i] - b.pz[j] + r * (sx * ny - sy * nx);
+    const double delta = 2 * r - dist;
+    const ContactForce cf = contact_force(law, nx, ny, nz, delta, gx, gy, gz);
+    // tangential part of the force for the torque: T = f - (f.n) n
+    const double fn = cf.fx * nx + cf.fy * ny + cf.fz * nz;
+    const double tnx = cf.fx - fn * nx, tny = cf.fy - fn * ny, tnz = cf.fz - fn * nz;
+    const double qx = r * (ny * tnz - nz * tny), qy = r * (nz * tnx - nx * tnz),
+                 qz = r * (nx * tny - ny * tnx);
+    b.fx[i] += cf.fx; b.fy[i] += cf.fy; b.fz[i] += cf.fz;
+    b.fx[j] -= cf.fx; b.fy[j] -= cf.fy; b.fz[j] -= cf.fz;
+    b.tx[i] += qx; b.ty[i] += qy; b.tz[i] += qz;
+    b.tx[j] += qx; b.ty[j] += qy; b.tz[j] += qz;
+    damp_work += cf.damping_power;
+    fric_work += cf.friction_power;
+    max_overlap = std::max(max_overlap, delta);
+  }
+  s.acc.pair_damping_work += damp_work * m.p.dt;
+  s.acc.pair_friction_work += fric_work * m.p.dt;
+  s.acc.max_overlap = max_overlap;
+}
+
+void bedrock_forces(const Model& m, State& s) {
+  Pebbles& b = s.peb;
+  const NeighborList& nl = s.nl;
+  const Bedrock& bed = s.bed;
+  const double r = m.p.radius, d2 = 4 * r * r;
+  const ContactLaw& law = m.sphere_law;
+  double max_overlap = s.acc.max_overlap;
+  double damp_work = 0, fric_work = 0;
+  const int np = static_cast<int>(nl.bi.size());
+  for (int q = 0; q < np; ++q) {
+    const int i = nl.bi[q], k = nl.bk[q];
+    const double dx = bed.x[k] - b.x[i] + nl.bsx[q], dy = bed.y[k] - b.y[i] + nl.bsy[q],
+                 dz = bed.z[k] - b.z[i];
+    const double dist2 = dx * dx + dy * dy + dz * dz;
+    if (dist2 >= d2) continue;
+    const double dist = std::sqrt(dist2), inv = 1.0 / dist;
+    const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
+    // the sphere is at rest: g = v_i + R w_i x n
+    const double gx = b.px[i] + r * (b.pwy[i] * nz - b.pwz[i] * ny);
+    const double gy = b.py[i] + r * (b.pwz[i] * nx - b.pwx[i] * nz);
+    const double gz = b.pz[i] + r * (b.pwx[i] * ny - b.pwy[i] * nx);
+    const double delta = 2 * r - dist;
+    const ContactForce cf = contact_force(law, nx, ny, nz, delta, gx, gy, gz);
+    const double fn = cf.fx * nx + cf.fy * ny + cf.fz * nz;
+    const double tnx = cf.fx - fn * nx, tny = cf.fy - fn * ny, tnz = cf.fz - fn * nz;
+    b.fx[i] += cf.fx; b.fy[i] += cf.fy; b.fz[i] += cf.fz;
+    b.tx[i] += r * (ny * tnz - nz * tny);
+    b.ty[i] += r * (nz * tnx - nx * tnz);
+    b.tz[i] += r * (nx * tny - ny * tnx);
+    damp_work += cf.damping_power;
+    fric_work += cf.friction_power;
+    max_overlap = std::max(max_overlap, delta);
+    b.on_bed[i] = 1;
+  }
+  s.acc.bed_damping_work += damp_work * m.p.dt;
+  s.acc.bed_friction_work += fric_work * m.p.dt;
+  s.acc.max_overlap = max_overlap;
+}
+
+void final_kick(const Model& m, State& s) {
+  Pebbles& b = s.peb;
+  const double h = 0.5 * m.p.dt, im = m.inv_mass, ii = m.inv_inertia;
+  double sum_vx = 0;
+  long long impacts = 0;
+  for (int i = 0; i < b.n; ++i) {
+    b.vx[i] += h * b.fx[i] * im; b.vy[i] += h * b.fy[i] * im; b.vz[i] += h * b.fz[i] * im;
+    b.wx[i] += h * b.tx[i] * ii; b.wy[i] += h * b.ty[i] * ii; b.wz[i] += h * b.tz[i] * ii;
+    sum_vx += b.vx[i];
+    impacts += b.on_bed[i] & (b.was_on_bed[i] ^ 1);
+    b.was_on_bed[i] = b.on_bed[i];
+  }
+  s.acc.momentum_x_dt += m.d.mass * sum_vx * m.p.dt;  // Eq. 17 integrand
+  s.acc.bed_impacts += impacts;
+}
+
+void step(const Model& m, State& s) {
+  kick_drift(m, s);
+  if (neighbors_stale(s)) build_neighbors(m.p, s);
+  update_solid_fraction(m, s);
+  body_forces(m, s);
+  pair_forces(m, s);
+  bedrock_forces(m, s);
+  final_kick(m, s);
+  ++s.step;
+  s.time = s.step * m.p.dt;
+}
+
+}  // namespace bedload

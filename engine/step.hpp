@@ -1,0 +1,44 @@
+// One time step as the paper's method section orders it (Sect. 2.5):
+// kick-drift, neighbours, solid fraction and flow, forces, kick.
+//
+// Velocity Verlet with velocity-dependent forces (damping, friction, drag,
+// viscous torque): forces at t+dt use the positions x(t+dt) and the predicted
+// velocity v(t) + dt a(t) (second-order accurate, as x), then
+//   v(t+dt) = v(t) + dt/2 (a(t) + a(t+dt)).
+#pragma once
+
+#include "contact.hpp"
+#include "fluid.hpp"
+#include "params.hpp"
+#include "state.hpp"
+
+namespace bedload {
+
+// Constant after setup: parameters, derived quantities and the laws in the
+// form the kernels take them.
+struct Model {
+  Params p;
+  Derived d;
+  ContactLaw pair_law, sphere_law, plane_law;
+  DragLaw drag;
+  double rot_drag = 0;      // 8 pi eta_w R^3, N m s (Eq. 16)
+  double inv_mass = 0, inv_inertia = 0;
+};
+
+Model make_model(const Params& p);
+
+// Builds neighbour structures, the static solid fraction and the initial forces.
+void prepare_state(const Model& m, State& s);
+
+// Advance one step. Returns false, with a message, if the state went non-finite.
+void step(const Model& m, State& s);
+
+// Stages, exposed for tests and benchmarks.
+void kick_drift(const Model& m, State& s);
+void update_solid_fraction(const Model& m, State& s);
+void body_forces(const Model& m, State& s);     // weight, drag, viscous torque, plane contacts
+void pair_forces(const Model& m, State& s);     // pebble-pebble contacts
+void bedrock_forces(const Model& m, State& s);  // pebble-roughness contacts
+void final_kick(const Model& m, State& s);      // also accumulates the step's momentum
+
+}  // namespace bedload
