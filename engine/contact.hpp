@@ -6,6 +6,15 @@
 //   N = -(k delta + Gamma delta_dot) n,   delta_dot = g . n
 // Tangential force on i (Eq. 10, history-free regularised Coulomb):
 //   T = -min(G |v_s|, mu |N|) v_s / |v_s|,  v_s = g - (g . n) n; zero if v_s = 0.
+// Contact edges: the damping term jumps from 0 to Gamma delta_dot when a
+// contact starts and back when it ends, and a step-sampled force turns that
+// jump into an O(dt) error of the impulse whose sign depends on where the
+// event falls within the step (about 1 % of e at dt = 1e-6; doc/numerics.md).
+// With edge_dt = dt the damping term is weighted by the fraction of the
+// kick's window [t - dt/2, t + dt/2] spent in contact, estimated from the
+// current overlap and approach speed: w = clamp(1/2 + delta / (|delta_dot| dt), 0, 1).
+// The law stays history-free and w -> 1 as dt -> 0; callers evaluate pairs
+// down to delta > -edge_margin so the half step before a contact is seen too.
 // The partner receives -N - T. Both bodies receive the torque R n x T (the
 // lever of the partner is -R n and its force -T).
 #pragma once
@@ -25,12 +34,26 @@ struct ContactLaw {
   double gamma;  // kg/s
   double mu;     // -
   double g_t;    // G, kg/s
+  double edge_dt = 0;  // time step for the edge weighting (0: plain step-sampled law)
 };
+
+// Callers evaluate the law for overlaps above -edge_margin(dt): 25 m/s of
+// approach speed covered in half a step.
+inline double edge_margin(double dt) { return 25.0 * dt; }
 
 inline ContactForce contact_force(const ContactLaw& law, double nx, double ny, double nz,
                                   double delta, double gx, double gy, double gz) {
   const double delta_dot = gx * nx + gy * ny + gz * nz;
-  const double normal = law.k * delta + law.gamma * delta_dot;  // magnitude along -n
+  double damping = law.gamma * delta_dot;
+  double w = 1.0;
+  const double half_travel = 0.5 * std::fabs(delta_dot) * law.edge_dt;
+  if (delta < half_travel) {  // within half a step of an edge (rare)
+    w = half_travel > 0 ? 0.5 + 0.5 * delta / half_travel : (delta > 0 ? 1.0 : 0.0);
+    w = std::fmin(1.0, std::fmax(0.0, w));
+    damping *= w;
+  }
+  const double spring = delta > 0 ? law.k * delta : 0.0;
+  const double normal = spring + damping;  // magnitude along -n
   double fx = -normal * nx, fy = -normal * ny, fz = -normal * nz;
   // sliding velocity
   const double sx = gx - delta_dot * nx, sy = gy - delta_dot * ny, sz = gz - delta_dot * nz;
@@ -45,7 +68,7 @@ inline ContactForce contact_force(const ContactLaw& law, double nx, double ny, d
     fz -= scale * sz;
     friction_power = t * s;
   }
-  return {fx, fy, fz, law.gamma * delta_dot * delta_dot, friction_power};
+  return {fx, fy, fz, w * law.gamma * delta_dot * delta_dot, friction_power};
 }
 
 }  // namespace bedload

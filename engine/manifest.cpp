@@ -44,6 +44,7 @@ const std::vector<KeySpec>& manifest_keys() {
       {"contact.damping", KeyType::Number, "2e4", 0, 1e9, "kg/s", "Gamma for damping_mode literal (paper's printed value)", nullptr},
       {"contact.friction", KeyType::Number, "0.6", 0, 10, "-", "mu, Coulomb cap of Eq. 10", nullptr},
       {"contact.tangential_damping", KeyType::Number, "5", 0, 1e9, "kg/s", "G, regularisation of Eq. 10 (paper's printed value)", nullptr},
+      {"contact.edge_correction", KeyType::Boolean, "true", 0, 0, "-", "weight the damping term by the in-contact fraction of a step (doc/numerics.md)", nullptr},
       {"time.dt", KeyType::Number, "1e-6", 1e-9, 1e-2, "s", "time step (paper 1e-6)", nullptr},
       {"time.duration", KeyType::Number, "20", 0, 1e6, "s", "simulated time", nullptr},
       {"time.transient", KeyType::Number, "5", 0, 1e6, "s", "time discarded before the means (< duration)", nullptr},
@@ -220,6 +221,7 @@ Params params_from_resolved(const json& r, const std::string& origin) {
   p.damping_literal = num("contact.damping");
   p.friction = num("contact.friction");
   p.tangential_damping = num("contact.tangential_damping");
+  p.edge_correction = flag("contact.edge_correction");
   p.dt = num("time.dt");
   p.duration = num("time.duration");
   p.transient = num("time.transient");

@@ -138,28 +138,40 @@ Mean block_mean(const std::vector<double>& x, size_t first) {
     out.stderr_ = std::numeric_limits<double>::quiet_NaN();
     return out;
   }
-  double best = -1;
-  long block = 1, best_block = 1;
-  while (b.size() >= 8 || block == 1) {
+  // standard error at each blocking level (block sizes 1, 2, 4, ...; >= 8 blocks)
+  std::vector<double> se, se_err;
+  std::vector<long> sizes;
+  for (long block = 1; b.size() >= 8 || block == 1; block *= 2) {
     const size_t n = b.size();
     double mean = 0;
     for (double v : b) mean += v;
     mean /= n;
     double var = 0;
     for (double v : b) var += (v - mean) * (v - mean);
-    const double se = std::sqrt(var / (static_cast<double>(n) * (n - 1)));
-    if (se > best) {
-      best = se;
-      best_block = block;
-    }
+    se.push_back(std::sqrt(var / (static_cast<double>(n) * (n - 1))));
+    se_err.push_back(se.back() / std::sqrt(2.0 * (n - 1)));
+    sizes.push_back(block);
     if (n < 16) break;
     std::vector<double> c(n / 2);
     for (size_t i = 0; i < n / 2; ++i) c[i] = 0.5 * (b[2 * i] + b[2 * i + 1]);
     b.swap(c);
-    block *= 2;
   }
-  out.stderr_ = best;
-  out.block = best_block;
+  // plateau: the first level whose successor no longer rises by more than
+  // the level's own statistical uncertainty; read the error there
+  for (size_t k = 0; k + 1 < se.size(); ++k)
+    if (se[k + 1] <= se[k] + se_err[k]) {
+      out.stderr_ = std::max(se[k], se[k + 1]);
+      out.block = sizes[k + 1];
+      out.plateau = true;
+      return out;
+    }
+  // no plateau (series too short for its correlation time): the largest estimate
+  size_t best = 0;
+  for (size_t k = 1; k < se.size(); ++k)
+    if (se[k] > se[best]) best = k;
+  out.stderr_ = se[best];
+  out.block = sizes[best];
+  out.plateau = false;
   return out;
 }
 

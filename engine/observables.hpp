@@ -44,6 +44,7 @@ struct Mean {
   double stderr_ = 0;
   long n = 0;          // windows used
   long block = 0;      // block size (windows) at which the error was read
+  bool plateau = false;  // the blocking estimate reached a plateau (else: a lower bound)
 };
 
 struct Recorder {
@@ -69,8 +70,8 @@ double static_cover(const Model& m, const State& s, Recorder& r, double* max_spe
 double kinetic_energy(const Model& m, const State& s);
 
 // Standard error of the mean of a correlated series: the blocking method of
-// Flyvbjerg & Petersen (1989); the largest estimate over block sizes that
-// still leave at least 8 blocks (a conservative plateau reading).
+// Flyvbjerg & Petersen (1989), read at the first plateau of the estimate over
+// block sizes that leave at least 8 blocks.
 Mean block_mean(const std::vector<double>& x, size_t first);
 
 // Removes the last window (the one in which a run failed).

@@ -35,6 +35,7 @@ double gamma_for_restitution(double m, double k, double e) {
 }
 
 double u_star_of(double shields, double rho_w, double rho_s, double g, double radius) {
+  if (rho_w <= 0) return 0.0;  // no fluid, no flow (test scenes in vacuum)
   return std::sqrt(shields * 2.0 * (rho_s - rho_w) * g * radius / rho_w);
 }
 

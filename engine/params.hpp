@@ -50,6 +50,7 @@ struct Params {
   double damping_literal = 0;  // Gamma for DampingMode::Literal, kg/s
   double friction = 0;         // mu
   double tangential_damping = 0;  // G, kg/s (Eq. 10)
+  bool edge_correction = true;    // weight damping by the in-contact part of the step (contact.hpp)
 
   // numerics
   double dt = 0;            // s

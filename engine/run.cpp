@@ -29,7 +29,8 @@ void take_snapshot(const State& s, Snapshots& snap) {
 }
 
 json mean_json(const Mean& m) {
-  return {{"mean", m.value}, {"stderr", m.stderr_}, {"windows", m.n}, {"block_windows", m.block}};
+  return {{"mean", m.value},   {"stderr", m.stderr_},       {"windows", m.n},
+          {"block_windows", m.block}, {"error_converged", m.plateau}};
 }
 
 std::string format_duration(double s) {

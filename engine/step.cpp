@@ -18,9 +18,11 @@ Model make_model(const Params& p) {
   Model m;
   m.p = p;
   m.d = derive(p);
-  m.pair_law = {p.stiffness, m.d.pebble_pebble.gamma, p.friction, p.tangential_damping};
-  m.sphere_law = {p.stiffness, m.d.pebble_sphere.gamma, p.friction, p.tangential_damping};
-  m.plane_law = {p.stiffness, m.d.pebble_plane.gamma, p.friction, p.tangential_damping};
+  const double edge = p.edge_correction ? p.dt : 0.0;
+  m.pair_law = {p.stiffness, m.d.pebble_pebble.gamma, p.friction, p.tangential_damping, edge};
+  m.sphere_law = {p.stiffness, m.d.pebble_sphere.gamma, p.friction, p.tangential_damping, edge};
+  m.plane_law = {p.stiffness, m.d.pebble_plane.gamma, p.friction, p.tangential_damping, edge};
+  m.edge_margin = p.edge_correction ? edge_margin(p.dt) : 0.0;
   m.drag = {6 * kPi * p.viscosity * p.radius, 0.2 * p.density_fluid * kPi * p.radius * p.radius};
   m.rot_drag = 8 * kPi * p.viscosity * p.radius * p.radius * p.radius;
   m.inv_mass = 1.0 / m.d.mass;
@@ -126,7 +128,7 @@ void body_forces(const Model& m, State& s) {
     double tx = -m.rot_drag * b.pwx[i], ty = -m.rot_drag * b.pwy[i], tz = -m.rot_drag * b.pwz[i];
     const double delta = r - b.z[i];
     b.on_bed[i] = 0;
-    if (delta > 0) {
+    if (delta > -m.edge_margin) {
       // n = -e_z; contact point velocity g = v + w x (-R e_z)
       const double gx = b.px[i] - r * b.pwy[i], gy = b.py[i] + r * b.pwx[i], gz = b.pz[i];
       const ContactForce cf = contact_force(law, 0, 0, -1, delta, gx, gy, gz);
@@ -137,7 +139,7 @@ void body_forces(const Model& m, State& s) {
       damp_work += cf.damping_power;
       fric_work += cf.friction_power;
       max_overlap = std::max(max_overlap, delta);
-      b.on_bed[i] = 1;
+      b.on_bed[i] = delta > 0;
     }
     b.fx[i] = fx; b.fy[i] = fy; b.fz[i] = fz;
     b.tx[i] = tx; b.ty[i] = ty; b.tz[i] = tz;
@@ -150,7 +152,7 @@ void body_forces(const Model& m, State& s) {
 void pair_forces(const Model& m, State& s) {
   Pebbles& b = s.peb;
   const NeighborList& nl = s.nl;
-  const double r = m.p.radius, d2 = 4 * r * r;
+  const double r = m.p.radius, d2 = (2 * r + m.edge_margin) * (2 * r + m.edge_margin);
   const ContactLaw& law = m.pair_law;
   double max_overlap = s.acc.max_overlap;
   double damp_work = 0, fric_work = 0;
@@ -192,7 +194,7 @@ void bedrock_forces(const Model& m, State& s) {
   Pebbles& b = s.peb;
   const NeighborList& nl = s.nl;
   const Bedrock& bed = s.bed;
-  const double r = m.p.radius, d2 = 4 * r * r;
+  const double r = m.p.radius, d2 = (2 * r + m.edge_margin) * (2 * r + m.edge_margin);
   const ContactLaw& law = m.sphere_law;
   double max_overlap = s.acc.max_overlap;
   double damp_work = 0, fric_work = 0;
@@ -220,7 +222,7 @@ void bedrock_forces(const Model& m, State& s) {
     damp_work += cf.damping_power;
     fric_work += cf.friction_power;
     max_overlap = std::max(max_overlap, delta);
-    b.on_bed[i] = 1;
+    b.on_bed[i] |= delta > 0;
   }
   s.acc.bed_damping_work += damp_work * m.p.dt;
   s.acc.bed_friction_work += fric_work * m.p.dt;

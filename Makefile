@@ -1,0 +1,66 @@
+# Entry point for users. `make all` reproduces the results, `make test` runs
+# the test suite; both install missing Debian packages first (as root) and
+# print every command they run.
+
+BUILD    ?= build
+JOBS     ?= $(shell nproc 2>/dev/null || echo 2)
+BEDLOAD  := $(BUILD)/engine/bedload
+FIT      := $(BUILD)/analysis/bedload-fit
+
+# Debian 12 packages the build, the tests and the pipeline need
+PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev hdf5-tools nlohmann-json3-dev \
+            libgsl-dev gnuplot-nox libgtest-dev
+BENCH_PACKAGES := libbenchmark-dev
+
+.PHONY: all test build deps bench deps-bench clean regen-determinism keys-table help
+
+help:
+	@echo "make all    - build, then run the whole pipeline (runs -> fits -> figures -> REPORT.md)"
+	@echo "make test   - build and run the CTest suite"
+	@echo "make bench  - speed benchmarks (installs Google Benchmark; LAMMPS peer: make bench-peer)"
+	@echo "make quick  - the pipeline's quick study only (minutes)"
+
+# Install what is missing: as root with apt-get, otherwise say what to run.
+define ensure_packages
+	@missing=""; for p in $(1); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = 0 ]; then \
+	    echo "+ apt-get update && apt-get install -y --no-install-recommends$$missing"; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $$missing; \
+	  else \
+	    echo "missing Debian packages:$$missing"; \
+	    echo "run: sudo apt-get install -y --no-install-recommends$$missing"; exit 1; \
+	  fi; \
+	fi
+endef
+
+deps:
+	$(call ensure_packages,$(PACKAGES))
+
+deps-bench:
+	$(call ensure_packages,$(PACKAGES) $(BENCH_PACKAGES))
+
+$(BUILD)/CMakeCache.txt:
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+
+build: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+regen-determinism: build
+	BEDLOAD_WRITE_FINGERPRINT=$(CURDIR)/tests/reference/determinism.txt \
+	  $(BUILD)/tests/test_scene_run --gtest_filter='Determinism.*' || true
+	@echo "new fingerprint: $$(cat tests/reference/determinism.txt) (review and commit)"
+
+keys-table: build
+	@python3 -c 'import re,subprocess,sys; t=open("README.md").read(); k=subprocess.check_output(["$(BEDLOAD)","keys","--markdown"]).decode(); a="<!-- keys:begin -->\n"; b="<!-- keys:end -->"; i=t.index(a)+len(a); j=t.index(b); open("README.md","w").write(t[:i]+k+t[j:])'
+	@echo "README.md key table regenerated"
+
+clean:
+	rm -rf $(BUILD) out
+
+include pipeline/pipeline.mk

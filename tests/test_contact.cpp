@@ -1,0 +1,186 @@
+// Single impacts and conservation laws against the closed forms of Eq. 9.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scene_builder.hpp"
+
+using namespace bedload;
+using namespace bedload::test;
+
+namespace {
+
+struct Impact {
+  double restitution;  // |v_n after| / |v_n before|
+  double duration;     // s in contact
+  double dissipated;   // J recorded by the engine's bedrock / pair accounting
+};
+
+// Runs until the contact has ended; v_rel is the normal approach speed.
+Impact run_impact(const Model& m, State& s, double v_before,
+                  double (*normal_speed)(const State&), bool (*touching)(const State&),
+                  bool pair) {
+  long long in_contact = 0;
+  bool started = false;
+  for (int i = 0; i < 200000; ++i) {
+    step(m, s);
+    if (touching(s)) {
+      started = true;
+      ++in_contact;
+    } else if (started) {
+      break;
+    }
+  }
+  const double e = normal_speed(s) / v_before;
+  const double work = pair ? s.acc.pair_damping_work : s.acc.bed_damping_work;
+  return {e, in_contact * m.p.dt, work};
+}
+
+double plane_speed(const State& s) { return s.peb.vz[0]; }
+bool plane_touch(const State& s) { return s.peb.z[0] < 0.05; }
+
+double pair_speed(const State& s) { return s.peb.vx[1] - s.peb.vx[0]; }
+bool pair_touch(const State& s) { return s.peb.x[1] - s.peb.x[0] < 0.1; }
+
+double sphere_speed(const State& s) { return s.peb.vz[0]; }
+bool sphere_touch(const State& s) { return s.peb.z[0] - (-0.01) < 0.1; }
+
+void expect_impact(const Impact& got, const ContactType& c, double v, const char* what) {
+  EXPECT_NEAR(got.restitution, c.restitution, 0.01 * c.restitution) << what;
+  EXPECT_NEAR(got.duration, c.duration, 0.01 * c.duration) << what;
+  const double expected = (1 - c.restitution * c.restitution) * 0.5 * c.mass_eff * v * v;
+  EXPECT_NEAR(got.dissipated, expected, 0.01 * expected) << what;
+}
+
+const char* kModes[] = {"bedrock_restitution", "per_pair_restitution", "literal"};
+
+}  // namespace
+
+TEST(Contact, PlaneImpactMatchesEq9InEveryDampingMode) {
+  for (const char* mode : kModes) {
+    const Model m = model_of(vacuum_params({{"contact.damping_mode", mode}}));
+    State s = custom_state(m, {{0.5, 0.5, 0.0501, 0, 0, -1.0}});
+    const Impact got = run_impact(m, s, 1.0, plane_speed, plane_touch, false);
+    expect_impact(got, m.d.pebble_plane, 1.0, mode);
+  }
+}
+
+TEST(Contact, RoughnessSphereImpactMatchesEq9InEveryDampingMode) {
+  for (const char* mode : kModes) {
+    const Model m = model_of(vacuum_params({{"contact.damping_mode", mode}}));
+    // sphere centre at z = -0.01 (h_b = 4 cm); pebble straight above it
+    State s = custom_state(m, {{0.5, 0.5, -0.01 + 0.1001, 0, 0, -2.0}}, {{0.5, 0.5, -0.01}});
+    const Impact got = run_impact(m, s, 2.0, sphere_speed, sphere_touch, false);
+    expect_impact(got, m.d.pebble_sphere, 2.0, mode);
+  }
+}
+
+TEST(Contact, PebblePairImpactMatchesEq9InEveryDampingMode) {
+  for (const char* mode : kModes) {
+    const Model m = model_of(vacuum_params({{"contact.damping_mode", mode}}));
+    State s = custom_state(m, {{0.9, 0.5, 0.5, 0.5, 0, 0}, {1.0001, 0.5, 0.5, -0.5, 0, 0}});
+    const Impact got = run_impact(m, s, 1.0, pair_speed, pair_touch, true);
+    expect_impact(got, m.d.pebble_pebble, 1.0, mode);
+  }
+}
+
+TEST(Contact, DefaultModeGivesPaperRestitutionAtBedrock) {
+  const Derived d = derive(vacuum_params());
+  EXPECT_NEAR(d.pebble_plane.restitution, 0.3, 1e-12);
+  EXPECT_NEAR(d.pebble_plane.gamma, 1.158e4, 5.0);        // MODEL.md
+  EXPECT_NEAR(d.pebble_plane.duration, 2.72e-4, 0.01e-4);  // MODEL.md
+  EXPECT_NEAR(d.pebble_pebble.restitution, 0.16, 0.005);
+}
+
+TEST(Contact, LiteralPaperDampingGivesTheRestitutionMODELmdQuotes) {
+  const Derived d = derive(vacuum_params({{"contact.damping_mode", "literal"}}));
+  EXPECT_NEAR(d.pebble_plane.restitution, 0.085, 0.001);
+  EXPECT_NEAR(d.pebble_pebble.restitution, 0.0035, 0.0005);
+}
+
+TEST(Contact, StiffImpactAtTheLargestAcceptedTimeStepStaysAccurate) {
+  // the hard case: 5 m/s onto the plane at the stability bound
+  Params p = vacuum_params();
+  const Derived d0 = derive(p);
+  p.dt = stable_dt_bound(p, d0);
+  const Model m = model_of(p);
+  State s = custom_state(m, {{0.5, 0.5, 0.0501, 0, 0, -5.0}});
+  const Impact got = run_impact(m, s, 5.0, plane_speed, plane_touch, false);
+  EXPECT_NEAR(got.restitution, m.d.pebble_plane.restitution, 0.05 * m.d.pebble_plane.restitution);
+  EXPECT_LT(s.acc.max_overlap, 0.02 * p.radius);
+}
+
+namespace {
+// Largest relative energy error, sampled between contacts, of an elastic
+// bouncing scene (Gamma = 0, no friction, no fluid, gravity on) over 1 s.
+double elastic_energy_error(double dt, long long* bounces) {
+  const Params p = vacuum_params({{"contact.damping_mode", "literal"}, {"contact.damping", 0.0},
+                                  {"contact.friction", 0.0}, {"contact.tangential_damping", 0.0},
+                                  {"gravity", 9.8}, {"time.dt", dt}});
+  const Model m = model_of(p);
+  State s = custom_state(m, {{0.50, 0.50, 0.20, 0.3, 0.0, 0.0},
+                             {0.70, 0.52, 0.35, -0.4, 0.1, 0.0},
+                             {0.60, 0.48, 0.55, 0.0, 0.0, -1.0},
+                             {1.90, 0.50, 0.15, 1.0, 0.0, 0.0}});
+  auto energy = [&](const State& st) {  // kinetic + potential (no spring: no contact)
+    double e = kinetic_energy(m, st);
+    for (int i = 0; i < st.peb.n; ++i) e += m.d.weight * st.peb.z[i];
+    return e;
+  };
+  const double e0 = energy(s);
+  double worst = 0;
+  *bounces = 0;
+  const long long steps = std::llround(1.0 / dt), every = std::llround(1e-3 / dt);
+  for (long long i = 0; i < steps; ++i) {
+    s.acc.max_overlap = 0;
+    step(m, s);
+    *bounces += s.acc.bed_impacts;
+    s.acc.bed_impacts = 0;
+    if (i % every == 0 && s.acc.max_overlap <= 0)
+      worst = std::max(worst, std::fabs(energy(s) - e0) / e0);
+  }
+  return worst;
+}
+}  // namespace
+
+TEST(Contact, ElasticCollisionsConserveTotalEnergy) {
+  // Between contacts the energy error of velocity Verlet comes only from the
+  // kinks of the force at contact edges: small, and second order in dt.
+  long long bounces = 0, bounces_half = 0;
+  const double err = elastic_energy_error(1e-6, &bounces);
+  const double err_half = elastic_energy_error(5e-7, &bounces_half);
+  EXPECT_GT(bounces, 5);
+  EXPECT_EQ(bounces, bounces_half);
+  EXPECT_LT(err, 1e-4) << bounces << " bounces";
+  EXPECT_LT(err_half, err / 3) << "energy error is not second order in dt";
+}
+
+TEST(Contact, PairContactsConserveLinearMomentum) {
+  // oblique collision with friction and rotation: internal forces only
+  const Model m = model_of(vacuum_params());
+  State s = custom_state(m, {{0.9, 0.5, 0.5, 0.7, 0.1, 0.05, 3, -2, 1},
+                             {1.0, 0.53, 0.51, -0.6, 0.0, 0.0, -1, 4, 0}});
+  const double px0 = s.peb.vx[0] + s.peb.vx[1], py0 = s.peb.vy[0] + s.peb.vy[1],
+               pz0 = s.peb.vz[0] + s.peb.vz[1];
+  for (int i = 0; i < 10000; ++i) step(m, s);
+  EXPECT_GT(s.acc.pair_damping_work, 0);  // they did collide
+  EXPECT_NEAR(s.peb.vx[0] + s.peb.vx[1], px0, 1e-12);
+  EXPECT_NEAR(s.peb.vy[0] + s.peb.vy[1], py0, 1e-12);
+  EXPECT_NEAR(s.peb.vz[0] + s.peb.vz[1], pz0, 1e-12);
+}
+
+TEST(Contact, KernelGivesZeroFrictionAtZeroSlidingVelocity) {
+  const ContactLaw law{2e8, 1e4, 0.6, 5};
+  const ContactForce f = contact_force(law, 0, 0, -1, 1e-5, 0, 0, 0);
+  EXPECT_EQ(f.fx, 0.0);
+  EXPECT_EQ(f.fy, 0.0);
+  EXPECT_DOUBLE_EQ(f.fz, 2e8 * 1e-5);
+  EXPECT_TRUE(std::isfinite(f.friction_power));
+}
+
+TEST(Contact, NormalForceIsNotClippedAtTheEndOfAContact) {
+  // separating fast at small overlap: the damping term makes it attractive (Eq. 9)
+  const ContactLaw law{2e8, 1e4, 0.6, 5};
+  const ContactForce f = contact_force(law, 0, 0, -1, 1e-7, 0, 0, 1.0);  // g.n = -1: separating
+  EXPECT_LT(f.fz, 0.0);  // pulls the pebble back down towards the plane
+}

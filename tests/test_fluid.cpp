@@ -1,0 +1,155 @@
+// Fluid laws (Eqs. 11-16) against closed forms.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scene_builder.hpp"
+
+using namespace bedload;
+using namespace bedload::test;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+// Terminal speed where the immersed weight balances F = a u + b u^2.
+double terminal_speed(double weight, double a, double b) {
+  if (b == 0) return weight / a;
+  return (-a + std::sqrt(a * a + 4 * b * weight)) / (2 * b);
+}
+
+// a pebble falling from high up in still water, no contact during the test
+State falling(const Model& m) { return custom_state(m, {{1.0, 0.5, 1.5}}); }
+}  // namespace
+
+TEST(Fluid, FreeFallInVacuumIsExact) {
+  const Model m = model_of(vacuum_params({{"gravity", 9.8}}));
+  State s = falling(m);
+  for (int i = 0; i < 200000; ++i) step(m, s);  // 0.2 s
+  const double t = s.time;
+  EXPECT_NEAR(s.peb.vz[0], -9.8 * t, 1e-9);
+  EXPECT_NEAR(s.peb.z[0], 1.5 - 0.5 * 9.8 * t * t, 1e-9);
+}
+
+TEST(Fluid, NewtonBranchFollowsTanhFallAndTerminalSpeed) {
+  // viscosity 0: quadratic drag only, v(t) = -v_t tanh(g' t / v_t)
+  const Model m = model_of(vacuum_params({{"gravity", 9.8}, {"fluid.density", 1000.0}}));
+  State s = falling(m);
+  const double b = 0.2 * 1000 * kPi * 0.05 * 0.05;
+  const double vt = std::sqrt(m.d.weight / b);
+  const double gp = m.d.weight / m.d.mass;
+  for (int i = 0; i < 100000; ++i) step(m, s);  // 0.1 s
+  EXPECT_NEAR(s.peb.vz[0], -vt * std::tanh(gp * s.time / vt), 1e-6 * vt);
+  // released at vt/2, it approaches vt as vt tanh(atanh(1/2) + g' t / vt)
+  s = custom_state(m, {{1.0, 0.5, 1.9, 0, 0, -vt * 0.5}});
+  for (int i = 0; i < 800000; ++i) step(m, s);
+  const double v_end = vt * std::tanh(std::atanh(0.5) + gp * s.time / vt);
+  EXPECT_NEAR(-s.peb.vz[0], v_end, 1e-6 * vt);
+  EXPECT_GT(v_end, 0.99 * terminal_speed(m.d.weight, 0, b));
+}
+
+TEST(Fluid, StokesBranchFollowsExponentialApproach) {
+  // rho_w = 0 removes the Newton term (and buoyancy); eta = 100 Pa s
+  const Model m = model_of(vacuum_params({{"gravity", 9.8}, {"fluid.viscosity", 100.0}}));
+  State s = falling(m);
+  const double a = 6 * kPi * 100 * 0.05;
+  const double vt = m.d.weight / a, tau = m.d.mass / a;
+  for (int i = 0; i < 100000; ++i) step(m, s);  // 0.1 s = 7 tau
+  EXPECT_NEAR(s.peb.vz[0], -vt * (1 - std::exp(-s.time / tau)), 1e-6 * vt);
+}
+
+TEST(Fluid, MixedDragReachesTheQuadraticRootTerminalSpeed) {
+  // both terms matter: eta = 2 Pa s, rho_w = 1000
+  const Model m =
+      model_of(vacuum_params({{"gravity", 9.8}, {"fluid.density", 1000.0}, {"fluid.viscosity", 2.0}}));
+  const double a = 6 * kPi * 2.0 * 0.05, b = 0.2 * 1000 * kPi * 0.05 * 0.05;
+  const double vt = terminal_speed(m.d.weight, a, b);
+  State s = custom_state(m, {{1.0, 0.5, 1.9, 0, 0, -vt}});
+  for (int i = 0; i < 300000; ++i) step(m, s);
+  EXPECT_NEAR(-s.peb.vz[0], vt, 1e-6 * vt);
+  EXPECT_GT(a * vt, 0.1 * m.d.weight);  // the Stokes part is not negligible here
+}
+
+TEST(Fluid, DragIsFiniteAtZeroRelativeVelocity) {
+  const DragLaw law{6 * kPi * 1e-3 * 0.05, 0.2 * 1000 * kPi * 0.05 * 0.05};
+  const double c = drag_factor(law, 0, 0, 0);
+  EXPECT_TRUE(std::isfinite(c));
+  EXPECT_DOUBLE_EQ(c * 0.0, 0.0);
+  EXPECT_DOUBLE_EQ(c, law.stokes);
+}
+
+TEST(Fluid, ViscousTorqueDecaysSpinExponentially) {
+  // J dW/dt = -8 pi eta R^3 W  =>  W(t) = W0 exp(-t 8 pi eta R^3 / J)
+  const Model m = model_of(vacuum_params({{"fluid.viscosity", 1.0}}));
+  State s = custom_state(m, {{1.0, 0.5, 1.0, 0, 0, 0, 0, 0, 10.0}});
+  for (int i = 0; i < 100000; ++i) step(m, s);
+  const double rate = 8 * kPi * 1.0 * 0.05 * 0.05 * 0.05 / m.d.inertia;
+  EXPECT_NEAR(s.peb.wz[0], 10.0 * std::exp(-rate * s.time), 1e-6 * 10.0);
+}
+
+TEST(Fluid, LogProfileAndClampBelowZ0) {
+  const double us = 0.3, k = 0.41, z0 = 0.05 / 15;
+  EXPECT_DOUBLE_EQ(log_profile(z0 * std::exp(1.0), us, k, z0), us / k);
+  EXPECT_DOUBLE_EQ(log_profile(0.5 * z0, us, k, z0), 0.0);
+  EXPECT_DOUBLE_EQ(log_profile(-0.01, us, k, z0), 0.0);
+  EXPECT_DOUBLE_EQ(log_profile(z0, us, k, z0), 0.0);
+}
+
+TEST(Fluid, TabulatedProfileMatchesTheLogLaw) {
+  FlowProfile f;
+  const double us = 0.35, k = 0.41, z0 = 0.05 / 15, slice = 0.05 / 3.5;
+  f.setup(2.0, slice, 64, us, k, z0);
+  double worst = 0;
+  for (double z = 0.03; z < 1.99; z += 0.000731) {
+    const double exact = log_profile(z, us, k, z0);
+    worst = std::max(worst, std::fabs(f.at(z) - exact) / exact);
+  }
+  EXPECT_LT(worst, 1e-5);
+  EXPECT_EQ(f.at(0.5 * z0), 0.0);
+}
+
+TEST(Fluid, ShieldsAndShearVelocityRoundTrip) {
+  for (double th : {0.0, 0.012, 0.047, 0.083, 0.11}) {
+    const double us = u_star_of(th, 1000, 2500, 9.8, 0.05);
+    EXPECT_NEAR(shields_of(us, 1000, 2500, 9.8, 0.05), th, 1e-15);
+  }
+  // Eq. 13 by hand at Theta = 0.083
+  EXPECT_NEAR(u_star_of(0.083, 1000, 2500, 9.8, 0.05), std::sqrt(0.083 * 2 * 1500 * 9.8 * 0.05 / 1000),
+              1e-15);
+}
+
+TEST(Fluid, SliceVolumesOfOneSphereSumToItsVolume) {
+  for (double c : {0.05, 0.0731, 0.5, 0.01, -0.01}) {
+    std::vector<double> v(200, 0.0);
+    deposit_sphere(v, 0.05 / 3.5, c, 0.05);
+    double sum = 0;
+    for (double x : v) sum += x;
+    // parts below z = 0 are outside the slices
+    const double full = 4.0 / 3.0 * kPi * std::pow(0.05, 3);
+    const double expected = full - sphere_volume_below(0.0, c, 0.05);
+    EXPECT_NEAR(sum, expected, 1e-15) << "centre " << c;
+  }
+  // a cap of height t: pi t^2 (3R - t)/3
+  EXPECT_NEAR(sphere_volume_below(0.02, 0.05, 0.05), kPi * 0.02 * 0.02 * (0.15 - 0.02) / 3, 1e-18);
+}
+
+TEST(Fluid, FlowStopsWhereSolidFractionReachesPhiB) {
+  // a dense layer of pebbles: 171 in one lattice layer, centres at z = 0.3
+  Params p = vacuum_params({{"flow.feedback", true}, {"flow.shields", 0.083}, {"gravity", 9.8},
+                            {"fluid.density", 1000.0}, {"fluid.viscosity", 1e-3}});
+  const Model m = model_of(p);
+  std::vector<Body> layer;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 10; ++j) layer.push_back({(i + 0.5) * 0.1, (j + 0.5) * 0.1, 0.3});
+  State s = custom_state(m, layer);
+  // solid fraction of the slice holding the equator: 200 spheres in 2 m^2
+  const int k = static_cast<int>(0.3 / m.d.slice);
+  ASSERT_GE(s.phi[k], p.phi_b);
+  EXPECT_EQ(s.flowing[k], 0);
+  EXPECT_EQ(s.flow.at(0.3), 0.0);
+  EXPECT_GT(s.flow.at(0.6), 0.0);  // clear water above
+  EXPECT_NEAR(s.flow.at(0.6), log_profile(0.6, m.d.u_star, p.kappa, m.d.z0), 1e-5);
+  // summed over slices, phi times slab volume gives the pebbles' volume
+  double vol = 0;
+  for (double f : s.phi) vol += f * p.box_x * p.box_y * m.d.slice;
+  EXPECT_NEAR(vol, 200 * 4.0 / 3.0 * kPi * std::pow(0.05, 3), 1e-12);
+}

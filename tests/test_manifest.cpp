@@ -1,0 +1,105 @@
+// The manifest boundary: defaults, documented errors, README agreement.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "manifest.hpp"
+
+using namespace bedload;
+using nlohmann::json;
+
+namespace {
+std::string error_of(const json& in) {
+  try {
+    json r = resolve_manifest(in, "m.json");
+    Params p = params_from_resolved(r, "m.json");
+    check_consistency(p, derive(p), "m.json");
+  } catch (const ManifestError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(Manifest, EmptyManifestGivesThePaperDefaults) {
+  const Params p = params_from_resolved(resolve_manifest(json::object(), "m"), "m");
+  const Derived d = derive(p);
+  EXPECT_EQ(d.n_bedrock, 92);               // chi = 0.36
+  EXPECT_EQ(d.n_pebbles, 153);              // sigma = 0.6 -> 254.6 * 0.6
+  EXPECT_NEAR(d.mass, 1.309, 1e-3);
+  EXPECT_NEAR(d.weight, 7.70, 0.01);
+  EXPECT_NEAR(d.z_roughness, -0.01, 1e-15);
+  EXPECT_EQ(p.dt, 1e-6);
+  EXPECT_NEAR(d.z0, 0.05 / 15, 1e-15);
+  EXPECT_NEAR(d.slice, 0.05 / 3.5, 1e-15);
+}
+
+TEST(Manifest, UnknownKeyIsRejectedByName) {
+  const std::string e = error_of({{"flow", {{"shield", 0.05}}}});
+  EXPECT_NE(e.find("unknown key 'flow.shield'"), std::string::npos) << e;
+}
+
+TEST(Manifest, NegativeRadiusNamesKeyValueAndRange) {
+  const std::string e = error_of({{"pebble", {{"radius", -0.05}}}});
+  EXPECT_NE(e.find("'pebble.radius'"), std::string::npos) << e;
+  EXPECT_NE(e.find("-0.05"), std::string::npos) << e;
+  EXPECT_NE(e.find("allowed: a number in [0.0001, 1]"), std::string::npos) << e;
+}
+
+TEST(Manifest, NonNumericValueIsRejected) {
+  const std::string e = error_of({{"flow", {{"shields", "high"}}}});
+  EXPECT_NE(e.find("'flow.shields' = \"high\": not a number"), std::string::npos) << e;
+}
+
+TEST(Manifest, SigmaTooLargeForTheBoxIsRejected) {
+  const std::string e = error_of({{"sediment", {{"sigma", 9.0}}}, {"box", {{"height_z", 0.5}}}});
+  EXPECT_NE(e.find("sediment supply too large for the box"), std::string::npos) << e;
+}
+
+TEST(Manifest, SigmaAndCountTogetherAreRejected) {
+  const std::string e = error_of({{"sediment", {{"sigma", 1.0}, {"count", 10}}}});
+  EXPECT_NE(e.find("give one of"), std::string::npos) << e;
+}
+
+TEST(Manifest, UnknownChoiceListsTheChoices) {
+  const std::string e = error_of({{"contact", {{"damping_mode", "paper"}}}});
+  EXPECT_NE(e.find("bedrock_restitution|per_pair_restitution|literal"), std::string::npos) << e;
+}
+
+TEST(Manifest, TimeStepBeyondTheStabilityBoundNeedsForce) {
+  EXPECT_NE(error_of({{"time", {{"dt", 1e-4}}}}).find("stability bound"), std::string::npos);
+  EXPECT_EQ(error_of({{"time", {{"dt", 1e-4}, {"force_dt", true}}}}), "");
+}
+
+TEST(Manifest, FlatAndNestedKeysAreTheSame) {
+  const json a = resolve_manifest({{"flow.shields", 0.05}}, "m");
+  const json b = resolve_manifest({{"flow", {{"shields", 0.05}}}}, "m");
+  EXPECT_EQ(a, b);
+}
+
+TEST(Manifest, OverrideWinsAndIsValidated) {
+  json in = {{"flow", {{"shields", 0.05}}}};
+  apply_override(in, "flow.shields=0.07");
+  apply_override(in, "contact.damping_mode=literal");
+  const json r = resolve_manifest(in, "m");
+  EXPECT_EQ(r["flow.shields"], 0.07);
+  EXPECT_EQ(r["contact.damping_mode"], "literal");
+  json bad = json::object();
+  apply_override(bad, "flow.shields=7");
+  EXPECT_THROW(resolve_manifest(bad, "m"), ManifestError);
+}
+
+TEST(Manifest, ReadmeKeyTableMatchesTheCode) {
+  std::ifstream in(BEDLOAD_SOURCE_DIR "/README.md");
+  ASSERT_TRUE(in) << "README.md not found";
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  const auto a = text.find("<!-- keys:begin -->\n"), b = text.find("<!-- keys:end -->");
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_NE(b, std::string::npos);
+  const std::string table = text.substr(a + 20, b - a - 20);
+  EXPECT_EQ(table, keys_markdown()) << "regenerate with: build/engine/bedload keys --markdown";
+}

@@ -1,0 +1,166 @@
+// Scene construction, hard bed states, determinism, observables.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+
+#include "run.hpp"
+#include "scene.hpp"
+#include "scene_builder.hpp"
+
+using namespace bedload;
+using namespace bedload::test;
+using nlohmann::json;
+
+namespace {
+Params params_of(const json& in) {
+  return params_from_resolved(resolve_manifest(in, "test"), "test");
+}
+double periodic_dist(double dx, double l) { return dx - l * std::round(dx / l); }
+
+std::uint64_t hash_state(const State& s) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the bytes of the state
+  auto mix = [&](const std::vector<double>& v) {
+    for (double x : v) {
+      std::uint64_t b;
+      std::memcpy(&b, &x, sizeof b);
+      for (int k = 0; k < 8; ++k) {
+        h ^= (b >> (8 * k)) & 0xff;
+        h *= 1099511628211ull;
+      }
+    }
+  };
+  for (auto* v : {&s.peb.x, &s.peb.y, &s.peb.z, &s.peb.vx, &s.peb.vy, &s.peb.vz, &s.peb.wx,
+                  &s.peb.wy, &s.peb.wz})
+    mix(*v);
+  return h;
+}
+}  // namespace
+
+TEST(Scene, RoughnessPlacementHitsChiWithoutOverlaps) {
+  for (double chi : {0.08, 0.36, 0.52}) {
+    const Params p = params_of({{"bedrock", {{"chi", chi}}}});
+    const Derived d = derive(p);
+    Rng rng(7);
+    const Bedrock b = place_bedrock(p, d, rng);
+    ASSERT_EQ(b.n, d.n_bedrock);
+    EXPECT_NEAR(b.n * M_PI * 0.05 * 0.05 / 2.0, chi, 0.01);
+    for (int i = 0; i < b.n; ++i)
+      for (int j = i + 1; j < b.n; ++j) {
+        const double dx = periodic_dist(b.x[j] - b.x[i], 2.0), dy = periodic_dist(b.y[j] - b.y[i], 1.0);
+        ASSERT_GE(dx * dx + dy * dy, 0.01 - 1e-12) << chi;
+      }
+  }
+}
+
+TEST(Scene, InitialLatticeHasNoOverlapsAndStartsAt8cm) {
+  const Params p = params_of({{"sediment", {{"sigma", 4.0}}}});
+  const Derived d = derive(p);
+  const State s = make_initial_state(p, d);
+  ASSERT_EQ(s.peb.n, d.n_pebbles);
+  double zmin = 1e9;
+  for (int i = 0; i < s.peb.n; ++i) zmin = std::min(zmin, s.peb.z[i]);
+  EXPECT_NEAR(zmin, 0.08, 1e-12);
+  for (int i = 0; i < s.peb.n; ++i) {
+    for (int j = i + 1; j < s.peb.n; ++j) {
+      const double dx = periodic_dist(s.peb.x[j] - s.peb.x[i], 2.0),
+                   dy = periodic_dist(s.peb.y[j] - s.peb.y[i], 1.0), dz = s.peb.z[j] - s.peb.z[i];
+      ASSERT_GE(dx * dx + dy * dy + dz * dz, 0.01);
+    }
+    for (int k = 0; k < s.bed.n; ++k) {
+      const double dx = periodic_dist(s.bed.x[k] - s.peb.x[i], 2.0),
+                   dy = periodic_dist(s.bed.y[k] - s.peb.y[i], 1.0), dz = s.bed.z[k] - s.peb.z[i];
+      ASSERT_GE(dx * dx + dy * dy + dz * dz, 0.01);
+    }
+  }
+}
+
+TEST(Scene, SameSeedSameSceneOtherSeedOtherScene) {
+  const Params p = params_of(json::object());
+  const Derived d = derive(p);
+  Rng a(3), b(3), c(4);
+  EXPECT_EQ(place_bedrock(p, d, a).x, place_bedrock(p, d, b).x);
+  Rng a2(3);
+  EXPECT_NE(place_bedrock(p, d, a2).x, place_bedrock(p, d, c).x);
+}
+
+TEST(Stability, DenseStaticBedStaysAtRest) {
+  // sigma = 4 with no flow in a small box (0.6 m x 0.6 m, 183 pebbles, 6 layers
+  // dropped from the lattice): after settling, kinetic energy decays, never creeps up
+  Params p = params_of({{"sediment", {{"sigma", 4.0}}},
+                        {"box", {{"length_x", 0.6}, {"width_y", 0.6}}},
+                        {"flow", {{"shields", 0.0}}},
+                        {"time", {{"dt", 1e-5}, {"duration", 6.0}, {"transient", 4.0}}},
+                        {"output", {{"progress", false}, {"snapshot_interval", 0.0}}}});
+  const RunResult r = run_simulation(p, {});
+  ASSERT_EQ(r.status, "completed");
+  const auto& ke = r.recorder.series.kinetic;
+  // rearrangements end by t ~ 3 s; from t = 4 s on the bed is at rest
+  const size_t settled = ke.size() * 2 / 3;
+  for (size_t i = settled; i + 1 < ke.size(); ++i)
+    EXPECT_LE(ke[i + 1], ke[i] * 1.01) << "kinetic energy rose at window " << i;
+  EXPECT_LT(ke.back(), 1e-12) << "J: the bed did not come to rest";
+  EXPECT_LT(r.summary["max_overlap_m"].get<double>(), 0.01 * p.radius);
+}
+
+TEST(Determinism, SameManifestAndSeedGiveTheSameBits) {
+  const json in = {{"sediment", {{"count", 50}}},
+                   {"time", {{"duration", 0.02}, {"transient", 0.01}}},
+                   {"output", {{"progress", false}}}};
+  const Params p = params_of(in);
+  const RunResult a = run_simulation(p, {}), b = run_simulation(p, {});
+  const std::uint64_t ha = hash_state(a.state), hb = hash_state(b.state);
+  EXPECT_EQ(ha, hb);
+  // and against the stored fingerprint (tests/reference/determinism.txt);
+  // regenerate only on purpose: make regen-determinism
+  std::ifstream ref(BEDLOAD_SOURCE_DIR "/tests/reference/determinism.txt");
+  std::uint64_t stored = 0;
+  ASSERT_TRUE(ref >> std::hex >> stored) << "missing reference fingerprint";
+  EXPECT_EQ(ha, stored) << "state fingerprint changed: " << std::hex << ha
+                        << " (an intended physics change? make regen-determinism)";
+  if (const char* out = std::getenv("BEDLOAD_WRITE_FINGERPRINT")) {
+    std::ofstream o(out);
+    o << std::hex << ha << "\n";
+  }
+}
+
+TEST(Observables, BlockAveragingRecoversTheErrorOfACorrelatedSeries) {
+  // AR(1) with coefficient a: the true standard error of the mean is
+  // sigma_x / sqrt(n) * sqrt((1 + a) / (1 - a)).
+  const double a = 0.8;
+  Rng rng(11);
+  const size_t n = 1 << 16;
+  int inside = 0;
+  const int trials = 20;
+  for (int t = 0; t < trials; ++t) {
+    std::vector<double> x(n);
+    double v = 0;
+    for (size_t i = 0; i < n; ++i) {
+      // Box-Muller normal
+      const double u1 = rng.uniform() + 1e-300, u2 = rng.uniform();
+      const double g = std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
+      v = a * v + std::sqrt(1 - a * a) * g;
+      x[i] = v;
+    }
+    const Mean m = block_mean(x, 0);
+    const double truth = 1.0 / std::sqrt(double(n)) * std::sqrt((1 + a) / (1 - a));
+    EXPECT_NEAR(m.stderr_, truth, 0.35 * truth);
+    if (std::fabs(m.value) < 2 * truth) ++inside;
+  }
+  EXPECT_GE(inside, 16);  // ~95 % of means within 2 standard errors
+}
+
+TEST(Observables, RunWritesFluxEnergyAndCoverWithErrors) {
+  const Params p = params_of({{"sediment", {{"sigma", 0.3}}},
+                              {"time", {{"duration", 0.6}, {"transient", 0.2}, {"dt", 5e-6}}},
+                              {"output", {{"progress", false}}}});
+  const RunResult r = run_simulation(p, {});
+  ASSERT_EQ(r.status, "completed");
+  EXPECT_EQ(r.recorder.series.q_s.size(), 6u);
+  EXPECT_GT(r.summary["Q_s"]["mean"].get<double>(), 0.0);
+  EXPECT_GT(r.summary["Phi_E"]["mean"].get<double>(), 0.0);
+  EXPECT_TRUE(std::isfinite(r.summary["Q_s"]["stderr"].get<double>()));
+  EXPECT_EQ(r.summary["Q_s"]["windows"].get<long>(), 4);
+}
