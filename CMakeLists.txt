@@ -11,7 +11,6 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 # No -ffast-math: results must not depend on the compiler's reassociation.
-set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 
 option(BEDLOAD_BUILD_TESTS "Build the CTest suite" ON)
 option(BEDLOAD_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" OFF)

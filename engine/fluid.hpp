@@ -49,19 +49,29 @@ inline void deposit_sphere(std::vector<double>& volume, double slice, double c, 
   }
 }
 
-// V_f(z) tabulated on a fine grid per step: the log is evaluated once per
-// node at setup, the feedback mask (slice flowing or not) per step.
+// V_f(z) tabulated on a fine grid: the log is evaluated once per node at
+// setup, the feedback mask (slice flowing or not) per step. Each slice owns
+// kNodes + 1 nodes so that interpolation never blends a flowing slice with a
+// stopped one; kNodes = 64 keeps the relative error of the log law < 1e-5.
 struct FlowProfile {
-  double dz = 0;                  // table spacing, m
-  std::vector<double> log_speed;  // (nodes) (U*/kappa) ln(z/z0), 0 below z0, m/s
-  std::vector<double> speed;      // (nodes) V_f with the feedback mask applied, m/s
-  int nodes_per_slice = 0;
+  static constexpr int kShift = 6, kNodes = 1 << kShift;
+  double inv_dz = 0;              // 1 / table spacing, 1/m
+  std::vector<double> log_speed;  // (slices * (kNodes+1)) (U*/kappa) ln(z/z0), 0 below z0, m/s
+  std::vector<double> speed;      // same, with the feedback mask applied, m/s
 
-  void setup(double height, double slice, int per_slice, double u_star, double kappa, double z0);
+  void setup(double height, double slice, double u_star, double kappa, double z0);
   // speed[] = log_speed[] where flowing[slice], else 0
   void apply_mask(const std::vector<unsigned char>& flowing);
-  // V_f at z by linear interpolation within a slice (never across a mask step)
-  double at(double z) const;
+  // V_f at z by linear interpolation within a slice
+  double at(double z) const {
+    if (!(z > 0)) return 0.0;
+    const double s = z * inv_dz;
+    const long i = static_cast<long>(s);
+    const long idx = i + (i >> kShift);  // slice k = i / kNodes owns nodes k (kNodes + 1) ...
+    if (idx + 1 >= static_cast<long>(speed.size())) return speed.back();  // above the box
+    const double f = s - static_cast<double>(i);
+    return speed[idx] + f * (speed[idx + 1] - speed[idx]);
+  }
 };
 
 }  // namespace bedload

@@ -11,7 +11,6 @@ namespace bedload {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kNodesPerSlice = 64;  // flow-table resolution: slice/64 (error < 1e-5 relative)
 }  // namespace
 
 Model make_model(const Params& p) {
@@ -37,11 +36,13 @@ void prepare_state(const Model& m, State& s) {
   s.phi.assign(slices, 0.0);
   s.phi_fixed.assign(slices, 0.0);
   s.flowing.assign(slices, 1);
+  s.mask_lo = 0;  // the first update evaluates every slice
+  s.mask_hi = slices - 1;
   // roughness spheres never move: their share of phi is computed once
   for (int k = 0; k < s.bed.n; ++k) deposit_sphere(s.phi_fixed, m.d.slice, s.bed.z[k], p.radius);
   const double slab = p.box_x * p.box_y * m.d.slice;
   for (double& v : s.phi_fixed) v /= slab;
-  s.flow.setup(p.box_z, m.d.slice, kNodesPerSlice, m.d.u_star, p.kappa, m.d.z0);
+  s.flow.setup(p.box_z, m.d.slice, m.d.u_star, p.kappa, m.d.z0);
   build_neighbors(p, s);
   // forces at t = 0 (velocities are zero; predicted = current)
   Pebbles& b = s.peb;
@@ -56,60 +57,89 @@ void prepare_state(const Model& m, State& s) {
 }
 
 // x(t+dt) = x + dt v + dt^2/2 a; v_half = v + dt/2 a; predicted v = v + dt a.
+// Raw restrict pointers let the compiler vectorise across the arrays.
 void kick_drift(const Model& m, State& s) {
   Pebbles& b = s.peb;
   const double dt = m.p.dt, h = 0.5 * dt;
-  const double im = m.inv_mass, ii = m.inv_inertia;
+  const double hm = h * m.inv_mass, hi = h * m.inv_inertia;
+  const int n = b.n;
+  double* __restrict x = b.x.data(); double* __restrict y = b.y.data(); double* __restrict z = b.z.data();
+  double* __restrict vx = b.vx.data(); double* __restrict vy = b.vy.data(); double* __restrict vz = b.vz.data();
+  double* __restrict px = b.px.data(); double* __restrict py = b.py.data(); double* __restrict pz = b.pz.data();
+  const double* __restrict fx = b.fx.data(); const double* __restrict fy = b.fy.data(); const double* __restrict fz = b.fz.data();
   double vmax2 = 0;
-  for (int i = 0; i < b.n; ++i) {
-    const double ax = b.fx[i] * im, ay = b.fy[i] * im, az = b.fz[i] * im;
-    const double vx = b.vx[i] + h * ax, vy = b.vy[i] + h * ay, vz = b.vz[i] + h * az;
-    b.vx[i] = vx; b.vy[i] = vy; b.vz[i] = vz;
-    b.x[i] += dt * vx; b.y[i] += dt * vy; b.z[i] += dt * vz;
-    b.px[i] = vx + h * ax; b.py[i] = vy + h * ay; b.pz[i] = vz + h * az;
-    vmax2 = std::max(vmax2, vx * vx + vy * vy + vz * vz);
-    const double bx = b.tx[i] * ii, by = b.ty[i] * ii, bz = b.tz[i] * ii;
-    const double wx = b.wx[i] + h * bx, wy = b.wy[i] + h * by, wz = b.wz[i] + h * bz;
-    b.wx[i] = wx; b.wy[i] = wy; b.wz[i] = wz;
-    b.pwx[i] = wx + h * bx; b.pwy[i] = wy + h * by; b.pwz[i] = wz + h * bz;
+  for (int i = 0; i < n; ++i) {
+    const double dvx = hm * fx[i], dvy = hm * fy[i], dvz = hm * fz[i];
+    const double ux = vx[i] + dvx, uy = vy[i] + dvy, uz = vz[i] + dvz;
+    vx[i] = ux; vy[i] = uy; vz[i] = uz;
+    x[i] += dt * ux; y[i] += dt * uy; z[i] += dt * uz;
+    px[i] = ux + dvx; py[i] = uy + dvy; pz[i] = uz + dvz;
+    const double v2 = ux * ux + uy * uy + uz * uz;
+    vmax2 = v2 > vmax2 ? v2 : vmax2;
+  }
+  double* __restrict wx = b.wx.data(); double* __restrict wy = b.wy.data(); double* __restrict wz = b.wz.data();
+  double* __restrict qx = b.pwx.data(); double* __restrict qy = b.pwy.data(); double* __restrict qz = b.pwz.data();
+  const double* __restrict tx = b.tx.data(); const double* __restrict ty = b.ty.data(); const double* __restrict tz = b.tz.data();
+  for (int i = 0; i < n; ++i) {
+    const double dwx = hi * tx[i], dwy = hi * ty[i], dwz = hi * tz[i];
+    const double ux = wx[i] + dwx, uy = wy[i] + dwy, uz = wz[i] + dwz;
+    wx[i] = ux; wy[i] = uy; wz[i] = uz;
+    qx[i] = ux + dwx; qy[i] = uy + dwy; qz[i] = uz + dwz;
   }
   s.nl.drift_bound += dt * std::sqrt(vmax2);
 }
 
-// Solid fraction of slices (Sect. 2.3): exact slab-sphere volumes.
+// Solid fraction of slices (Sect. 2.3): exact slab-sphere volumes. A sphere
+// spans slices k0..k1; only its two end boundaries can clip (below z = 0 or
+// above the table), inner boundaries use the cap volume pi t^2 (3r - t) / 3.
 void update_solid_fraction(const Model& m, State& s) {
   if (!m.p.feedback) return;  // the profile stays logarithmic everywhere
   const Pebbles& b = s.peb;
-  const double r = m.p.radius, h = m.d.slice;
+  const double r = m.p.radius, h = m.d.slice, inv_h = 1.0 / h;
   std::vector<double>& phi = s.phi;
+  const int ns = static_cast<int>(phi.size());
   if (m.p.feedback_counts_fixed)
     std::copy(s.phi_fixed.begin(), s.phi_fixed.end(), phi.begin());
   else
     std::fill(phi.begin(), phi.end(), 0.0);
-  const double inv_slab = 1.0 / (m.p.box_x * m.p.box_y * h);
-  // deposit_sphere adds volumes; scale pebble volumes as they go in
-  const int ns = static_cast<int>(phi.size());
-  const double inv_h = 1.0 / h;
+  const double scale = 1.0471975511965976 / (m.p.box_x * m.p.box_y * h);  // (pi/3) / slab volume
+  // Pebbles deposit into the same few slices one after the other; four
+  // interleaved partial sums break that chain of dependent additions.
+  constexpr int kLanes = 4;
+  std::vector<double>& lanes = s.phi_lanes;
+  lanes.assign(static_cast<size_t>(kLanes) * ns, 0.0);
+  int k_lo = ns, k_hi = -1;
   for (int i = 0; i < b.n; ++i) {
-    const double c = b.z[i];
-    int k0 = static_cast<int>(std::floor((c - r) * inv_h));
-    int k1 = static_cast<int>(std::floor((c + r) * inv_h));
-    k0 = std::max(k0, 0);
-    k1 = std::min(k1, ns - 1);
-    double below = sphere_volume_below(k0 * h, c, r);
-    for (int k = k0; k <= k1; ++k) {
-      const double next = sphere_volume_below((k + 1) * h, c, r);
-      phi[k] += (next - below) * inv_slab;
+    double* __restrict acc = lanes.data() + static_cast<size_t>(i % kLanes) * ns;
+    const double bottom = b.z[i] - r;
+    // truncation is floor here: negative bottoms clamp to slice 0 anyway
+    const int k0 = bottom > 0 ? static_cast<int>(bottom * inv_h) : 0;
+    if (k0 >= ns) continue;  // above the top of the table: no slice to fill
+    const int k1 = std::min(static_cast<int>((bottom + 2 * r) * inv_h), ns - 1);
+    double below = bottom >= 0 ? 0.0 : sphere_volume_below(0.0, b.z[i], r) / 1.0471975511965976;
+    double t = (k0 + 1) * h - bottom;  // cap height at the next boundary
+    for (int k = k0; k < k1; ++k, t += h) {
+      const double next = t * t * (3 * r - t);  // inner boundary: 0 < t < 2r
+      acc[k] += next - below;
       below = next;
     }
+    acc[k1] += 4 * r * r * r - below;  // the rest of the sphere (clipped at the top)
+    k_lo = std::min(k_lo, k0);
+    k_hi = std::max(k_hi, k1);
   }
+  for (int k = std::max(0, k_lo); k <= k_hi; ++k)
+    phi[k] += ((lanes[k] + lanes[ns + k]) + (lanes[2 * ns + k] + lanes[3 * ns + k])) * scale;
+  // the mask changes only where pebbles are (or were last step)
   const double phi_b = m.p.phi_b;
+  const int lo = std::min(k_lo, s.mask_lo), hi = std::max(k_hi, s.mask_hi);
   bool changed = false;
-  for (int k = 0; k < ns; ++k) {
+  for (int k = std::max(0, lo); k <= std::min(hi, ns - 1); ++k) {
     const unsigned char f = phi[k] < phi_b ? 1 : 0;
     changed |= f != s.flowing[k];
     s.flowing[k] = f;
   }
+  s.mask_lo = k_lo;
+  s.mask_hi = k_hi;
   if (changed) s.flow.apply_mask(s.flowing);
 }
 
@@ -231,15 +261,24 @@ void bedrock_forces(const Model& m, State& s) {
 
 void final_kick(const Model& m, State& s) {
   Pebbles& b = s.peb;
-  const double h = 0.5 * m.p.dt, im = m.inv_mass, ii = m.inv_inertia;
+  const double h = 0.5 * m.p.dt, hm = h * m.inv_mass, hi = h * m.inv_inertia;
+  const int n = b.n;
+  double* __restrict vx = b.vx.data(); double* __restrict vy = b.vy.data(); double* __restrict vz = b.vz.data();
+  double* __restrict wx = b.wx.data(); double* __restrict wy = b.wy.data(); double* __restrict wz = b.wz.data();
+  const double* __restrict fx = b.fx.data(); const double* __restrict fy = b.fy.data(); const double* __restrict fz = b.fz.data();
+  const double* __restrict tx = b.tx.data(); const double* __restrict ty = b.ty.data(); const double* __restrict tz = b.tz.data();
   double sum_vx = 0;
+  for (int i = 0; i < n; ++i) {
+    vx[i] += hm * fx[i]; vy[i] += hm * fy[i]; vz[i] += hm * fz[i];
+    wx[i] += hi * tx[i]; wy[i] += hi * ty[i]; wz[i] += hi * tz[i];
+  }
+  for (int i = 0; i < n; ++i) sum_vx += vx[i];  // kept in order: the sum must not depend on vector width
   long long impacts = 0;
-  for (int i = 0; i < b.n; ++i) {
-    b.vx[i] += h * b.fx[i] * im; b.vy[i] += h * b.fy[i] * im; b.vz[i] += h * b.fz[i] * im;
-    b.wx[i] += h * b.tx[i] * ii; b.wy[i] += h * b.ty[i] * ii; b.wz[i] += h * b.tz[i] * ii;
-    sum_vx += b.vx[i];
-    impacts += b.on_bed[i] & (b.was_on_bed[i] ^ 1);
-    b.was_on_bed[i] = b.on_bed[i];
+  std::uint8_t* __restrict on = b.on_bed.data();
+  std::uint8_t* __restrict was = b.was_on_bed.data();
+  for (int i = 0; i < n; ++i) {
+    impacts += on[i] & (was[i] ^ 1);
+    was[i] = on[i];
   }
   s.acc.momentum_x_dt += m.d.mass * sum_vx * m.p.dt;  // Eq. 17 integrand
   s.acc.bed_impacts += impacts;

@@ -97,7 +97,7 @@ TEST(Fluid, LogProfileAndClampBelowZ0) {
 TEST(Fluid, TabulatedProfileMatchesTheLogLaw) {
   FlowProfile f;
   const double us = 0.35, k = 0.41, z0 = 0.05 / 15, slice = 0.05 / 3.5;
-  f.setup(2.0, slice, 64, us, k, z0);
+  f.setup(2.0, slice, us, k, z0);
   double worst = 0;
   for (double z = 0.03; z < 1.99; z += 0.000731) {
     const double exact = log_profile(z, us, k, z0);
