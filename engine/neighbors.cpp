@@ -3,8 +3,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "errors.hpp"
 
 namespace bedload {
+
+namespace {
+// cell of coordinate v in [0, n * cell), clamped in floating point first so
+// that a wild value (a blowing-up run) cannot index out of the grid
+int cell_of_coord(double v, double cell, int n) {
+  return static_cast<int>(std::clamp(v / cell, 0.0, n - 1.0));
+}
+}  // namespace
 
 NeighborGrid make_neighbor_grid(const Params& p, const Bedrock& bed) {
   NeighborGrid g;
@@ -19,8 +30,8 @@ NeighborGrid make_neighbor_grid(const Params& p, const Bedrock& bed) {
   g.bed_start.assign(cells + 1, 0);
   std::vector<int> cell(bed.n);
   for (int k = 0; k < bed.n; ++k) {
-    const int cx = std::min(g.nx - 1, static_cast<int>(bed.x[k] / g.cell_x));
-    const int cy = std::min(g.ny - 1, static_cast<int>(bed.y[k] / g.cell_y));
+    const int cx = cell_of_coord(bed.x[k], g.cell_x, g.nx);
+    const int cy = cell_of_coord(bed.y[k], g.cell_y, g.ny);
     cell[k] = cx * g.ny + cy;
     ++g.bed_start[cell[k] + 1];
   }
@@ -39,6 +50,9 @@ void build_neighbors(const Params& p, State& s) {
   // wrap positions; the lists below store image shifts for this wrapping
   double zmin = 1e300, zmax = -1e300;
   for (int i = 0; i < b.n; ++i) {
+    if (!std::isfinite(b.x[i]) || !std::isfinite(b.y[i]) || !std::isfinite(b.z[i]))
+      throw NumericalError("numerical blow-up at step " + std::to_string(s.step) + ": pebble " +
+                           std::to_string(i) + " has a non-finite position; lower time.dt");
     b.x[i] -= lx * std::floor(b.x[i] / lx);
     b.y[i] -= ly * std::floor(b.y[i] / ly);
     if (b.x[i] >= lx) b.x[i] = 0;  // floor rounding at the upper edge
@@ -53,14 +67,17 @@ void build_neighbors(const Params& p, State& s) {
   if (b.n == 0) return;
 
   // pebble grid over the occupied height only
-  const int nz = std::max(1, static_cast<int>((zmax - zmin) / g.cutoff) + 1);
+  // layers of cells over the occupied height; a pebble flung far away must
+  // not blow the grid up, so the count is capped (far pebbles share the top layer)
+  const double layers = std::min((zmax - zmin) / g.cutoff + 1.0, 2.0 * b.n + 1.0);
+  const int nz = std::max(1, static_cast<int>(layers));
   const int cells = g.nx * g.ny * nz;
   g.cell_start.assign(cells + 1, 0);
   g.cell_of.resize(b.n);
   for (int i = 0; i < b.n; ++i) {
-    const int cx = std::min(g.nx - 1, static_cast<int>(b.x[i] / g.cell_x));
-    const int cy = std::min(g.ny - 1, static_cast<int>(b.y[i] / g.cell_y));
-    const int cz = std::min(nz - 1, static_cast<int>((b.z[i] - zmin) / g.cutoff));
+    const int cx = cell_of_coord(b.x[i], g.cell_x, g.nx);
+    const int cy = cell_of_coord(b.y[i], g.cell_y, g.ny);
+    const int cz = cell_of_coord(b.z[i] - zmin, g.cutoff, nz);
     g.cell_of[i] = (cx * g.ny + cy) * nz + cz;
     ++g.cell_start[g.cell_of[i] + 1];
   }
@@ -106,8 +123,8 @@ void build_neighbors(const Params& p, State& s) {
   const double z_reach = s.bed.n ? s.bed.z[0] + g.cutoff : -1e300;
   for (int i = 0; i < b.n; ++i) {
     if (b.z[i] >= z_reach) continue;
-    const int cx = std::min(g.nx - 1, static_cast<int>(b.x[i] / g.cell_x));
-    const int cy = std::min(g.ny - 1, static_cast<int>(b.y[i] / g.cell_y));
+    const int cx = cell_of_coord(b.x[i], g.cell_x, g.nx);
+    const int cy = cell_of_coord(b.y[i], g.cell_y, g.ny);
     for (int ox = -1; ox <= 1; ++ox)
       for (int oy = -1; oy <= 1; ++oy) {
         const int cell = ((cx + ox + g.nx) % g.nx) * g.ny + (cy + oy + g.ny) % g.ny;

@@ -7,16 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "errors.hpp"
 #include "observables.hpp"
 #include "step.hpp"
 
 namespace bedload {
 
-// The state went non-finite or a contact overlap exploded: the message names
-// the step, the pebble and the cause.
-struct NumericalError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 struct Snapshots {
   std::vector<long long> step;

@@ -112,10 +112,12 @@ void update_solid_fraction(const Model& m, State& s) {
   for (int i = 0; i < b.n; ++i) {
     double* __restrict acc = lanes.data() + static_cast<size_t>(i % kLanes) * ns;
     const double bottom = b.z[i] - r;
+    const double kb = bottom * inv_h;
+    // fully below z = 0, above the table, or non-finite (the health check reports it)
+    if (!(bottom > -2 * r) || !(kb < ns)) continue;
     // truncation is floor here: negative bottoms clamp to slice 0 anyway
-    const int k0 = bottom > 0 ? static_cast<int>(bottom * inv_h) : 0;
-    if (k0 >= ns) continue;  // above the top of the table: no slice to fill
-    const int k1 = std::min(static_cast<int>((bottom + 2 * r) * inv_h), ns - 1);
+    const int k0 = kb > 0 ? static_cast<int>(kb) : 0;
+    const int k1 = static_cast<int>(std::min(ns - 1.0, (bottom + 2 * r) * inv_h));
     double below = bottom >= 0 ? 0.0 : sphere_volume_below(0.0, b.z[i], r) / 1.0471975511965976;
     double t = (k0 + 1) * h - bottom;  // cap height at the next boundary
     for (int k = k0; k < k1; ++k, t += h) {

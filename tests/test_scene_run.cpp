@@ -86,23 +86,61 @@ TEST(Scene, SameSeedSameSceneOtherSeedOtherScene) {
   EXPECT_NE(place_bedrock(p, d, a2).x, place_bedrock(p, d, c).x);
 }
 
-TEST(Stability, DenseStaticBedStaysAtRest) {
-  // sigma = 4 with no flow in a small box (0.6 m x 0.6 m, 183 pebbles, 6 layers
-  // dropped from the lattice): after settling, kinetic energy decays, never creeps up
-  Params p = params_of({{"sediment", {{"sigma", 4.0}}},
-                        {"box", {{"length_x", 0.6}, {"width_y", 0.6}}},
-                        {"flow", {{"shields", 0.0}}},
-                        {"time", {{"dt", 1e-5}, {"duration", 6.0}, {"transient", 4.0}}},
-                        {"output", {{"progress", false}, {"snapshot_interval", 0.0}}}});
-  const RunResult r = run_simulation(p, {});
-  ASSERT_EQ(r.status, "completed");
-  const auto& ke = r.recorder.series.kinetic;
-  // rearrangements end by t ~ 3 s; from t = 4 s on the bed is at rest
-  const size_t settled = ke.size() * 2 / 3;
-  for (size_t i = settled; i + 1 < ke.size(); ++i)
-    EXPECT_LE(ke[i + 1], ke[i] * 1.01) << "kinetic energy rose at window " << i;
-  EXPECT_LT(ke.back(), 1e-12) << "J: the bed did not come to rest";
-  EXPECT_LT(r.summary["max_overlap_m"].get<double>(), 0.01 * p.radius);
+namespace {
+// Mechanical energy: kinetic + immersed-weight potential + springs of every contact.
+double mechanical_energy(const Model& m, const State& s) {
+  double e = kinetic_energy(m, s);
+  const double r = m.p.radius, k = m.p.stiffness;
+  for (int i = 0; i < s.peb.n; ++i) {
+    e += m.d.weight * s.peb.z[i];
+    if (s.peb.z[i] < r) e += 0.5 * k * (r - s.peb.z[i]) * (r - s.peb.z[i]);
+  }
+  const NeighborList& nl = s.nl;
+  for (size_t q = 0; q < nl.pi.size(); ++q) {
+    const int i = nl.pi[q], j = nl.pj[q];
+    const double dx = s.peb.x[j] - s.peb.x[i] + nl.psx[q], dy = s.peb.y[j] - s.peb.y[i] + nl.psy[q],
+                 dz = s.peb.z[j] - s.peb.z[i];
+    const double d = 2 * r - std::sqrt(dx * dx + dy * dy + dz * dz);
+    if (d > 0) e += 0.5 * k * d * d;
+  }
+  for (size_t q = 0; q < nl.bi.size(); ++q) {
+    const int i = nl.bi[q], kk = nl.bk[q];
+    const double dx = s.bed.x[kk] - s.peb.x[i] + nl.bsx[q], dy = s.bed.y[kk] - s.peb.y[i] + nl.bsy[q],
+                 dz = s.bed.z[kk] - s.peb.z[i];
+    const double d = 2 * r - std::sqrt(dx * dx + dy * dy + dz * dz);
+    if (d > 0) e += 0.5 * k * d * d;
+  }
+  return e;
+}
+}  // namespace
+
+TEST(Stability, DenseStaticBedNeverGainsEnergy) {
+  // sigma = 4 with no flow in a small box (0.6 m x 0.6 m, 183 pebbles, 6
+  // lattice layers dropped onto the roughness). With the regularised friction
+  // of Eq. 10 there is no static friction, so the pile keeps rearranging for a
+  // while: kinetic energy may rise in an avalanche, but only by releasing
+  // potential energy. Nothing drives it, so the mechanical energy must never
+  // grow: a numerical instability would show as a gain.
+  const Params p = params_of({{"sediment", {{"sigma", 4.0}}},
+                              {"box", {{"length_x", 0.6}, {"width_y", 0.6}}},
+                              {"flow", {{"shields", 0.0}}},
+                              {"time", {{"dt", 1e-5}}}});
+  const Model m = make_model(p);
+  State s = make_initial_state(p, m.d);
+  prepare_state(m, s);
+  double prev = mechanical_energy(m, s), worst_gain = 0, max_overlap = 0;
+  const double e0 = prev;
+  for (int w = 0; w < 400; ++w) {  // 4 s in 10 ms windows
+    for (int i = 0; i < 1000; ++i) step(m, s);
+    const double e = mechanical_energy(m, s);
+    worst_gain = std::max(worst_gain, e - prev);
+    prev = e;
+    max_overlap = std::max(max_overlap, s.acc.max_overlap);
+  }
+  EXPECT_LT(worst_gain, 1e-6 * std::fabs(e0)) << "J gained in one window";
+  EXPECT_LT(prev, e0 - 1.0) << "the pile did not settle at all";
+  EXPECT_LT(max_overlap, 0.01 * p.radius);
+  EXPECT_LT(kinetic_energy(m, s), 0.01 * s.peb.n) << "J: still flowing at the end";
 }
 
 TEST(Determinism, SameManifestAndSeedGiveTheSameBits) {
