@@ -1,1 +1,8 @@
-# analysis (see issue 4)
+add_library(bedload_analysis STATIC fit.cpp laws.cpp summaries.cpp analyze.cpp)
+target_include_directories(bedload_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bedload_analysis PUBLIC GSL::gsl nlohmann_json::nlohmann_json)
+
+add_executable(bedload-fit bedload_fit.cpp)
+target_include_directories(bedload-fit PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(bedload-fit PRIVATE bedload_analysis)
+add_dependencies(bedload-fit bedload_version)

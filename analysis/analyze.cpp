@@ -1,0 +1,364 @@
+// The analysis chain. Groups runs by roughness family (chi, h_b), then by
+// sigma (for laws in Theta) and by Theta (for laws in sigma).
+#include "analyze.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <sstream>
+
+namespace analysis {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr int kOnsetPoints = 4;  // transport points used by the threshold fit
+
+double round_to(double v, double q) { return std::round(v / q) * q; }
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+// A whitespace table with a header line gnuplot skips; blocks separated by two blank lines.
+struct DatTable {
+  std::ostringstream s;
+  explicit DatTable(const std::string& header) { s << "# " << header << "\n"; }
+  void block(const std::string& title) { s << "\n\n# " << title << "\n"; }
+  void row(const std::vector<double>& v) {
+    for (size_t i = 0; i < v.size(); ++i) s << (i ? " " : "") << (std::isfinite(v[i]) ? fmt("%.10g", v[i]) : "NaN");
+    s << "\n";
+  }
+};
+
+// Value of a parameter by name.
+double par(const fit::Result& r, const std::string& name, double* err = nullptr) {
+  for (size_t i = 0; i < r.names.size(); ++i)
+    if (r.names[i] == name) {
+      if (err) *err = r.stderr_[i];
+      return r.value[i];
+    }
+  throw std::logic_error("no parameter " + name);
+}
+
+struct Family {
+  double chi, h_b;
+  std::vector<Run> runs;
+};
+
+}  // namespace
+
+json result_json(const fit::Result& r) {
+  json p = json::object();
+  for (size_t i = 0; i < r.names.size(); ++i) p[r.names[i]] = {{"value", r.value[i]}, {"stderr", r.stderr_[i]}};
+  return {{"law", r.law},       {"subset", r.subset},
+          {"space", r.space},   {"ok", true},
+          {"parameters", p},    {"covariance", r.covariance},
+          {"parameter_order", r.names},
+          {"chi2", r.chi2},     {"dof", r.dof},
+          {"reduced_chi2", r.dof > 0 ? json(r.reduced_chi2()) : json(nullptr)},
+          {"n_points", r.n_points}, {"iterations", r.iterations},
+          {"solver_status", r.status}, {"max_correlation", r.max_correlation},
+          {"notes", r.notes}};
+}
+
+Output analyze(const Table& t, const Options& opt) {
+  Output out;
+  json& doc = out.fits;
+  json inputs = json::array();
+  for (const auto& r : t.runs) inputs.push_back({{"file", r.file}, {"fnv1a64", r.hash}});
+  doc["inputs"] = inputs;
+  doc["skipped_inputs"] = t.skipped;
+  doc["fits"] = json::array();
+  doc["families"] = json::array();
+
+  // try a fit; record it (ok or not) and return it if ok
+  auto attempt = [&](const std::function<fit::Result()>& f, const std::string& law,
+                     const std::string& subset) -> std::optional<fit::Result> {
+    try {
+      fit::Result r = f();
+      doc["fits"].push_back(result_json(r));
+      return r;
+    } catch (const fit::FitError& e) {
+      doc["fits"].push_back({{"law", law}, {"subset", subset}, {"ok", false}, {"problem", e.what()}});
+      ++out.failures;
+      return std::nullopt;
+    }
+  };
+
+  // roughness families
+  std::vector<Family> fams;
+  for (const Run& r : t.runs) {
+    auto it = std::find_if(fams.begin(), fams.end(), [&](const Family& f) {
+      return std::fabs(f.chi - r.chi) < 1e-9 && std::fabs(f.h_b - r.h_b) < 1e-9;
+    });
+    if (it == fams.end()) fams.push_back({r.chi, r.h_b, {r}});
+    else it->runs.push_back(r);
+  }
+
+  DatTable runs_dat("theta excess sigma chi h_b Q_s Q_s_err Phi_E Phi_E_err cover cover_err F F_err incision_m_per_yr incision_err");
+  DatTable mpm_dat("theta Q_mpm_0.047 Q_mpm_theta_c   (Eq. 21, kg/(m s))");
+  DatTable n_dat("sigma f f_err n n_err   (Eq. 22, Fig. 6 inset / 7b)");
+  DatTable qs_theta("excess Q_s Q_s_err   blocks: sigma (data); then eq22 curves");
+  DatTable qs_sigma("sigma Q_s Q_s_err   blocks: theta (data); then eq23 curves");
+  DatTable sigma0_dat("excess sigma0 sigma0_err Q_t Q_t_err   (Eqs. 23-24, Fig. 8)");
+  DatTable m_dat("sigma Phi1 Phi1_err m m_err   (Eq. 25)");
+  DatTable phi_theta("excess Phi_E Phi_E_err   blocks: sigma; then eq25 curves");
+  DatTable phi_sigma("sigma Phi_E Phi_E_err   blocks: theta; then eq27 curves");
+  DatTable max_dat("excess max_Phi_E err sigma_at_max   (Fig. 11 inset)");
+  DatTable table2("theta excess Psi Psi_err p p_err gamma gamma_err sigma_m sigma_m_err reduced_chi2 reduced_chi2_p1   (Table 2)");
+  DatTable cover_dat("sigma F F_err C C_err   blocks: theta (Eq. 32, Fig. 15); then eq33 curves");
+  DatTable table3("theta excess A A_err phi_prime phi_prime_err sigma0   (Table 3)");
+  DatTable fig14("sigma F_linear F_exponential F_eq33   blocks: theta (Eqs. 2, 3, 33)");
+
+  for (const Family& fam : fams) {
+    const std::string tag = "chi=" + fmt("%g", fam.chi) + ",h_b=" + fmt("%g", fam.h_b);
+    json fj = {{"chi", fam.chi}, {"h_b", fam.h_b}, {"runs", fam.runs.size()}};
+    const laws::Scene scene{fam.runs[0].rho_s, fam.runs[0].rho_w, fam.runs[0].g, fam.runs[0].radius};
+
+    // groups
+    std::map<double, std::vector<Run>> by_sigma, by_theta;
+    for (const Run& r : fam.runs) {
+      by_sigma[round_to(r.sigma_nominal, 1e-4)].push_back(r);
+      by_theta[round_to(r.theta, 1e-6)].push_back(r);
+    }
+    for (auto& [k, v] : by_sigma) std::sort(v.begin(), v.end(), [](auto& a, auto& b) { return a.theta < b.theta; });
+    for (auto& [k, v] : by_theta) std::sort(v.begin(), v.end(), [](auto& a, auto& b) { return a.sigma < b.sigma; });
+
+    // ---- threshold of motion ------------------------------------------------
+    double theta_c = 0, theta_c_err = 0;
+    json tc = {{"per_sigma", json::array()}};
+    std::vector<double> tc_values, tc_errors;
+    for (const auto& [s, rs] : by_sigma) {
+      // near onset only: every point up to the 4th with sustained transport
+      // (Q_s > 3 standard errors); far above threshold Eq. 22 is only approximate
+      // and would pull Theta_c (FitsChain test)
+      laws::Points p;
+      double first = std::nan("");
+      int sustained = 0;
+      for (const Run& r : rs) {
+        if (sustained >= kOnsetPoints) break;
+        p.x.push_back(r.theta);
+        p.y.push_back(r.q_s);
+        p.sigma.push_back(r.q_s_err);
+        if (r.q_s > 3 * r.q_s_err && r.q_s > 0) {
+          if (std::isnan(first)) first = r.theta;
+          ++sustained;
+        }
+      }
+      json e = {{"sigma", s}, {"first_sustained_theta", num(first)}, {"points", rs.size()}};
+      if (rs.size() >= 4) {
+        const std::string sub = tag + ",sigma=" + fmt("%g", s);
+        if (auto r = attempt([&] { return laws::fit_threshold(p, sub); }, "threshold_power_law", sub)) {
+          double err;
+          const double v = par(*r, "theta_c", &err);
+          e["theta_c"] = v;
+          e["theta_c_err"] = err;
+          tc_values.push_back(v);
+          tc_errors.push_back(err);
+        }
+      }
+      tc["per_sigma"].push_back(e);
+    }
+    // Combine over sigma. With few points per fit, chi2-scaled errors are
+    // themselves noisy: floor each at the median error so that no lucky fit
+    // dominates, and never quote less than the scatter of the estimates.
+    double combined = std::nan(""), combined_err = std::nan("");
+    if (!tc_values.empty()) {
+      double wsum = 0, wv = 0;
+      std::vector<double> sorted = tc_errors;
+      std::sort(sorted.begin(), sorted.end());
+      const double floor_err = sorted[sorted.size() / 2];
+      std::vector<double> w(tc_values.size());
+      for (size_t i = 0; i < w.size(); ++i) {
+        const double e = std::max(tc_errors[i], floor_err);
+        w[i] = 1 / (e * e);
+        wsum += w[i];
+        wv += w[i] * tc_values[i];
+      }
+      const double mean = wv / wsum;
+      double scatter = 0;
+      for (size_t i = 0; i < w.size(); ++i) scatter += w[i] * std::pow(tc_values[i] - mean, 2);
+      const size_t k = w.size();
+      const double err_scatter = k > 1 ? std::sqrt(scatter / wsum / (k - 1)) : 0.0;
+      tc["combined_error_formal"] = 1 / std::sqrt(wsum);
+      tc["combined_error_scatter"] = err_scatter;
+      combined = mean;
+      combined_err = std::max(1 / std::sqrt(wsum), err_scatter);
+    }
+    if (opt.theta_c) {
+      theta_c = *opt.theta_c;
+      theta_c_err = 0;
+      tc["method"] = "given on the command line (--theta-c)";
+    } else if (!tc_values.empty()) {
+      theta_c = combined;
+      theta_c_err = combined_err;
+      tc["method"] =
+          "inverse-variance mean over sigma of Theta_c from Q = a (Theta - Theta_c)^n fitted in "
+          "linear space with Theta_c free, on the zero-flux points and the first 4 points with "
+          "sustained transport (Q_s > 3 standard errors); per-sigma errors floored at their "
+          "median, combined error at least the scatter of the estimates";
+    } else {
+      fj["problem"] = "no threshold: no sigma has 4 or more Theta points with a converged fit; "
+                      "give --theta-c";
+      doc["families"].push_back(fj);
+      ++out.failures;
+      continue;
+    }
+    tc["value"] = theta_c;
+    tc["stderr"] = theta_c_err;
+    fj["theta_c"] = tc;
+
+    // ---- per-run table (Eq. 32 F, Eq. 34 incision) ----------------------------
+    for (const Run& r : fam.runs) {
+      const double ex = r.theta - theta_c;
+      double F = std::nan(""), Fe = std::nan("");
+      if (ex > 0 && r.q_s > 0) {
+        F = laws::cover_function(r.phi_e, r.q_s, ex, r.g);
+        Fe = F * std::sqrt(std::pow(r.phi_e_err / r.phi_e, 2) + std::pow(r.q_s_err / r.q_s, 2));
+      }
+      const double inc = laws::incision_rate(r.phi_e, opt.rock) * laws::kSecondsPerYear;
+      const double inc_e = laws::incision_rate(r.phi_e_err, opt.rock) * laws::kSecondsPerYear;
+      runs_dat.row({r.theta, ex, r.sigma, r.chi, r.h_b, r.q_s, r.q_s_err, r.phi_e, r.phi_e_err,
+                    r.cover, r.cover_err, F, Fe, inc, inc_e});
+    }
+    for (const auto& [th, rs] : by_theta) mpm_dat.row({th, laws::mpm(th, 0.047, scene), laws::mpm(th, theta_c, scene)});
+
+    // ---- Eq. 22 and Eq. 25: per sigma, laws in Theta - Theta_c --------------
+    laws::Points m_of_sigma;
+    for (const auto& [s, rs] : by_sigma) {
+      const std::string sub = tag + ",sigma=" + fmt("%g", s);
+      laws::Points q, e;
+      qs_theta.block("sigma = " + fmt("%g", s));
+      phi_theta.block("sigma = " + fmt("%g", s));
+      for (const Run& r : rs) {
+        q.x.push_back(r.theta - theta_c); q.y.push_back(r.q_s); q.sigma.push_back(r.q_s_err);
+        e.x.push_back(r.theta - theta_c); e.y.push_back(r.phi_e); e.sigma.push_back(r.phi_e_err);
+        qs_theta.row({r.theta - theta_c, r.q_s, r.q_s_err});
+        phi_theta.row({r.theta - theta_c, r.phi_e, r.phi_e_err});
+      }
+      if (auto r = attempt([&] { return laws::fit_power_law(q, "eq22_power_law", sub); }, "eq22_power_law", sub)) {
+        double la_e, n_e;
+        const double la = par(*r, "ln_a", &la_e), n = par(*r, "n", &n_e);
+        n_dat.row({s, std::exp(la), std::exp(la) * la_e, n, n_e});
+      }
+      if (auto r = attempt([&] { return laws::fit_power_law(e, "eq25_power_law", sub); }, "eq25_power_law", sub)) {
+        double la_e, m_e;
+        const double la = par(*r, "ln_a", &la_e), m = par(*r, "n", &m_e);
+        m_dat.row({s, std::exp(la), std::exp(la) * la_e, m, m_e});
+        m_of_sigma.x.push_back(s); m_of_sigma.y.push_back(m); m_of_sigma.sigma.push_back(m_e);
+      }
+    }
+    attempt([&] { return laws::fit_affine(m_of_sigma, "eq25_m_linear_in_sigma", tag); }, "eq25_m_linear_in_sigma", tag);
+
+    // ---- Eqs. 23, 27, 32-33: per Theta, laws in sigma -------------------------
+    laws::Points s0_pts, qt_pts, max_pts;
+    for (const auto& [th, rs] : by_theta) {
+      const double ex = th - theta_c;
+      const std::string sub = tag + ",theta=" + fmt("%g", th);
+      laws::Points q, e, f;
+      qs_sigma.block("theta = " + fmt("%g", th));
+      phi_sigma.block("theta = " + fmt("%g", th));
+      cover_dat.block("theta = " + fmt("%g", th));
+      double best = -1, best_err = 0, best_sigma = 0;
+      for (const Run& r : rs) {
+        q.x.push_back(r.sigma); q.y.push_back(r.q_s); q.sigma.push_back(r.q_s_err);
+        e.x.push_back(r.sigma); e.y.push_back(r.phi_e); e.sigma.push_back(r.phi_e_err);
+        qs_sigma.row({r.sigma, r.q_s, r.q_s_err});
+        phi_sigma.row({r.sigma, r.phi_e, r.phi_e_err});
+        if (r.phi_e > best) { best = r.phi_e; best_err = r.phi_e_err; best_sigma = r.sigma; }
+        if (ex > 0 && r.q_s > 0) {
+          const double F = laws::cover_function(r.phi_e, r.q_s, ex, r.g);
+          const double Fe = F * std::sqrt(std::pow(r.phi_e_err / r.phi_e, 2) + std::pow(r.q_s_err / r.q_s, 2));
+          f.x.push_back(r.sigma); f.y.push_back(F); f.sigma.push_back(Fe);
+          cover_dat.row({r.sigma, F, Fe, r.cover, r.cover_err});
+        }
+      }
+      if (ex <= 0) continue;  // below the threshold: no transport laws
+      if (best > 0 && rs.size() >= 2) {
+        max_pts.x.push_back(ex); max_pts.y.push_back(best); max_pts.sigma.push_back(best_err);
+        max_dat.row({ex, best, best_err, best_sigma});
+      }
+      double sigma0 = std::nan("");
+      if (auto r = attempt([&] { return laws::fit_cover_saturation(q, sub); }, "eq23_cover_saturation", sub)) {
+        double s0e, qte;
+        sigma0 = par(*r, "sigma0", &s0e);
+        const double qt = par(*r, "Q_t", &qte);
+        s0_pts.x.push_back(ex); s0_pts.y.push_back(sigma0); s0_pts.sigma.push_back(s0e);
+        qt_pts.x.push_back(ex); qt_pts.y.push_back(qt); qt_pts.sigma.push_back(qte);
+        sigma0_dat.row({ex, sigma0, s0e, qt, qte});
+      }
+      auto tool = attempt([&] { return laws::fit_tool_cover(e, sub); }, "eq27_tool_cover", sub);
+      const double one = 1.0;
+      auto tool1 = attempt([&] { return laws::fit_tool_cover(e, sub, &one); }, "eq27_tool_cover_p_fixed", sub);
+      if (tool) {
+        double pe, ge, psie;
+        const double p = par(*tool, "p", &pe), g = par(*tool, "gamma", &ge), psi = par(*tool, "Psi", &psie);
+        const size_t ip = 1, ig = 2;
+        const double var = g * g * pe * pe + p * p * ge * ge + 2 * p * g * tool->covariance[ip][ig];
+        table2.row({th, ex, psi, psie, p, pe, g, ge, p * g, std::sqrt(std::max(0.0, var)),
+                    tool->reduced_chi2(), tool1 ? tool1->reduced_chi2() : std::nan("")});
+      }
+      if (std::isfinite(sigma0)) {
+        if (auto r = attempt([&] { return laws::fit_cover_tail(f, sigma0, opt.tail_sigma_min, sub); },
+                             "eq33_cover_tail", sub)) {
+          double lae, ppe;
+          const double la = par(*r, "ln_A", &lae), pp = par(*r, "phi_prime", &ppe);
+          table3.row({th, ex, std::exp(la), std::exp(la) * lae, pp, ppe, sigma0});
+          fig14.block("theta = " + fmt("%g", th));
+          for (double s = 0.02; s <= 4.0001; s += 0.02) {
+            const double ratio = 1 - std::exp(-s / sigma0);
+            fig14.row({s, laws::linear_cover(ratio), laws::exponential_cover(ratio, opt.exp_cover_phi),
+                       laws::cover_tail(s, std::exp(la), pp, sigma0)});
+          }
+        }
+      }
+    }
+    // Eq. 24, Fig. 8, Fig. 11 inset
+    attempt([&] { return laws::fit_affine(s0_pts, "eq24_sigma0_affine", tag); }, "eq24_sigma0_affine", tag);
+    attempt([&] { return laws::fit_power_law(qt_pts, "fig8_qt_power_law", tag); }, "fig8_qt_power_law", tag);
+    const double beta = 1.5;
+    attempt([&] { return laws::fit_power_law(qt_pts, "fig8_qt_power_law_beta_1.5", tag, &beta); },
+            "fig8_qt_power_law_beta_1.5", tag);
+    if (auto r = attempt([&] { return laws::fit_affine(max_pts, "fig11_max_phi_e_affine", tag); },
+                         "fig11_max_phi_e_affine", tag)) {
+      // zero crossing: Theta_i = Theta_c - intercept / slope, error by propagation
+      double be, ae;
+      const double b = par(*r, "intercept", &be), a = par(*r, "slope", &ae);
+      const double x0 = -b / a;
+      const double var = (be * be) / (a * a) + (b * b) * (ae * ae) / std::pow(a, 4) -
+                         2 * b / std::pow(a, 3) * r->covariance[0][1];
+      fj["theta_i"] = {{"value", theta_c + x0},
+                       {"stderr", std::sqrt(std::max(0.0, var) + theta_c_err * theta_c_err)},
+                       {"excess", x0},
+                       {"method", "zero of the affine fit of max over sigma of Phi_E against Theta - Theta_c"}};
+    }
+    doc["families"].push_back(fj);
+  }
+  doc["rock"] = {{"tensile_strength_Pa", opt.rock.tensile_strength}, {"young_Pa", opt.rock.young},
+                 {"k_v", opt.rock.k_v}, {"eps_v_J_per_m3", laws::eps_v(opt.rock)}};
+  doc["failures"] = out.failures;
+  out.tables["runs.dat"] = runs_dat.s.str();
+  out.tables["mpm.dat"] = mpm_dat.s.str();
+  out.tables["eq22_n_of_sigma.dat"] = n_dat.s.str();
+  out.tables["qs_vs_theta.dat"] = qs_theta.s.str();
+  out.tables["qs_vs_sigma.dat"] = qs_sigma.s.str();
+  out.tables["eq24_sigma0.dat"] = sigma0_dat.s.str();
+  out.tables["eq25_m_of_sigma.dat"] = m_dat.s.str();
+  out.tables["phie_vs_theta.dat"] = phi_theta.s.str();
+  out.tables["phie_vs_sigma.dat"] = phi_sigma.s.str();
+  out.tables["fig11_max_phie.dat"] = max_dat.s.str();
+  out.tables["table2.dat"] = table2.s.str();
+  out.tables["cover_function.dat"] = cover_dat.s.str();
+  out.tables["table3.dat"] = table3.s.str();
+  out.tables["fig14_cover_models.dat"] = fig14.s.str();
+  return out;
+}
+
+}  // namespace analysis

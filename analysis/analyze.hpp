@@ -1,0 +1,33 @@
+// From a table of runs to every fit of the paper (Eqs. 21-27, 32-34), as
+// JSON plus whitespace tables for gnuplot.
+#pragma once
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "laws.hpp"
+#include "summaries.hpp"
+
+namespace analysis {
+
+struct Options {
+  std::optional<double> theta_c;  // fix the threshold instead of fitting it
+  double tail_sigma_min = 1.0;    // Eq. 33 uses sigma above this
+  double exp_cover_phi = 1.0;     // phi of the exponential cover model (Fig. 14 curves)
+  laws::Rock rock;
+};
+
+struct Output {
+  nlohmann::json fits;                        // the fits.json document
+  std::map<std::string, std::string> tables;  // name.dat -> text
+  int failures = 0;
+};
+
+Output analyze(const Table& t, const Options& opt);
+
+// Fit result as JSON (law, subset, space, parameters with errors, covariance, chi2/dof...).
+nlohmann::json result_json(const fit::Result& r);
+
+}  // namespace analysis

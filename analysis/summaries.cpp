@@ -1,0 +1,106 @@
+// Summary reading (see summaries.hpp).
+#include "summaries.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace analysis {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+std::string fnv1a64_hex(const std::string& bytes) {
+  unsigned long long h = 1469598103934665603ull;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", h);
+  return buf;
+}
+
+namespace {
+double number(const json& j, const char* key, const std::string& file) {
+  if (!j.contains(key) || !j.at(key).is_number())
+    throw std::runtime_error(file + ": missing or non-numeric '" + key + "'");
+  return j.at(key).get<double>();
+}
+void mean_of(const json& j, const char* key, const std::string& file, double& mean, double& err) {
+  if (!j.contains(key)) throw std::runtime_error(file + ": missing '" + key + "'");
+  const json& m = j.at(key);
+  mean = m.at("mean").is_number() ? m.at("mean").get<double>() : std::nan("");
+  err = m.at("stderr").is_number() ? m.at("stderr").get<double>() : std::nan("");
+}
+}  // namespace
+
+Run run_from_summary(const json& j, const std::string& file) {
+  Run r;
+  r.file = file;
+  const json& p = j.at("parameters");
+  r.theta = number(p, "flow.shields", file);
+  r.sigma_nominal = number(p, "sediment.sigma", file);
+  r.chi = number(p, "bedrock.chi", file);
+  r.h_b = number(p, "bedrock.height", file);
+  r.g = number(p, "gravity", file);
+  r.rho_s = number(p, "pebble.density", file);
+  r.rho_w = number(p, "fluid.density", file);
+  r.radius = number(p, "pebble.radius", file);
+  r.sigma = number(j.at("derived"), "sigma_actual", file);
+  mean_of(j, "Q_s", file, r.q_s, r.q_s_err);
+  mean_of(j, "Phi_E", file, r.phi_e, r.phi_e_err);
+  mean_of(j, "cover", file, r.cover, r.cover_err);
+  return r;
+}
+
+Table read_summaries(const std::vector<std::string>& paths) {
+  std::vector<std::string> files;
+  for (const auto& p : paths) {
+    if (fs::is_directory(p)) {
+      for (const auto& e : fs::recursive_directory_iterator(p)) {
+        const std::string name = e.path().string();
+        if (e.is_regular_file() && name.size() > 13 && name.substr(name.size() - 13) == ".summary.json")
+          files.push_back(name);
+      }
+    } else if (fs::is_regular_file(p)) {
+      files.push_back(p);
+    } else {
+      throw std::runtime_error(p + ": no such file or directory");
+    }
+  }
+  std::sort(files.begin(), files.end());
+  Table t;
+  for (const auto& f : files) {
+    std::ifstream in(f, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string bytes = ss.str();
+    json j;
+    try {
+      j = json::parse(bytes);
+    } catch (const json::parse_error& e) {
+      t.skipped.push_back(f + ": not valid JSON");
+      continue;
+    }
+    const std::string status = j.value("status", "?");
+    if (status != "completed") {
+      t.skipped.push_back(f + ": run status '" + status + "'");
+      continue;
+    }
+    try {
+      Run r = run_from_summary(j, f);
+      r.hash = fnv1a64_hex(bytes);
+      t.runs.push_back(r);
+    } catch (const std::exception& e) {
+      t.skipped.push_back(e.what());
+    }
+  }
+  return t;
+}
+
+}  // namespace analysis

@@ -1,0 +1,34 @@
+// Reading the engine's run summaries into a table of runs.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace analysis {
+
+struct Run {
+  std::string file;
+  std::string hash;  // FNV-1a 64 of the file's bytes, hex
+  double theta = 0, sigma = 0, chi = 0, h_b = 0;  // sigma: realised N pi R^2 / (W L)
+  double sigma_nominal = 0;                      // as requested (groups runs)
+  double q_s = 0, q_s_err = 0;                   // kg/(m s)
+  double phi_e = 0, phi_e_err = 0;               // W/m^2
+  double cover = 0, cover_err = 0;
+  double g = 9.8, rho_s = 2500, rho_w = 1000, radius = 0.05;
+};
+
+struct Table {
+  std::vector<Run> runs;
+  std::vector<std::string> skipped;  // "file: why"
+};
+
+// Files and directories (searched recursively for *.summary.json).
+Table read_summaries(const std::vector<std::string>& paths);
+
+// Run from one summary's JSON; throws std::runtime_error naming the missing field.
+Run run_from_summary(const nlohmann::json& j, const std::string& file);
+
+std::string fnv1a64_hex(const std::string& bytes);
+
+}  // namespace analysis

@@ -1,0 +1,286 @@
+// The analysis tools on synthetic data from known parameters.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "analyze.hpp"
+#include "laws.hpp"
+#include "scene.hpp"  // bedload::Rng, a portable generator
+
+using laws::Points;
+
+namespace {
+
+struct Noise {
+  bedload::Rng rng;
+  explicit Noise(std::uint64_t seed) : rng(seed) {}
+  double normal() {
+    const double u1 = rng.uniform() + 1e-300, u2 = rng.uniform();
+    return std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
+  }
+};
+
+// y = f(x) with relative noise rel (and that as its standard error)
+Points synth(const std::vector<double>& x, const std::function<double(double)>& f, double rel,
+             Noise& nz) {
+  Points p;
+  for (double v : x) {
+    const double y = f(v);
+    p.x.push_back(v);
+    p.y.push_back(y * (1 + rel * nz.normal()));
+    p.sigma.push_back(rel * y);
+  }
+  return p;
+}
+
+std::vector<double> range(double a, double b, int n) {
+  std::vector<double> v;
+  for (int i = 0; i < n; ++i) v.push_back(a + (b - a) * i / (n - 1));
+  return v;
+}
+
+double value(const fit::Result& r, const std::string& name, double* err) {
+  for (size_t i = 0; i < r.names.size(); ++i)
+    if (r.names[i] == name) {
+      *err = r.stderr_[i];
+      return r.value[i];
+    }
+  ADD_FAILURE() << "no parameter " << name;
+  return 0;
+}
+
+#define EXPECT_WITHIN_3_SIGMA(r, name, truth)                                          \
+  do {                                                                                  \
+    double e_;                                                                          \
+    const double v_ = value(r, name, &e_);                                              \
+    EXPECT_LT(std::fabs(v_ - (truth)), 3 * e_) << name << " = " << v_ << " +- " << e_;  \
+    EXPECT_LT(e_, 0.5 * std::fabs(truth) + 1e-12) << name << " error implausibly large";  \
+  } while (0)
+
+}  // namespace
+
+TEST(Fits, PowerLawRecoversExponentInLogLogSpace) {
+  Noise nz(1);
+  const Points p = synth(range(0.005, 0.1, 12), [](double x) { return 900 * std::pow(x, 1.5); }, 0.05, nz);
+  const fit::Result r = laws::fit_power_law(p, "eq22_power_law", "synthetic");
+  EXPECT_EQ(r.space, "log-log");
+  EXPECT_WITHIN_3_SIGMA(r, "n", 1.5);
+  EXPECT_WITHIN_3_SIGMA(r, "ln_a", std::log(900.0));
+  EXPECT_EQ(r.dof, 10);
+}
+
+TEST(Fits, PowerLawStandardErrorsHaveTheRightCoverage) {
+  // over many seeds, |n - 1.5| < 1 sigma about 68 % and < 2 sigma about 95 % of the time
+  int in1 = 0, in2 = 0;
+  const int trials = 400;
+  for (int s = 0; s < trials; ++s) {
+    Noise nz(100 + s);
+    const Points p = synth(range(0.005, 0.1, 10), [](double x) { return 50 * std::pow(x, 1.5); }, 0.1, nz);
+    const fit::Result r = laws::fit_power_law(p, "eq22_power_law", "coverage");
+    double e;
+    const double n = value(r, "n", &e);
+    in1 += std::fabs(n - 1.5) < e;
+    in2 += std::fabs(n - 1.5) < 2 * e;
+  }
+  // t distribution with 8 dof: 66 % and 92 %; binomial spread over 400 trials ~ 2.4 %
+  EXPECT_NEAR(in1 / double(trials), 0.66, 0.07);
+  EXPECT_NEAR(in2 / double(trials), 0.92, 0.04);
+}
+
+TEST(Fits, ThresholdFitRecoversThetaCWithZeroFluxPoints) {
+  Noise nz(2);
+  Points p;
+  for (double th : range(0.0, 0.11, 23)) {
+    const double q = laws::power_law(th - 0.012, 2500, 1.5);
+    const double err = 0.03 * q + 0.05;
+    p.x.push_back(th);
+    p.y.push_back(std::max(0.0, q + err * nz.normal()));
+    p.sigma.push_back(err);
+  }
+  const fit::Result r = laws::fit_threshold(p, "synthetic");
+  EXPECT_WITHIN_3_SIGMA(r, "theta_c", 0.012);
+  EXPECT_WITHIN_3_SIGMA(r, "n", 1.5);
+}
+
+TEST(Fits, CoverSaturationRecoversQtAndSigma0) {
+  Noise nz(3);
+  const Points p = synth(range(0.1, 4, 15), [](double s) { return laws::cover_saturation(s, 60, 0.9); }, 0.03, nz);
+  const fit::Result r = laws::fit_cover_saturation(p, "synthetic");
+  EXPECT_WITHIN_3_SIGMA(r, "Q_t", 60.0);
+  EXPECT_WITHIN_3_SIGMA(r, "sigma0", 0.9);
+}
+
+TEST(Fits, AffineRecoversSlopeAndIntercept) {
+  Noise nz(4);
+  Points p;
+  for (double x : range(0.015, 0.071, 4)) {
+    p.x.push_back(x);
+    p.y.push_back(20 * x + 0.05 + 0.02 * nz.normal());
+    p.sigma.push_back(0.02);
+  }
+  const fit::Result r = laws::fit_affine(p, "eq24_sigma0_affine", "synthetic");
+  EXPECT_WITHIN_3_SIGMA(r, "slope", 20.0);
+  EXPECT_WITHIN_3_SIGMA(r, "intercept", 0.05);
+}
+
+TEST(Fits, ToolCoverRecoversTable2LikeParametersAndBeatsForcedP1) {
+  Noise nz(5);
+  const Points p = synth(range(0.1, 3.0, 25), [](double s) { return laws::tool_cover(s, 5000, 2.7, 0.19); }, 0.05, nz);
+  const fit::Result r = laws::fit_tool_cover(p, "synthetic");
+  EXPECT_WITHIN_3_SIGMA(r, "p", 2.7);
+  EXPECT_WITHIN_3_SIGMA(r, "gamma", 0.19);
+  EXPECT_WITHIN_3_SIGMA(r, "Psi", 5000.0);
+  const double one = 1;
+  const fit::Result r1 = laws::fit_tool_cover(p, "synthetic", &one);
+  EXPECT_GT(r1.reduced_chi2(), 10 * r.reduced_chi2());
+}
+
+TEST(Fits, CoverTailRecoversPhiPrimeAboveSigmaOne) {
+  Noise nz(6);
+  const double s0 = 0.7;
+  const Points p = synth(range(0.2, 4, 20), [&](double s) { return laws::cover_tail(s, 0.8, 4.65, s0); }, 0.04, nz);
+  const fit::Result r = laws::fit_cover_tail(p, s0, 1.0, "synthetic");
+  EXPECT_WITHIN_3_SIGMA(r, "phi_prime", 4.65);
+  EXPECT_WITHIN_3_SIGMA(r, "ln_A", std::log(0.8));
+  EXPECT_LT(r.n_points, 20);  // points at sigma <= 1 were left out
+  EXPECT_FALSE(r.notes.empty());
+}
+
+TEST(Fits, MeyerPeterMullerMatchesItsFormula) {
+  const laws::Scene s;
+  // 8 rho_s sqrt(1.5 g d^3) (0.083 - 0.047)^1.5 with d = 0.1 m
+  EXPECT_NEAR(laws::mpm(0.083, 0.047, s), 8 * 2500 * std::sqrt(1.5 * 9.8 * 1e-3) * std::pow(0.036, 1.5), 1e-9);
+  EXPECT_EQ(laws::mpm(0.04, 0.047, s), 0.0);
+  EXPECT_GT(laws::mpm(0.04, 0.012, s), 0.0);
+}
+
+TEST(Fits, IncisionReproducesThePapersExample) {
+  const laws::Rock rock;
+  EXPECT_NEAR(laws::eps_v(rock), 4.9e8, 1.0);
+  const double i = laws::incision_rate(40, rock);
+  EXPECT_NEAR(i * laws::kSecondsPerYear, 2.58, 0.005);  // m/yr
+  EXPECT_NEAR(i * 86400 * 1e3, 7.05, 0.005);            // mm/day
+}
+
+TEST(Fits, ComparisonModelsAndMillMapping) {
+  EXPECT_DOUBLE_EQ(laws::linear_cover(0.25), 0.75);
+  EXPECT_DOUBLE_EQ(laws::linear_cover(1.5), 0.0);
+  EXPECT_DOUBLE_EQ(laws::exponential_cover(0.5, 2.0), std::exp(-1.0));
+  EXPECT_NEAR(laws::mill_sigma(0.15, 2500, 0.0057, 0.2), 6 * 0.15 / (2500 * M_PI * 0.0057 * 0.04), 1e-12);
+}
+
+// ---- hard cases ---------------------------------------------------------------
+
+TEST(FitsHard, PowerLawJustAboveThresholdStillFitsOrFailsClearly) {
+  Noise nz(7);
+  const Points p = synth(range(1e-5, 2e-4, 8), [](double x) { return 900 * std::pow(x, 1.5); }, 0.05, nz);
+  const fit::Result r = laws::fit_power_law(p, "eq22_power_law", "near-threshold");
+  EXPECT_WITHIN_3_SIGMA(r, "n", 1.5);
+}
+
+TEST(FitsHard, AllZeroFluxIsReportedNotLogged) {
+  Points p{{0.005, 0.01, 0.02}, {0, 0, 0}, {0.1, 0.1, 0.1}};
+  try {
+    laws::fit_power_law(p, "eq22_power_law", "sigma=0.1");
+    FAIL() << "no exception";
+  } catch (const fit::FitError& e) {
+    const std::string w = e.what();
+    EXPECT_NE(w.find("eq22_power_law [sigma=0.1]"), std::string::npos) << w;
+    EXPECT_NE(w.find("only 0 points"), std::string::npos) << w;
+  }
+  EXPECT_THROW(laws::fit_threshold({{0.0, 0.01}, {0, 0}, {0, 0}}, "s"), fit::FitError);
+}
+
+TEST(FitsHard, SingleSigmaPointCannotFitTwoParameters) {
+  try {
+    laws::fit_cover_saturation({{0.5}, {10}, {1}}, "theta=0.083");
+    FAIL() << "no exception";
+  } catch (const fit::FitError& e) {
+    EXPECT_NE(std::string(e.what()).find("only 1 points for 2 parameters"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FitsHard, NaNInInputIsRejectedWithItsIndex) {
+  Points p{{0.01, 0.02, 0.03}, {1, std::nan(""), 3}, {0.1, 0.1, 0.1}};
+  try {
+    laws::fit_affine(p, "eq24_sigma0_affine", "x");
+    FAIL() << "no exception";
+  } catch (const fit::FitError& e) {
+    EXPECT_NE(std::string(e.what()).find("point 1 is not finite"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FitsHard, DuplicatedPointsGiveTheSameFit) {
+  Noise nz(8);
+  Points p = synth(range(0.005, 0.1, 8), [](double x) { return 900 * std::pow(x, 1.5); }, 0.05, nz);
+  const fit::Result r = laws::fit_power_law(p, "eq22_power_law", "once");
+  Points d = p;
+  d.x.insert(d.x.end(), p.x.begin(), p.x.end());
+  d.y.insert(d.y.end(), p.y.begin(), p.y.end());
+  d.sigma.insert(d.sigma.end(), p.sigma.begin(), p.sigma.end());
+  const fit::Result r2 = laws::fit_power_law(d, "eq22_power_law", "twice");
+  EXPECT_NEAR(r2.value[1], r.value[1], 1e-8);
+  EXPECT_LT(r2.stderr_[1], r.stderr_[1]);
+}
+
+TEST(FitsHard, DegenerateParametersAreReportedQuickly) {
+  // every point at the same x: slope and intercept cannot be separated
+  Points p{{0.05, 0.05, 0.05, 0.05}, {1.0, 1.1, 0.9, 1.05}, {0.1, 0.1, 0.1, 0.1}};
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_THROW(laws::fit_affine(p, "eq24_sigma0_affine", "degenerate"), fit::FitError);
+  // and a nearly degenerate one: x spread by 1e-9
+  Points q{{0.05, 0.05 + 1e-9, 0.05 + 2e-9, 0.05 + 3e-9}, {1.0, 1.1, 0.9, 1.05}, {0.1, 0.1, 0.1, 0.1}};
+  try {
+    laws::fit_affine(q, "eq24_sigma0_affine", "nearly");
+    FAIL() << "no exception";
+  } catch (const fit::FitError& e) {
+    EXPECT_NE(std::string(e.what()).find("degenerate"), std::string::npos) << e.what();
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+}
+
+// ---- the whole chain on a synthetic study ---------------------------------------
+
+TEST(FitsChain, AnalyzeRecoversThresholdAndSigma0) {
+  // Runs generated from Eqs. 23 and 27 with Theta_c = 0.012 and sigma0 = 0.6
+  // for every Theta, so that Eq. 22 holds exactly at each sigma too (with
+  // sigma0 = a (Theta - Theta_c), Eqs. 22 and 23 cannot both hold: the
+  // threshold fit is then biased by about 0.0015; see README).
+  Noise nz(9);
+  analysis::Table t;
+  for (double th : {0.0, 0.006, 0.010, 0.014, 0.027, 0.043, 0.061, 0.083, 0.11})
+    for (double s : {0.1, 0.2, 0.3, 0.5, 0.7, 1.0, 1.5, 2.0, 2.5, 3.0, 4.0}) {
+      analysis::Run r;
+      r.file = "synthetic";
+      r.theta = th;
+      r.sigma = r.sigma_nominal = s;
+      r.chi = 0.36;
+      r.h_b = 0.04;
+      const double ex = th - 0.012;
+      const double qt = laws::power_law(ex, 3000, 1.5);
+      const double q = ex > 0 ? laws::cover_saturation(s, qt, 0.6) : 0.0;
+      r.q_s_err = 0.03 * q + 1e-3;
+      r.q_s = std::max(0.0, q + r.q_s_err * nz.normal());
+      const double phi = ex > 0 ? laws::tool_cover(s, 4000 * ex, 2.5, 0.2) : 0.0;
+      r.phi_e_err = 0.04 * phi + 1e-3;
+      r.phi_e = std::max(0.0, phi + r.phi_e_err * nz.normal());
+      t.runs.push_back(r);
+    }
+  const analysis::Output o = analysis::analyze(t, {});
+  const auto& fam = o.fits["families"][0];
+  const double tc = fam["theta_c"]["value"], tce = fam["theta_c"]["stderr"];
+  EXPECT_LT(std::fabs(tc - 0.012), 3 * tce) << tc << " +- " << tce;
+  bool found = false;
+  for (const auto& f : o.fits["fits"])
+    if (f["law"] == "eq24_sigma0_affine" && f["ok"] == true) {
+      found = true;
+      const double a = f["parameters"]["slope"]["value"], ae = f["parameters"]["slope"]["stderr"];
+      const double b = f["parameters"]["intercept"]["value"], be = f["parameters"]["intercept"]["stderr"];
+      EXPECT_LT(std::fabs(a), 3 * ae) << a << " +- " << ae;
+      EXPECT_LT(std::fabs(b - 0.6), 3 * be) << b << " +- " << be;
+    }
+  EXPECT_TRUE(found);
+  EXPECT_FALSE(o.tables.at("table2.dat").empty());
+  EXPECT_NE(o.tables.at("runs.dat").find("# theta excess sigma"), std::string::npos);
+}
