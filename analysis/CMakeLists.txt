@@ -1,4 +1,4 @@
-add_library(bedload_analysis STATIC fit.cpp laws.cpp summaries.cpp analyze.cpp)
+add_library(bedload_analysis STATIC fit.cpp laws.cpp summaries.cpp analyze.cpp check.cpp)
 target_include_directories(bedload_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bedload_analysis PUBLIC GSL::gsl nlohmann_json::nlohmann_json)
 
@@ -6,3 +6,6 @@ add_executable(bedload-fit bedload_fit.cpp)
 target_include_directories(bedload-fit PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(bedload-fit PRIVATE bedload_analysis)
 add_dependencies(bedload-fit bedload_version)
+
+add_executable(bedload-check bedload_check.cpp)
+target_link_libraries(bedload-check PRIVATE bedload_analysis)

@@ -116,6 +116,17 @@ Output analyze(const Table& t, const Options& opt) {
   DatTable cover_dat("sigma F F_err C C_err   blocks: theta (Eq. 32, Fig. 15); then eq33 curves");
   DatTable table3("theta excess A A_err phi_prime phi_prime_err sigma0   (Table 3)");
   DatTable fig14("sigma F_linear F_exponential F_eq33   blocks: theta (Eqs. 2, 3, 33)");
+  // fitted curves, one block per group in the order of the data blocks (empty if the fit failed)
+  DatTable c22("excess Q_s   Eq. 22 fit, blocks: sigma");
+  DatTable c25("excess Phi_E   Eq. 25 fit, blocks: sigma");
+  DatTable c23("sigma Q_s   Eq. 23 fit, blocks: theta");
+  DatTable c27("sigma Phi_E Phi_E_p1   Eq. 27 fit (free p, p = 1), blocks: theta");
+  DatTable c33("sigma F   Eq. 33 fit, blocks: theta");
+  auto log_grid = [](double a, double b, int n) {
+    std::vector<double> v;
+    for (int i = 0; i < n; ++i) v.push_back(a * std::pow(b / a, i / (n - 1.0)));
+    return v;
+  };
 
   for (const Family& fam : fams) {
     const std::string tag = "chi=" + fmt("%g", fam.chi) + ",h_b=" + fmt("%g", fam.h_b);
@@ -243,16 +254,24 @@ Output analyze(const Table& t, const Options& opt) {
         qs_theta.row({r.theta - theta_c, r.q_s, r.q_s_err});
         phi_theta.row({r.theta - theta_c, r.phi_e, r.phi_e_err});
       }
+      double xmax = 0;
+      for (double v : q.x) xmax = std::max(xmax, v);
+      c22.block("sigma = " + fmt("%g", s));
+      c25.block("sigma = " + fmt("%g", s));
       if (auto r = attempt([&] { return laws::fit_power_law(q, "eq22_power_law", sub); }, "eq22_power_law", sub)) {
         double la_e, n_e;
         const double la = par(*r, "ln_a", &la_e), n = par(*r, "n", &n_e);
         n_dat.row({s, std::exp(la), std::exp(la) * la_e, n, n_e});
+        if (xmax > 0)
+          for (double x : log_grid(1e-3, xmax, 40)) c22.row({x, laws::power_law(x, std::exp(la), n)});
       }
       if (auto r = attempt([&] { return laws::fit_power_law(e, "eq25_power_law", sub); }, "eq25_power_law", sub)) {
         double la_e, m_e;
         const double la = par(*r, "ln_a", &la_e), m = par(*r, "n", &m_e);
         m_dat.row({s, std::exp(la), std::exp(la) * la_e, m, m_e});
         m_of_sigma.x.push_back(s); m_of_sigma.y.push_back(m); m_of_sigma.sigma.push_back(m_e);
+        if (xmax > 0)
+          for (double x : log_grid(1e-3, xmax, 40)) c25.row({x, laws::power_law(x, std::exp(la), m)});
       }
     }
     attempt([&] { return laws::fit_affine(m_of_sigma, "eq25_m_linear_in_sigma", tag); }, "eq25_m_linear_in_sigma", tag);
@@ -280,6 +299,11 @@ Output analyze(const Table& t, const Options& opt) {
           cover_dat.row({r.sigma, F, Fe, r.cover, r.cover_err});
         }
       }
+      c23.block("theta = " + fmt("%g", th));
+      c27.block("theta = " + fmt("%g", th));
+      c33.block("theta = " + fmt("%g", th));
+      double smax = 0;
+      for (double v : q.x) smax = std::max(smax, v);
       if (ex <= 0) continue;  // below the threshold: no transport laws
       if (best > 0 && rs.size() >= 2) {
         max_pts.x.push_back(ex); max_pts.y.push_back(best); max_pts.sigma.push_back(best_err);
@@ -293,6 +317,7 @@ Output analyze(const Table& t, const Options& opt) {
         s0_pts.x.push_back(ex); s0_pts.y.push_back(sigma0); s0_pts.sigma.push_back(s0e);
         qt_pts.x.push_back(ex); qt_pts.y.push_back(qt); qt_pts.sigma.push_back(qte);
         sigma0_dat.row({ex, sigma0, s0e, qt, qte});
+        for (int i = 0; i <= 80; ++i) c23.row({smax * i / 80.0, laws::cover_saturation(smax * i / 80.0, qt, sigma0)});
       }
       auto tool = attempt([&] { return laws::fit_tool_cover(e, sub); }, "eq27_tool_cover", sub);
       const double one = 1.0;
@@ -302,6 +327,15 @@ Output analyze(const Table& t, const Options& opt) {
         const double p = par(*tool, "p", &pe), g = par(*tool, "gamma", &ge), psi = par(*tool, "Psi", &psie);
         const size_t ip = 1, ig = 2;
         const double var = g * g * pe * pe + p * p * ge * ge + 2 * p * g * tool->covariance[ip][ig];
+        // sigma_m = p gamma, recorded with the fit for the checks
+        for (auto& fj : doc["fits"])
+          if (fj["law"] == "eq27_tool_cover" && fj["subset"] == sub)
+            fj["derived"] = {{"sigma_m", {{"value", p * g}, {"stderr", std::sqrt(std::max(0.0, var))}}}};
+        for (int i = 1; i <= 80; ++i) {
+          const double x = smax * i / 80.0;
+          c27.row({x, laws::tool_cover(x, psi, p, g),
+                   tool1 ? laws::tool_cover(x, tool1->value[0], 1.0, tool1->value[1]) : std::nan("")});
+        }
         table2.row({th, ex, psi, psie, p, pe, g, ge, p * g, std::sqrt(std::max(0.0, var)),
                     tool->reduced_chi2(), tool1 ? tool1->reduced_chi2() : std::nan("")});
       }
@@ -311,6 +345,10 @@ Output analyze(const Table& t, const Options& opt) {
           double lae, ppe;
           const double la = par(*r, "ln_A", &lae), pp = par(*r, "phi_prime", &ppe);
           table3.row({th, ex, std::exp(la), std::exp(la) * lae, pp, ppe, sigma0});
+          for (int i = 0; i <= 40; ++i) {
+            const double x = opt.tail_sigma_min + (smax - opt.tail_sigma_min) * i / 40.0;
+            c33.row({x, laws::cover_tail(x, std::exp(la), pp, sigma0)});
+          }
           fig14.block("theta = " + fmt("%g", th));
           for (double s = 0.02; s <= 4.0001; s += 0.02) {
             const double ratio = 1 - std::exp(-s / sigma0);
@@ -358,6 +396,11 @@ Output analyze(const Table& t, const Options& opt) {
   out.tables["cover_function.dat"] = cover_dat.s.str();
   out.tables["table3.dat"] = table3.s.str();
   out.tables["fig14_cover_models.dat"] = fig14.s.str();
+  out.tables["curves_eq22.dat"] = c22.s.str();
+  out.tables["curves_eq25.dat"] = c25.s.str();
+  out.tables["curves_eq23.dat"] = c23.s.str();
+  out.tables["curves_eq27.dat"] = c27.s.str();
+  out.tables["curves_eq33.dat"] = c33.s.str();
   return out;
 }
 

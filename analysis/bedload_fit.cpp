@@ -20,7 +20,7 @@ namespace {
 const char* kUsage = R"(bedload-fit - fit the paper's laws (Eqs. 21-27, 32-33) to run summaries
 
 usage:
-  bedload-fit SUMMARY_OR_DIR... [--out fits.json] [--tables DIR] [--theta-c X]
+  bedload-fit SUMMARY_OR_DIR... [--out fits.json] [--tables DIR] [--theta-c X | --theta-c-from FITS]
               [--tail-sigma-min S] [--exp-cover-phi PHI] [--keep-going]
               [--tensile-strength PA] [--young PA] [--kv K]
   bedload-fit incision --phi-e W_PER_M2 [--tensile-strength PA] [--young PA] [--kv K]
@@ -128,6 +128,15 @@ int main(int argc, char** argv) {
       if (a[i] == "--out") { if (i + 1 >= a.size()) throw std::invalid_argument("--out needs a value"); out_path = a[++i]; }
       else if (a[i] == "--tables") { if (i + 1 >= a.size()) throw std::invalid_argument("--tables needs a value"); tables_dir = a[++i]; }
       else if (a[i] == "--theta-c") opt.theta_c = number_arg(a, i);
+      else if (a[i] == "--theta-c-from") {
+        if (i + 1 >= a.size()) throw std::invalid_argument("--theta-c-from needs a fits.json");
+        std::ifstream in(a[++i]);
+        if (!in) throw std::invalid_argument(a[i] + ": cannot open");
+        const json f = json::parse(in);
+        for (const auto& fam : f.at("families"))
+          if (fam.contains("theta_c")) { opt.theta_c = fam["theta_c"]["value"].get<double>(); break; }
+        if (!opt.theta_c) throw std::invalid_argument(a[i] + ": holds no theta_c");
+      }
       else if (a[i] == "--tail-sigma-min") opt.tail_sigma_min = number_arg(a, i);
       else if (a[i] == "--exp-cover-phi") opt.exp_cover_phi = number_arg(a, i);
       else if (a[i] == "--keep-going") keep_going = true;

@@ -49,7 +49,7 @@ inline ContactForce contact_force(const ContactLaw& law, double nx, double ny, d
   const double half_travel = 0.5 * std::fabs(delta_dot) * law.edge_dt;
   if (delta < half_travel) {  // within half a step of an edge (rare)
     w = half_travel > 0 ? 0.5 + 0.5 * delta / half_travel : (delta > 0 ? 1.0 : 0.0);
-    w = std::fmin(1.0, std::fmax(0.0, w));
+    w = w < 0.0 ? 0.0 : (w > 1.0 ? 1.0 : w);  // ternaries: std::fmin is a libm call here
     damping *= w;
   }
   const double spring = delta > 0 ? law.k * delta : 0.0;
@@ -61,7 +61,8 @@ inline ContactForce contact_force(const ContactLaw& law, double nx, double ny, d
   double friction_power = 0;
   if (s2 > 0) {
     const double s = std::sqrt(s2);
-    const double t = std::fmin(law.g_t * s, law.mu * std::fabs(normal));
+    const double cap = law.mu * std::fabs(normal), viscous = law.g_t * s;
+    const double t = viscous < cap ? viscous : cap;
     const double scale = t / s;
     fx -= scale * sx;
     fy -= scale * sy;

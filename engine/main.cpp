@@ -14,6 +14,8 @@
 #include "manifest.hpp"
 #include "output_h5.hpp"
 #include "run.hpp"
+#include "series_text.hpp"
+#include "study.hpp"
 #include "version.hpp"
 
 using namespace bedload;
@@ -33,6 +35,7 @@ usage:
   bedload validate MANIFEST.json [--set key=value ...]
   bedload info MANIFEST.json [--set key=value ...] [--json]
   bedload keys [--markdown]
+  bedload expand STUDY.json --out-dir DIR [--name NAME]
   bedload --help | --version
 
 run       simulate and write FILE.h5 (default: MANIFEST with .h5) and a summary
@@ -40,13 +43,15 @@ run       simulate and write FILE.h5 (default: MANIFEST with .h5) and a summary
 validate  check the manifest only; exit 0, or 2 with a message naming the key
 info      print the derived quantities (N, N_b, m, U*, Gamma, T_coll, e, dt/T_coll, steps)
 keys      list every manifest key with its default, range and unit
+expand    turn a study (base manifest + swept keys) into DIR/runs/pNNNN.json and
+          DIR/points.mk for make (see pipeline/README.md)
 
 exit codes: 0 ok, 1 runtime error, 2 bad usage or manifest, 3 numerical blow-up,
             4 interrupted (partial results written)
 )";
 
 struct Cli {
-  std::string command, manifest, out, summary;
+  std::string command, manifest, out, summary, out_dir, name;
   std::vector<std::string> sets;
   bool quiet = false, as_json = false, markdown = false;
 };
@@ -66,6 +71,8 @@ Cli parse(int argc, char** argv) {
     else if (a[i] == "--set") c.sets.push_back(value("--set"));
     else if (a[i].rfind("--set=", 0) == 0) c.sets.push_back(a[i].substr(6));
     else if (a[i] == "--quiet") c.quiet = true;
+    else if (a[i] == "--out-dir") c.out_dir = value("--out-dir");
+    else if (a[i] == "--name") c.name = value("--name");
     else if (a[i] == "--json") c.as_json = true;
     else if (a[i] == "--markdown") c.markdown = true;
     else if (!a[i].empty() && a[i][0] == '-') throw ManifestError("unknown option " + a[i]);
@@ -200,6 +207,9 @@ int run_command(const Cli& c) {
   r.summary = summary;
   write_run_h5(out, r, {l.text, l.resolved, prov_done});
   write_json_atomic(summary_path, summary);
+  write_series_text(replace_extension(out, ""), r,
+                    "bedload " + std::string(BEDLOAD_VERSION) + " (" + BEDLOAD_GIT_DESCRIBE + ") " + c.manifest +
+                        " seed " + std::to_string(p.seed));
   if (p.progress || r.status != "completed") {
     const json& s = r.summary;
     std::fprintf(stderr,
@@ -238,6 +248,19 @@ int main(int argc, char** argv) {
     }
     if (c.command == "info") {
       print_info(load(c), c.as_json);
+      return 0;
+    }
+    if (c.command == "expand") {
+      if (c.manifest.empty() || c.out_dir.empty())
+        throw ManifestError("expand needs STUDY.json and --out-dir DIR");
+      std::string name = c.name;
+      if (name.empty()) {
+        name = c.manifest.substr(c.manifest.find_last_of('/') + 1);
+        name = name.substr(0, name.find('.'));
+      }
+      const auto points = expand_study(load_json_file(c.manifest), c.manifest);
+      write_study(points, name, c.out_dir);
+      std::cout << c.manifest << ": " << points.size() << " runs -> " << c.out_dir << "/points.mk\n";
       return 0;
     }
     if (c.command == "keys") {

@@ -37,6 +37,7 @@ const std::vector<KeySpec>& manifest_keys() {
       {"flow.feedback", KeyType::Boolean, "true", 0, 0, "-", "V_f = 0 in slices where phi >= phi_b (Sect. 2.3)", nullptr},
       {"flow.feedback_counts_fixed", KeyType::Boolean, "false", 0, 0, "-", "roughness spheres count in phi (MODEL: mobile only)", nullptr},
       {"flow.phi_b", KeyType::Number, "0.5", 0, 1, "-", "solid-fraction threshold phi_b", nullptr},
+      {"flow.solid_fraction_moments", KeyType::Boolean, "true", 0, 0, "-", "exact O(N) moment method for phi when 2R/slice is whole (else slice sweep); same numbers to rounding", nullptr},
       {"flow.slice_over_radius", KeyType::Number, "0.285714285714285714", 0.01, 10, "-", "slice height / R (paper R/3.5)", nullptr},
       {"contact.stiffness", KeyType::Number, "2e8", 1e2, 1e12, "N/m", "k, Eq. 8", nullptr},
       {"contact.damping_mode", KeyType::Choice, "\"bedrock_restitution\"", 0, 0, "-", "how Gamma is set (MODEL Contacts)", "bedrock_restitution|per_pair_restitution|literal"},
@@ -55,9 +56,21 @@ const std::vector<KeySpec>& manifest_keys() {
       {"output.snapshot_interval", KeyType::Number, "1.0", 0, 1e6, "s", "particle snapshots (0: final state only)", nullptr},
       {"output.cover_threshold", KeyType::Number, "0.1", 0, 1, "-", "static if speed < this x the largest speed, Eq. 18", nullptr},
       {"output.progress", KeyType::Boolean, "true", 0, 0, "-", "progress lines on stderr for runs longer than a few seconds", nullptr},
+      {"fidelity", KeyType::Choice, "\"custom\"", 0, 0, "-", "preset of time.dt, time.duration, time.transient (keys given explicitly win); see README, Fidelity presets", "custom|paper|standard|fast"},
       {"seed", KeyType::Integer, "1", 0, 9.007199254740992e15, "-", "random seed (roughness placement)", nullptr},
   };
   return keys;
+}
+
+// Fidelity presets: defaults for the keys that trade cost against error,
+// chosen from the speed-against-error study (README, Fidelity presets).
+const std::vector<std::pair<std::string, std::vector<std::pair<std::string, double>>>>& presets() {
+  static const std::vector<std::pair<std::string, std::vector<std::pair<std::string, double>>>> p = {
+      {"paper", {{"time.dt", 1e-6}, {"time.duration", 60.0}, {"time.transient", 5.0}}},
+      {"standard", {{"time.dt", 5e-6}, {"time.duration", 30.0}, {"time.transient", 5.0}}},
+      {"fast", {{"time.dt", 1e-5}, {"time.duration", 15.0}, {"time.transient", 4.0}}},
+  };
+  return p;
 }
 
 namespace {
@@ -181,6 +194,12 @@ json resolve_manifest(const json& input, const std::string& origin) {
   if (given.count("sediment.sigma") && given.count("sediment.count") &&
       given["sediment.count"].get<double>() >= 0)
     throw ManifestError(origin + ": give one of 'sediment.sigma' and 'sediment.count', not both");
+  if (given.count("fidelity") && given["fidelity"] != "custom") {
+    for (const auto& [name, values] : presets())
+      if (given["fidelity"] == name)
+        for (const auto& [key, v] : values)
+          if (!given.count(key)) given[key] = v;
+  }
   json resolved = json::object();
   for (const auto& k : manifest_keys()) {
     auto it = given.find(k.name);
@@ -212,6 +231,7 @@ Params params_from_resolved(const json& r, const std::string& origin) {
   p.feedback_counts_fixed = flag("flow.feedback_counts_fixed");
   p.phi_b = num("flow.phi_b");
   p.slice_over_radius = num("flow.slice_over_radius");
+  p.solid_fraction_moments = flag("flow.solid_fraction_moments");
   p.stiffness = num("contact.stiffness");
   const std::string mode = r.at("contact.damping_mode").get<std::string>();
   p.damping_mode = mode == "literal"                ? DampingMode::Literal

@@ -32,6 +32,9 @@ struct KeySpec {
 
 const std::vector<KeySpec>& manifest_keys();
 
+// Named presets: (name, [(key, value)]) applied where a manifest sets "fidelity".
+const std::vector<std::pair<std::string, std::vector<std::pair<std::string, double>>>>& presets();
+
 // Flattened, fully resolved manifest (every key, defaults filled in).
 nlohmann::json resolve_manifest(const nlohmann::json& input, const std::string& origin);
 

@@ -42,6 +42,7 @@ struct Params {
   bool feedback_counts_fixed = false;  // roughness spheres count in phi
   double phi_b = 0;                // solid-fraction threshold
   double slice_over_radius = 0;    // slice height / R
+  bool solid_fraction_moments = true;  // exact moment method when 2R / slice is whole (step.cpp)
 
   // contacts
   double stiffness = 0;  // k, N/m

@@ -22,6 +22,9 @@ Model make_model(const Params& p) {
   m.sphere_law = {p.stiffness, m.d.pebble_sphere.gamma, p.friction, p.tangential_damping, edge};
   m.plane_law = {p.stiffness, m.d.pebble_plane.gamma, p.friction, p.tangential_damping, edge};
   m.edge_margin = p.edge_correction ? edge_margin(p.dt) : 0.0;
+  const double span = 2.0 / p.slice_over_radius;  // slices per diameter
+  m.slices_per_diameter =
+      std::fabs(span - std::round(span)) < 1e-9 && p.solid_fraction_moments ? static_cast<int>(std::round(span)) : 0;
   m.drag = {6 * kPi * p.viscosity * p.radius, 0.2 * p.density_fluid * kPi * p.radius * p.radius};
   m.rot_drag = 8 * kPi * p.viscosity * p.radius * p.radius * p.radius;
   m.inv_mass = 1.0 / m.d.mass;
@@ -38,6 +41,7 @@ void prepare_state(const Model& m, State& s) {
   s.flowing.assign(slices, 1);
   s.mask_lo = 0;  // the first update evaluates every slice
   s.mask_hi = slices - 1;
+
   // roughness spheres never move: their share of phi is computed once
   for (int k = 0; k < s.bed.n; ++k) deposit_sphere(s.phi_fixed, m.d.slice, s.bed.z[k], p.radius);
   const double slab = p.box_x * p.box_y * m.d.slice;
@@ -89,11 +93,79 @@ void kick_drift(const Model& m, State& s) {
   s.nl.drift_bound += dt * std::sqrt(vmax2);
 }
 
-// Solid fraction of slices (Sect. 2.3): exact slab-sphere volumes. A sphere
-// spans slices k0..k1; only its two end boundaries can clip (below z = 0 or
-// above the table), inner boundaries use the cap volume pi t^2 (3r - t) / 3.
-void update_solid_fraction(const Model& m, State& s) {
-  if (!m.p.feedback) return;  // the profile stays logarithmic everywhere
+// Solid fraction of slices (Sect. 2.3): exact slab-sphere volumes.
+//
+// The cumulative volume of a sphere below a plane at height t above its
+// bottom is (pi/3) t^2 (3r - t). When the diameter spans a whole number of
+// slices (2R = 7 slices for the paper's R/3.5), every pebble whose bottom lies
+// in slice j contributes to the boundary k slices above a cubic in its offset
+// u within slice j, so four moments of u per slice (sum 1, u, u^2, u^3) give
+// the exact volumes: O(N) adds plus O(slices) work, instead of a sweep over
+// 8 slices per pebble. Otherwise each pebble is swept slice by slice.
+namespace {
+
+void solid_fraction_by_moments(const Model& m, State& s) {
+  const Pebbles& b = s.peb;
+  const double r = m.p.radius, h = m.d.slice, inv_h = 1.0 / h;
+  const int span = m.slices_per_diameter;  // 2r / h, whole
+  const int ns = static_cast<int>(s.phi.size());
+  const int nb = ns + span;  // bins j = slice + span, so bottoms down to -2r fit
+  std::vector<double>& mom = s.phi_lanes;  // (4 x nb): counts, sum u, sum u^2, sum u^3
+  mom.assign(4 * static_cast<size_t>(nb), 0.0);
+  double* __restrict m0 = mom.data();
+  double* __restrict m1 = m0 + nb;
+  double* __restrict m2 = m1 + nb;
+  double* __restrict m3 = m2 + nb;
+  int j_lo = nb, j_hi = -1;
+  for (int i = 0; i < b.n; ++i) {
+    const double q = (b.z[i] - r) * inv_h + span;  // bin coordinate of the bottom
+    // fully below z = 0, above the table, or non-finite (the health check reports it)
+    if (!(q >= 0) || !(q < nb)) continue;
+    const int j = static_cast<int>(q);
+    const double u = (q - j) * h;
+    m0[j] += 1;
+    m1[j] += u;
+    m2[j] += u * u;
+    m3[j] += u * u * u;
+    j_lo = j < j_lo ? j : j_lo;
+    j_hi = j > j_hi ? j : j_hi;
+  }
+  std::vector<double>& phi = s.phi;
+  if (m.p.feedback_counts_fixed)
+    std::copy(s.phi_fixed.begin(), s.phi_fixed.end(), phi.begin());
+  else
+    std::fill(phi.begin(), phi.end(), 0.0);
+  if (j_hi < 0) {
+    s.mask_lo = 0, s.mask_hi = -1;
+    return;
+  }
+  // cumulative volume (over pi/3) below boundary k (height k h), for the
+  // boundaries that see any pebble: k from the lowest bin to the highest + span
+  const int k_first = std::max(0, j_lo - span), k_last = std::min(ns, j_hi + 1);
+  const double full = 4 * r * r * r;
+  double below_all = 0;  // pebbles entirely below the current boundary
+  for (int j = 0; j < j_lo; ++j) below_all += m0[j];
+  double prev = 0;
+  const double scale = 1.0471975511965976 / (m.p.box_x * m.p.box_y * h);
+  for (int k = k_first; k <= k_last; ++k) {
+    // bins j = k .. k + span - 1 (slices k - span .. k - 1) hold partial spheres
+    double cum = full * below_all;
+    for (int d = 1; d <= span; ++d) {
+      const int j = k + span - d;
+      if (j < j_lo || j > j_hi) continue;
+      const double D = d * h;
+      // V(D - u) = (3r D^2 - D^3) + (3 D^2 - 6 r D) u + (3r - 3D) u^2 + u^3
+      cum += (3 * r - D) * D * D * m0[j] + (3 * D - 6 * r) * D * m1[j] + 3 * (r - D) * m2[j] + m3[j];
+    }
+    if (k > k_first) phi[k - 1] += (cum - prev) * scale;
+    prev = cum;
+    below_all += m0[k];  // bin k (bottoms below (k + 1 - span) h) is fully below boundary k + 1
+  }
+  s.mask_lo = std::max(0, k_first);
+  s.mask_hi = std::min(ns - 1, k_last);
+}
+
+void solid_fraction_by_sweep(const Model& m, State& s) {
   const Pebbles& b = s.peb;
   const double r = m.p.radius, h = m.d.slice, inv_h = 1.0 / h;
   std::vector<double>& phi = s.phi;
@@ -103,45 +175,51 @@ void update_solid_fraction(const Model& m, State& s) {
   else
     std::fill(phi.begin(), phi.end(), 0.0);
   const double scale = 1.0471975511965976 / (m.p.box_x * m.p.box_y * h);  // (pi/3) / slab volume
-  // Pebbles deposit into the same few slices one after the other; four
-  // interleaved partial sums break that chain of dependent additions.
-  constexpr int kLanes = 4;
-  std::vector<double>& lanes = s.phi_lanes;
-  lanes.assign(static_cast<size_t>(kLanes) * ns, 0.0);
   int k_lo = ns, k_hi = -1;
   for (int i = 0; i < b.n; ++i) {
-    double* __restrict acc = lanes.data() + static_cast<size_t>(i % kLanes) * ns;
     const double bottom = b.z[i] - r;
     const double kb = bottom * inv_h;
-    // fully below z = 0, above the table, or non-finite (the health check reports it)
     if (!(bottom > -2 * r) || !(kb < ns)) continue;
-    // truncation is floor here: negative bottoms clamp to slice 0 anyway
-    const int k0 = kb > 0 ? static_cast<int>(kb) : 0;
-    const int k1 = static_cast<int>(std::min(ns - 1.0, (bottom + 2 * r) * inv_h));
+    const int k0 = kb > 0 ? static_cast<int>(kb) : 0;  // truncation is floor here
+    const double k_top = (bottom + 2 * r) * inv_h;
+    const int k1 = static_cast<int>(std::min(ns - 1.0, k_top));
     double below = bottom >= 0 ? 0.0 : sphere_volume_below(0.0, b.z[i], r) / 1.0471975511965976;
     double t = (k0 + 1) * h - bottom;  // cap height at the next boundary
     for (int k = k0; k < k1; ++k, t += h) {
       const double next = t * t * (3 * r - t);  // inner boundary: 0 < t < 2r
-      acc[k] += next - below;
+      phi[k] += (next - below) * scale;
       below = next;
     }
-    acc[k1] += 4 * r * r * r - below;  // the rest of the sphere (clipped at the top)
+    // the rest of the sphere, or only up to the table's top where it sticks out
+    const double rest = k_top < ns ? 4 * r * r * r : t * t * (3 * r - t);
+    phi[k1] += (rest - below) * scale;
     k_lo = std::min(k_lo, k0);
     k_hi = std::max(k_hi, k1);
   }
-  for (int k = std::max(0, k_lo); k <= k_hi; ++k)
-    phi[k] += ((lanes[k] + lanes[ns + k]) + (lanes[2 * ns + k] + lanes[3 * ns + k])) * scale;
-  // the mask changes only where pebbles are (or were last step)
+  s.mask_lo = k_lo;
+  s.mask_hi = k_hi;
+}
+
+}  // namespace
+
+void update_solid_fraction(const Model& m, State& s) {
+  if (!m.p.feedback) return;  // the profile stays logarithmic everywhere
+  const int old_lo = s.mask_lo, old_hi = s.mask_hi;
+  if (m.slices_per_diameter > 0)
+    solid_fraction_by_moments(m, s);
+  else
+    solid_fraction_by_sweep(m, s);
+  // the mask can change only where pebbles are now or were at the last update
+  const int ns = static_cast<int>(s.phi.size());
+  const int lo = std::max(0, std::min(old_lo, s.mask_lo));
+  const int hi = std::min(ns - 1, std::max(old_hi, s.mask_hi));
   const double phi_b = m.p.phi_b;
-  const int lo = std::min(k_lo, s.mask_lo), hi = std::max(k_hi, s.mask_hi);
   bool changed = false;
-  for (int k = std::max(0, lo); k <= std::min(hi, ns - 1); ++k) {
-    const unsigned char f = phi[k] < phi_b ? 1 : 0;
+  for (int k = lo; k <= hi; ++k) {
+    const unsigned char f = s.phi[k] < phi_b ? 1 : 0;
     changed |= f != s.flowing[k];
     s.flowing[k] = f;
   }
-  s.mask_lo = k_lo;
-  s.mask_hi = k_hi;
   if (changed) s.flow.apply_mask(s.flowing);
 }
 

@@ -24,6 +24,7 @@ struct Model {
   double rot_drag = 0;      // 8 pi eta_w R^3, N m s (Eq. 16)
   double inv_mass = 0, inv_inertia = 0;
   double edge_margin = 0;   // m, contacts are evaluated down to delta > -edge_margin
+  int slices_per_diameter = 0;  // 2R / slice when whole (moment method), else 0
 };
 
 Model make_model(const Params& p);

@@ -3,10 +3,12 @@
 
 #include <cmath>
 
+#include "scene.hpp"
 #include "scene_builder.hpp"
 
 using namespace bedload;
 using namespace bedload::test;
+using nlohmann::json;
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
@@ -152,4 +154,29 @@ TEST(Fluid, FlowStopsWhereSolidFractionReachesPhiB) {
   double vol = 0;
   for (double f : s.phi) vol += f * p.box_x * p.box_y * m.d.slice;
   EXPECT_NEAR(vol, 200 * 4.0 / 3.0 * kPi * std::pow(0.05, 3), 1e-12);
+}
+
+TEST(Fluid, SolidFractionMomentMethodMatchesTheSliceSweep) {
+  // random pebbles, some touching z = 0 and some near the top of the table
+  Rng rng(5);
+  std::vector<Body> bodies;
+  for (int i = 0; i < 400; ++i)
+    bodies.push_back({rng.uniform() * 2, rng.uniform(), 0.045 + rng.uniform() * 0.5});
+  bodies.push_back({0.5, 0.5, 0.049});
+  bodies.push_back({0.5, 0.5, 1.99});
+  for (bool fixed : {false, true}) {
+    const json common = {{"flow.feedback", true}, {"flow.feedback_counts_fixed", fixed},
+                         {"bedrock.chi", 0.36}};
+    json a = common, b = common;
+    a["flow.solid_fraction_moments"] = true;
+    b["flow.solid_fraction_moments"] = false;
+    const Model ma = model_of(vacuum_params(a)), mb = model_of(vacuum_params(b));
+    ASSERT_GT(ma.slices_per_diameter, 0);
+    ASSERT_EQ(mb.slices_per_diameter, 0);
+    const std::vector<Body> spheres = {{0.3, 0.3, -0.01}, {1.2, 0.7, -0.01}};
+    const State sa = custom_state(ma, bodies, spheres), sb = custom_state(mb, bodies, spheres);
+    ASSERT_EQ(sa.phi.size(), sb.phi.size());
+    for (size_t k = 0; k < sa.phi.size(); ++k) EXPECT_NEAR(sa.phi[k], sb.phi[k], 1e-12) << k;
+    EXPECT_EQ(sa.flowing, sb.flowing);
+  }
 }

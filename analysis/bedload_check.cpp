@@ -1,0 +1,62 @@
+// bedload-check: fitted values against reference bands -> Markdown report.
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "check.hpp"
+
+using nlohmann::json;
+
+int main(int argc, char** argv) {
+  std::vector<std::string> a(argv + 1, argv + argc);
+  if (a.empty() || a[0] == "--help") {
+    std::cout << "usage: bedload-check --bands BANDS.json --report REPORT.md [--title T] [--strict]\n"
+                 "                     STUDY=FITS.json ...\n"
+                 "Compares fitted values with the bands; writes the report. Exit 0, or 1 with\n"
+                 "--strict when an item fails or is missing; 2 on bad input.\n";
+    return a.empty() ? 2 : 0;
+  }
+  try {
+    std::string bands_path, report, title = "Reproduction report", preamble;
+    bool strict = false;
+    std::map<std::string, json> fits;
+    for (size_t i = 0; i < a.size(); ++i) {
+      auto next = [&]() -> std::string {
+        if (i + 1 >= a.size()) throw std::invalid_argument(a[i] + " needs a value");
+        return a[++i];
+      };
+      if (a[i] == "--bands") bands_path = next();
+      else if (a[i] == "--report") report = next();
+      else if (a[i] == "--title") title = next();
+      else if (a[i] == "--preamble") preamble = next();
+      else if (a[i] == "--strict") strict = true;
+      else {
+        const auto eq = a[i].find('=');
+        if (eq == std::string::npos) throw std::invalid_argument("expected STUDY=FITS.json, got " + a[i]);
+        std::ifstream in(a[i].substr(eq + 1));
+        if (!in) {
+          std::cerr << "bedload-check: " << a[i].substr(eq + 1) << " not found: its items count as missing\n";
+          continue;
+        }
+        fits[a[i].substr(0, eq)] = json::parse(in);
+      }
+    }
+    if (bands_path.empty() || report.empty()) throw std::invalid_argument("--bands and --report are required");
+    std::ifstream bin(bands_path);
+    if (!bin) throw std::invalid_argument(bands_path + ": cannot open");
+    const json bands = json::parse(bin, nullptr, true, true);
+    const auto rows = analysis::check_bands(bands, fits);
+    std::ofstream(report) << analysis::report_markdown(rows, title, preamble + (bands.contains("source") ? "\n\nBands: " + bands["source"].get<std::string>() : ""));
+    int bad = 0;
+    for (const auto& r : rows) {
+      std::cerr << "bedload-check: " << r.verdict << " " << r.id << " = " << r.value << " +- " << r.stderr_
+                << (r.band_text.empty() ? "" : " band " + r.band_text) << (r.detail.empty() ? "" : " (" + r.detail + ")") << "\n";
+      bad += r.verdict != "pass";
+    }
+    std::cerr << "bedload-check: " << rows.size() - bad << "/" << rows.size() << " pass -> " << report << "\n";
+    return strict && bad ? 1 : 0;
+  } catch (const std::exception& e) {
+    std::cerr << "bedload-check: error: " << e.what() << "\n";
+    return 2;
+  }
+}

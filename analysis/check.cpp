@@ -1,0 +1,109 @@
+// Band checks and the report (see check.hpp).
+#include "check.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace analysis {
+
+using nlohmann::json;
+
+namespace {
+std::string g(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
+
+// finds {value, stderr} for an item; returns false with a reason
+bool lookup(const json& item, const json& fits, double& v, double& e, std::string& why) {
+  if (item.contains("family")) {
+    const std::string key = item["family"];
+    for (const auto& fam : fits.at("families")) {
+      if (fam.contains(key) && fam[key].contains("value")) {
+        v = fam[key]["value"];
+        e = fam[key].value("stderr", 0.0);
+        return true;
+      }
+    }
+    why = "no family holds '" + key + "'";
+    return false;
+  }
+  const json& f = item.at("fit");
+  const std::string law = f.at("law"), sub = f.value("subset_contains", "");
+  const std::string par = item.at("parameter");
+  for (const auto& r : fits.at("fits")) {
+    if (r["law"] != law) continue;
+    if (!sub.empty() && r["subset"].get<std::string>().find(sub) == std::string::npos) continue;
+    if (!r["ok"].get<bool>()) {
+      why = "fit failed: " + r["problem"].get<std::string>();
+      return false;
+    }
+    for (const char* block : {"parameters", "derived"}) {
+      if (r.contains(block) && r[block].contains(par)) {
+        v = r[block][par]["value"];
+        e = r[block][par]["stderr"];
+        return true;
+      }
+    }
+    why = "fit " + law + " has no parameter '" + par + "'";
+    return false;
+  }
+  why = "no fit " + law + (sub.empty() ? "" : " with subset containing '" + sub + "'");
+  return false;
+}
+}  // namespace
+
+std::vector<CheckRow> check_bands(const json& bands, const std::map<std::string, json>& fits) {
+  std::vector<CheckRow> rows;
+  for (const auto& item : bands.at("items")) {
+    CheckRow r;
+    r.id = item.at("id");
+    r.what = item.value("what", "");
+    r.source = item.value("source", "");
+    r.study = item.value("study", "");
+    r.paper = item.value("paper", std::nan(""));
+    auto it = fits.find(r.study);
+    std::string why;
+    if (it == fits.end()) {
+      r.verdict = "missing";
+      r.detail = "study '" + r.study + "' was not run";
+    } else if (!lookup(item, it->second, r.value, r.stderr_, why)) {
+      r.verdict = "missing";
+      r.detail = why;
+    } else if (item.contains("band")) {
+      const double lo = item["band"][0], hi = item["band"][1];
+      r.band_text = "[" + g(lo) + ", " + g(hi) + "]";
+      r.verdict = (r.value >= lo && r.value <= hi) ? "pass" : "FAIL";
+    } else {
+      const double pe = item.at("paper_error");
+      const double tol = 3 * std::sqrt(pe * pe + r.stderr_ * r.stderr_);
+      r.band_text = g(r.paper) + " ± " + g(tol) + " (3σ combined)";
+      r.verdict = std::fabs(r.value - r.paper) <= tol ? "pass" : "FAIL";
+    }
+    if (item.contains("band_why")) r.detail += (r.detail.empty() ? "" : "; ") + item["band_why"].get<std::string>();
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+std::string report_markdown(const std::vector<CheckRow>& rows, const std::string& title,
+                            const std::string& preamble) {
+  int pass = 0, fail = 0, missing = 0;
+  for (const auto& r : rows) (r.verdict == "pass" ? pass : r.verdict == "FAIL" ? fail : missing)++;
+  std::ostringstream s;
+  s << "# " << title << "\n\n" << preamble << "\n\n";
+  s << "**" << pass << " pass, " << fail << " fail, " << missing << " missing** (of " << rows.size() << ")\n\n";
+  s << "| id | quantity | paper | ours | band | verdict | study | source | note |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : rows) {
+    s << "| " << r.id << " | " << r.what << " | " << (std::isfinite(r.paper) ? g(r.paper) : "—") << " | ";
+    if (r.verdict == "missing") s << "—";
+    else s << g(r.value) << " ± " << g(r.stderr_);
+    s << " | " << r.band_text << " | " << (r.verdict == "FAIL" ? "**FAIL**" : r.verdict) << " | " << r.study
+      << " | " << r.source << " | " << r.detail << " |\n";
+  }
+  return s.str();
+}
+
+}  // namespace analysis

@@ -1,0 +1,33 @@
+// Fitted values against reference bands (the paper's values, or our own
+// baselines), rendered as a Markdown report.
+//
+// A bands file: { "source": "...", "items": [ {
+//   "id": "theta_c", "what": "motion threshold",
+//   "study": "theta_sweep",                         // which fits.json (key of the fits map)
+//   "family": "theta_c"  |  "fit": {"law": "...", "subset_contains": "theta=0.083"},
+//   "parameter": "slope",                           // with "fit"; parameters or derived values
+//   "paper": 0.012, "source": "Sect. 3.1",
+//   "band": [0.006, 0.018]  |  "paper_error": 0.03 // pass if within 3 sqrt(e^2 + ours^2)
+//   "band_why": "..." } ] }
+#pragma once
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace analysis {
+
+struct CheckRow {
+  std::string id, what, source, study, verdict;  // verdict: pass, FAIL, missing
+  double paper = 0, value = 0, stderr_ = 0;
+  std::string band_text, detail;
+};
+
+std::vector<CheckRow> check_bands(const nlohmann::json& bands,
+                                  const std::map<std::string, nlohmann::json>& fits_by_study);
+
+std::string report_markdown(const std::vector<CheckRow>& rows, const std::string& title,
+                            const std::string& preamble);
+
+}  // namespace analysis

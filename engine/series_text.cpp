@@ -1,0 +1,52 @@
+// Text tables (see series_text.hpp).
+#include "series_text.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace bedload {
+
+namespace {
+void write_atomic(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp." + std::to_string(getpid());
+  {
+    std::ofstream o(tmp);
+    o << text;
+    if (!o) throw std::runtime_error("cannot write " + tmp);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp);
+}
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.9g", v);
+  return std::isfinite(v) ? b : "NaN";
+}
+}  // namespace
+
+void write_series_text(const std::string& prefix, const RunResult& r, const std::string& provenance) {
+  const WindowSeries& w = r.recorder.series;
+  std::string s = "# " + provenance + "\n# t_end_s q_s_kg_per_m_s phi_e_W_per_m2 bed_friction_W_per_m2 "
+                  "pair_dissipation_W_per_m2 impact_rate_per_m2_s cover kinetic_J max_overlap_m max_speed_m_per_s\n";
+  for (size_t i = 0; i < w.t_end.size(); ++i)
+    s += num(w.t_end[i]) + " " + num(w.q_s[i]) + " " + num(w.phi_e[i]) + " " + num(w.bed_friction[i]) + " " +
+         num(w.pair_dissipation[i]) + " " + num(w.impacts[i]) + " " + num(w.cover[i]) + " " +
+         num(w.kinetic[i]) + " " + num(w.max_overlap[i]) + " " + num(w.max_speed[i]) + "\n";
+  write_atomic(prefix + ".series.dat", s);
+
+  const Profiles& p = r.recorder.profiles;
+  const double ns = std::max(1L, p.samples);
+  const double slab = r.model.p.box_x * r.model.p.box_y * r.model.d.slice;
+  std::string t = "# " + provenance + "\n# z_m phi_mobile phi_fixed v_fluid_m_per_s v_pebble_m_per_s  (time means after the transient, " +
+                  std::to_string(p.samples) + " samples)\n";
+  for (size_t k = 0; k < p.z.size(); ++k) {
+    const double vp = p.volume_sum[k] > 0 ? p.vx_volume_sum[k] / p.volume_sum[k] : NAN;
+    t += num(p.z[k]) + " " + num(p.volume_sum[k] / (ns * slab)) + " " + num(p.phi_fixed[k]) + " " +
+         num(p.v_fluid[k] / ns) + " " + num(vp) + "\n";
+  }
+  write_atomic(prefix + ".profiles.dat", t);
+}
+
+}  // namespace bedload

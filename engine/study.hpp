@@ -1,0 +1,29 @@
+// Parameter studies: a base manifest and the keys it sweeps, expanded into
+// one run manifest per point plus a make fragment listing them.
+//
+// Study file (pipeline/studies/NAME.json):
+//   { "base":  { ...manifest keys... },
+//     "sweep": { "flow.shields": [0.027, 0.043], "sediment.sigma": [0.5, 1.0] },
+//     "zip":   false,      // true: sweep lists are paired, not crossed
+//     "seeds": [1] }       // every point once per seed
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace bedload {
+
+struct StudyPoint {
+  std::string name;       // p000, p001, ...
+  nlohmann::json manifest;
+};
+
+// Each manifest is validated like a run's; errors name the study and the point.
+std::vector<StudyPoint> expand_study(const nlohmann::json& study, const std::string& origin);
+
+// Writes DIR/runs/<point>.json and DIR/points.mk (make variables and rules).
+void write_study(const std::vector<StudyPoint>& points, const std::string& study_name,
+                 const std::string& dir);
+
+}  // namespace bedload

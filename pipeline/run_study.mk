@@ -1,0 +1,31 @@
+# One parameter study: expand -> runs -> fits. Called as
+#   make -f pipeline/run_study.mk STUDY=name [OUT=out] [BUILD=build]
+# from the repository root (the top-level Makefile's study-NAME does this).
+# Runs are independent, so `make -j` runs them in parallel, one core each.
+
+OUT     ?= out
+BUILD   ?= build
+BEDLOAD := $(BUILD)/engine/bedload
+FIT     := $(BUILD)/analysis/bedload-fit
+DIR     := $(OUT)/$(STUDY)
+
+ifeq ($(STUDY),)
+$(error STUDY is not set: make -f pipeline/run_study.mk STUDY=name)
+endif
+
+all: $(DIR)/fits.json
+
+# the expansion validates every point before any run starts
+$(DIR)/points.mk: pipeline/studies/$(STUDY).json | $(BEDLOAD)
+	$(BEDLOAD) expand $< --out-dir $(DIR) --name $(STUDY)
+
+include $(DIR)/points.mk
+
+# runs are costly: never delete a finished one because a later step failed
+.PRECIOUS: $(STUDY_$(STUDY)_SUMMARIES)
+
+$(DIR)/fits.json: $(STUDY_$(STUDY)_SUMMARIES) | $(FIT)
+	$(FIT) $(DIR)/runs --out $@ --tables $(DIR)/tables --keep-going $(FIT_FLAGS_$(STUDY))
+
+runs: $(STUDY_$(STUDY)_SUMMARIES)
+.PHONY: all runs
