@@ -6,13 +6,15 @@ BUILD    ?= build
 JOBS     ?= $(shell nproc 2>/dev/null || echo 2)
 BEDLOAD  := $(BUILD)/engine/bedload
 FIT      := $(BUILD)/analysis/bedload-fit
+CHECK    := $(BUILD)/analysis/bedload-check
+BASELINE := $(BUILD)/analysis/bedload-baseline
 
 # Debian 12 packages the build, the tests and the pipeline need
 PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev hdf5-tools nlohmann-json3-dev \
             libgsl-dev gnuplot-nox libgtest-dev
 BENCH_PACKAGES := libbenchmark-dev
 
-.PHONY: all test build deps bench deps-bench clean regen-determinism keys-table help
+.PHONY: all test build deps bench deps-bench clean regen-determinism regen-baselines keys-table help
 
 help:
 	@echo "make all    - build, then run the whole pipeline (runs -> fits -> figures -> REPORT.md)"

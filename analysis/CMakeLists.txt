@@ -9,3 +9,6 @@ add_dependencies(bedload-fit bedload_version)
 
 add_executable(bedload-check bedload_check.cpp)
 target_link_libraries(bedload-check PRIVATE bedload_analysis)
+
+add_executable(bedload-baseline bedload_baseline.cpp)
+target_link_libraries(bedload-baseline PRIVATE nlohmann_json::nlohmann_json)

@@ -63,7 +63,7 @@ std::vector<CheckRow> check_bands(const json& bands, const std::map<std::string,
     r.what = item.value("what", "");
     r.source = item.value("source", "");
     r.study = item.value("study", "");
-    r.paper = item.value("paper", std::nan(""));
+    r.paper = item.contains("paper") && item["paper"].is_number() ? item["paper"].get<double>() : std::nan("");
     auto it = fits.find(r.study);
     std::string why;
     if (it == fits.end()) {

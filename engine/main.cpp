@@ -35,7 +35,7 @@ usage:
   bedload validate MANIFEST.json [--set key=value ...]
   bedload info MANIFEST.json [--set key=value ...] [--json]
   bedload keys [--markdown]
-  bedload expand STUDY.json --out-dir DIR [--name NAME]
+  bedload expand STUDY.json --out-dir DIR [--name NAME] [--set key=value ...]
   bedload --help | --version
 
 run       simulate and write FILE.h5 (default: MANIFEST with .h5) and a summary
@@ -258,7 +258,7 @@ int main(int argc, char** argv) {
         name = c.manifest.substr(c.manifest.find_last_of('/') + 1);
         name = name.substr(0, name.find('.'));
       }
-      const auto points = expand_study(load_json_file(c.manifest), c.manifest);
+      const auto points = expand_study(load_json_file(c.manifest), c.manifest, c.sets);
       write_study(points, name, c.out_dir);
       std::cout << c.manifest << ": " << points.size() << " runs -> " << c.out_dir << "/points.mk\n";
       return 0;

@@ -12,7 +12,8 @@ namespace bedload {
 
 using nlohmann::json;
 
-std::vector<StudyPoint> expand_study(const json& study, const std::string& origin) {
+std::vector<StudyPoint> expand_study(const json& study, const std::string& origin,
+                                     const std::vector<std::string>& sets) {
   if (!study.is_object()) throw ManifestError(origin + ": a study is a JSON object");
   for (auto it = study.begin(); it != study.end(); ++it)
     if (it.key() != "base" && it.key() != "sweep" && it.key() != "zip" && it.key() != "seeds" &&
@@ -56,6 +57,7 @@ std::vector<StudyPoint> expand_study(const json& study, const std::string& origi
         m["__overrides__"][keys[k]] = values[k][idx];
       }
       m["__overrides__"]["seed"] = seed;
+      for (const auto& a : sets) apply_override(m, a);
       char name[32];
       std::snprintf(name, sizeof name, "p%04zu", points.size());
       // validate now, so a bad study fails before any run starts

@@ -20,7 +20,9 @@ struct StudyPoint {
 };
 
 // Each manifest is validated like a run's; errors name the study and the point.
-std::vector<StudyPoint> expand_study(const nlohmann::json& study, const std::string& origin);
+// `sets` ("key=value", as --set) apply to every point, after the sweep.
+std::vector<StudyPoint> expand_study(const nlohmann::json& study, const std::string& origin,
+                                     const std::vector<std::string>& sets = {});
 
 // Writes DIR/runs/<point>.json and DIR/points.mk (make variables and rules).
 void write_study(const std::vector<StudyPoint>& points, const std::string& study_name,

@@ -15,9 +15,13 @@ endif
 
 all: $(DIR)/fits.json
 
+# a changed FIDELITY (EXPAND_SETS) must re-expand: keep it in a stamp that
+# changes only when its text does
+$(shell mkdir -p $(DIR) && (echo '$(EXPAND_SETS)' | cmp -s - $(DIR)/.expand-settings || echo '$(EXPAND_SETS)' > $(DIR)/.expand-settings))
+
 # the expansion validates every point before any run starts
-$(DIR)/points.mk: pipeline/studies/$(STUDY).json | $(BEDLOAD)
-	$(BEDLOAD) expand $< --out-dir $(DIR) --name $(STUDY)
+$(DIR)/points.mk: pipeline/studies/$(STUDY).json $(DIR)/.expand-settings | $(BEDLOAD)
+	$(BEDLOAD) expand $< --out-dir $(DIR) --name $(STUDY) $(EXPAND_SETS)
 
 include $(DIR)/points.mk
 

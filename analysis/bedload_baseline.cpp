@@ -1,0 +1,56 @@
+// bedload-baseline: a bands file from one fits.json, for regression checks of
+// our own results (make regen-baselines). Each converged fit parameter and the
+// family thresholds become an item with band value +- 4 standard errors
+// (at least 1e-12): the runs are chaotic, so a different compiler or CPU moves
+// results within their statistical error, not bit for bit.
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+using nlohmann::json;
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::cerr << "usage: bedload-baseline FITS.json > bands.json\n";
+    return 2;
+  }
+  std::ifstream in(argv[1]);
+  if (!in) {
+    std::cerr << "bedload-baseline: cannot open " << argv[1] << "\n";
+    return 2;
+  }
+  const json f = json::parse(in);
+  json items = json::array();
+  auto band = [](double v, double e) {
+    const double w = std::max(4 * e, 1e-12);
+    return json::array({v - w, v + w});
+  };
+  for (const auto& fam : f.at("families"))
+    for (const char* key : {"theta_c", "theta_i"})
+      if (fam.contains(key) && fam[key].contains("value"))
+        items.push_back({{"id", key}, {"what", std::string(key) + " (baseline)"}, {"study", "quick"},
+                         {"family", key}, {"paper", nullptr},
+                         {"band", band(fam[key]["value"], fam[key]["stderr"])},
+                         {"source", "our run, make regen-baselines"}});
+  for (const auto& r : f.at("fits")) {
+    if (!r.at("ok").get<bool>()) continue;
+    for (auto it = r["parameters"].begin(); it != r["parameters"].end(); ++it) {
+      const std::string sub = r["subset"];
+      items.push_back({{"id", r["law"].get<std::string>() + ":" + it.key() + "@" + sub},
+                       {"what", r["law"].get<std::string>() + " " + it.key()},
+                       {"study", "quick"},
+                       {"fit", {{"law", r["law"]}, {"subset_contains", sub}}},
+                       {"parameter", it.key()},
+                       {"paper", nullptr},
+                       {"band", band(it.value()["value"], it.value()["stderr"])},
+                       {"source", "our run, make regen-baselines"}});
+    }
+  }
+  std::cout << json{{"source", std::string("baselines from ") + argv[1] +
+                                   " (value +- 4 standard errors); regenerate with make regen-baselines"},
+                    {"items", items}}
+                   .dump(2)
+            << "\n";
+  return 0;
+}
