@@ -105,13 +105,14 @@ Output analyze(const Table& t, const Options& opt) {
   DatTable runs_dat("theta excess sigma chi h_b Q_s Q_s_err Phi_E Phi_E_err cover cover_err F F_err incision_m_per_yr incision_err");
   DatTable mpm_dat("theta Q_mpm_0.047 Q_mpm_theta_c   (Eq. 21, kg/(m s))");
   DatTable n_dat("sigma f f_err n n_err   (Eq. 22, Fig. 6 inset / 7b)");
-  DatTable qs_theta("excess Q_s Q_s_err   blocks: sigma (data); then eq22 curves");
+  DatTable qs_theta("excess Q_s Q_s_err theta   blocks: sigma");
   DatTable qs_sigma("sigma Q_s Q_s_err   blocks: theta (data); then eq23 curves");
   DatTable sigma0_dat("excess sigma0 sigma0_err Q_t Q_t_err   (Eqs. 23-24, Fig. 8)");
   DatTable m_dat("sigma Phi1 Phi1_err m m_err   (Eq. 25)");
-  DatTable phi_theta("excess Phi_E Phi_E_err   blocks: sigma; then eq25 curves");
+  DatTable phi_theta("excess Phi_E Phi_E_err theta   blocks: sigma");
   DatTable phi_sigma("sigma Phi_E Phi_E_err   blocks: theta; then eq27 curves");
   DatTable max_dat("excess max_Phi_E err sigma_at_max   (Fig. 11 inset)");
+  DatTable c11("excess Phi_E   affine fit of the Fig. 11 inset, from its zero (Theta_i) up");
   DatTable table2("theta excess Psi Psi_err p p_err gamma gamma_err sigma_m sigma_m_err reduced_chi2 reduced_chi2_p1   (Table 2)");
   DatTable cover_dat("sigma F F_err C C_err   blocks: theta (Eq. 32, Fig. 15); then eq33 curves");
   DatTable table3("theta excess A A_err phi_prime phi_prime_err sigma0   (Table 3)");
@@ -246,18 +247,18 @@ Output analyze(const Table& t, const Options& opt) {
     for (const auto& [s, rs] : by_sigma) {
       const std::string sub = tag + ",sigma=" + fmt("%g", s);
       laws::Points q, e;
-      qs_theta.block("sigma = " + fmt("%g", s));
-      phi_theta.block("sigma = " + fmt("%g", s));
+      qs_theta.block(tag + " sigma = " + fmt("%g", s));
+      phi_theta.block(tag + " sigma = " + fmt("%g", s));
       for (const Run& r : rs) {
         q.x.push_back(r.theta - theta_c); q.y.push_back(r.q_s); q.sigma.push_back(r.q_s_err);
         e.x.push_back(r.theta - theta_c); e.y.push_back(r.phi_e); e.sigma.push_back(r.phi_e_err);
-        qs_theta.row({r.theta - theta_c, r.q_s, r.q_s_err});
-        phi_theta.row({r.theta - theta_c, r.phi_e, r.phi_e_err});
+        qs_theta.row({r.theta - theta_c, r.q_s, r.q_s_err, r.theta});
+        phi_theta.row({r.theta - theta_c, r.phi_e, r.phi_e_err, r.theta});
       }
       double xmax = 0;
       for (double v : q.x) xmax = std::max(xmax, v);
-      c22.block("sigma = " + fmt("%g", s));
-      c25.block("sigma = " + fmt("%g", s));
+      c22.block(tag + " sigma = " + fmt("%g", s));
+      c25.block(tag + " sigma = " + fmt("%g", s));
       if (auto r = attempt([&] { return laws::fit_power_law(q, "eq22_power_law", sub); }, "eq22_power_law", sub)) {
         double la_e, n_e;
         const double la = par(*r, "ln_a", &la_e), n = par(*r, "n", &n_e);
@@ -282,9 +283,9 @@ Output analyze(const Table& t, const Options& opt) {
       const double ex = th - theta_c;
       const std::string sub = tag + ",theta=" + fmt("%g", th);
       laws::Points q, e, f;
-      qs_sigma.block("theta = " + fmt("%g", th));
-      phi_sigma.block("theta = " + fmt("%g", th));
-      cover_dat.block("theta = " + fmt("%g", th));
+      qs_sigma.block(tag + " theta = " + fmt("%g", th));
+      phi_sigma.block(tag + " theta = " + fmt("%g", th));
+      cover_dat.block(tag + " theta = " + fmt("%g", th));
       double best = -1, best_err = 0, best_sigma = 0;
       for (const Run& r : rs) {
         q.x.push_back(r.sigma); q.y.push_back(r.q_s); q.sigma.push_back(r.q_s_err);
@@ -299,9 +300,9 @@ Output analyze(const Table& t, const Options& opt) {
           cover_dat.row({r.sigma, F, Fe, r.cover, r.cover_err});
         }
       }
-      c23.block("theta = " + fmt("%g", th));
-      c27.block("theta = " + fmt("%g", th));
-      c33.block("theta = " + fmt("%g", th));
+      c23.block(tag + " theta = " + fmt("%g", th));
+      c27.block(tag + " theta = " + fmt("%g", th));
+      c33.block(tag + " theta = " + fmt("%g", th));
       double smax = 0;
       for (double v : q.x) smax = std::max(smax, v);
       if (ex <= 0) continue;  // below the threshold: no transport laws
@@ -349,7 +350,7 @@ Output analyze(const Table& t, const Options& opt) {
             const double x = opt.tail_sigma_min + (smax - opt.tail_sigma_min) * i / 40.0;
             c33.row({x, laws::cover_tail(x, std::exp(la), pp, sigma0)});
           }
-          fig14.block("theta = " + fmt("%g", th));
+          fig14.block(tag + " theta = " + fmt("%g", th));
           for (double s = 0.02; s <= 4.0001; s += 0.02) {
             const double ratio = 1 - std::exp(-s / sigma0);
             fig14.row({s, laws::linear_cover(ratio), laws::exponential_cover(ratio, opt.exp_cover_phi),
@@ -372,6 +373,12 @@ Output analyze(const Table& t, const Options& opt) {
       const double x0 = -b / a;
       const double var = (be * be) / (a * a) + (b * b) * (ae * ae) / std::pow(a, 4) -
                          2 * b / std::pow(a, 3) * r->covariance[0][1];
+      double xhi = 0;
+      for (double v : max_pts.x) xhi = std::max(xhi, v);
+      for (int i = 0; i <= 10; ++i) {
+        const double x = x0 + (xhi - x0) * i / 10.0;
+        c11.row({x, b + a * x});
+      }
       fj["theta_i"] = {{"value", theta_c + x0},
                        {"stderr", std::sqrt(std::max(0.0, var) + theta_c_err * theta_c_err)},
                        {"excess", x0},
@@ -397,6 +404,7 @@ Output analyze(const Table& t, const Options& opt) {
   out.tables["table3.dat"] = table3.s.str();
   out.tables["fig14_cover_models.dat"] = fig14.s.str();
   out.tables["curves_eq22.dat"] = c22.s.str();
+  out.tables["curves_fig11.dat"] = c11.s.str();
   out.tables["curves_eq25.dat"] = c25.s.str();
   out.tables["curves_eq23.dat"] = c23.s.str();
   out.tables["curves_eq27.dat"] = c27.s.str();

@@ -18,12 +18,13 @@ STUDY_MAKE = $(MAKE) --no-print-directory -f pipeline/run_study.mk OUT=$(OUT) BU
 PAPER_STUDIES := fig03 fig05 theta_sweep sigma_sweep roughness_chi roughness_hb
 FIGURES := fig03 fig04 fig05 fig06 fig07 fig08 fig09 fig10 fig11 fig12 fig13 fig14 fig15
 
-.PHONY: all quick figures report $(addprefix study-,$(PAPER_STUDIES) quick dt_scan) $(FIGURES) clean-out
+ALL_STUDIES := $(PAPER_STUDIES) quick dt_scan
+.PHONY: all quick figures report $(addprefix study-,$(ALL_STUDIES)) $(FIGURES) clean-out
 
 all: build report
 	@echo "done: $(OUT)/REPORT.md, figures in $(OUT)/figures/"
 
-study-%: build
+$(addprefix study-,$(ALL_STUDIES)): study-%: build
 	+$(STUDY_MAKE) STUDY=$*
 
 # the paper's laws use both sweeps together: Theta laws from theta_sweep's
@@ -61,6 +62,9 @@ report: figures $(OUT)/roughness/fits.json
 QUICK_OUT ?= $(OUT)/quick-check
 quick: build
 	+$(MAKE) --no-print-directory -f pipeline/run_study.mk STUDY=quick OUT=$(QUICK_OUT) BUILD=$(BUILD)
+	@mkdir -p $(QUICK_OUT)/figures
+	$(GNUPLOT) -e "out='$(QUICK_OUT)'; tables='$(QUICK_OUT)/quick/tables'" figures/fig06.gp
+	$(GNUPLOT) -e "out='$(QUICK_OUT)'; tables='$(QUICK_OUT)/quick/tables'" figures/fig10.gp
 	$(CHECK) --strict --bands reference_data/baselines/quick.json --report $(QUICK_OUT)/REPORT.md \
 	  --title "Quick study against its baselines" quick=$(QUICK_OUT)/quick/fits.json
 

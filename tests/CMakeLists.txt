@@ -17,3 +17,26 @@ bedload_test(test_scene_run physics test_scene_run.cpp)
 add_executable(test_fits test_fits.cpp)
 target_link_libraries(test_fits PRIVATE bedload_analysis bedload_engine GTest::gtest GTest::gtest_main)
 gtest_discover_tests(test_fits PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+
+# the command line: documented errors and exit codes
+set(BEDLOAD_EXE $<TARGET_FILE:bedload>)
+set(CASES ${CMAKE_CURRENT_SOURCE_DIR}/cases)
+function(cli_test name expect_regex)
+  add_test(NAME CLI.${name} COMMAND ${ARGN})
+  set_tests_properties(CLI.${name} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "${expect_regex}")
+endfunction()
+cli_test(UnknownKeyNamesTheKey "unknown key 'flow.shield'" sh -c "$<TARGET_FILE:bedload> validate ${CASES}/bad_unknown_key.json 2>&1 || echo rc=$?")
+cli_test(UnknownKeyExitsWith2 "rc=2" sh -c "$<TARGET_FILE:bedload> validate ${CASES}/bad_unknown_key.json || echo rc=$?")
+cli_test(NegativeRadiusNamesRange "'pebble.radius' = -0.05: out of range; allowed: a number in \\[0.0001, 1\\]" sh -c "$<TARGET_FILE:bedload> validate ${CASES}/bad_negative_radius.json 2>&1")
+cli_test(SigmaTooLarge "sediment supply too large for the box.*rc=2" sh -c "$<TARGET_FILE:bedload> validate ${CASES}/bad_sigma_too_large.json 2>&1 || echo rc=$?")
+cli_test(NonNumericValue "'flow.shields' = \"high\": not a number" sh -c "$<TARGET_FILE:bedload> validate ${CASES}/bad_non_numeric.json 2>&1")
+cli_test(BadJsonSyntax "not valid JSON.*rc=2" sh -c "$<TARGET_FILE:bedload> validate ${CASES}/bad_syntax.json 2>&1 || echo rc=$?")
+cli_test(InfoPrintsContactTypes "pebble-pebble.*pebble-sphere.*pebble-plane" sh -c "$<TARGET_FILE:bedload> info ${CASES}/tiny_run.json | tr '\\n' ' '")
+cli_test(RunWritesH5SummaryAndSeries "ok-series" sh -c
+  "d=$(mktemp -d) && $<TARGET_FILE:bedload> run ${CASES}/tiny_run.json --out $d/t.h5 --quiet && h5ls -r $d/t.h5 | grep -q '/observables/q_s/value' && echo ok-h5 && grep -q '\"Q_s\"' $d/t.summary.json && echo ok-summary && test -s $d/t.series.dat && echo ok-series")
+
+# the whole chain on the quick study, checked strictly against its baselines
+add_test(NAME Pipeline.QuickStudyEndToEnd
+         COMMAND make -C ${CMAKE_SOURCE_DIR} --no-print-directory quick
+                 QUICK_OUT=${CMAKE_BINARY_DIR}/pipeline-test BUILD=${CMAKE_BINARY_DIR})
+set_tests_properties(Pipeline.QuickStudyEndToEnd PROPERTIES LABELS pipeline TIMEOUT 1200)

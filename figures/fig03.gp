@@ -1,0 +1,7 @@
+load "figures/common.gp"
+set output out."/figures/fig03.png"
+f = out."/fig03/runs/p0000.series.dat"
+set title "Fig. 3: sediment flux against time, {/Symbol Q} = 0.083, {/Symbol s} = 0.6"
+set xlabel "t (s)"; set ylabel "q_s (kg m^{-1} s^{-1})"
+set key bottom right
+plot f u 1:2 w lp ls 1 pt 7 ps 0.5 t "q_s in 100 ms windows (Eq. 17)"
