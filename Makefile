@@ -13,6 +13,8 @@ BASELINE := $(BUILD)/analysis/bedload-baseline
 PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev hdf5-tools nlohmann-json3-dev \
             libgsl-dev gnuplot-nox libgtest-dev
 BENCH_PACKAGES := libbenchmark-dev
+BENCH_STEPS ?= 20000
+OUT ?= out
 
 .PHONY: all test build deps bench deps-bench clean regen-determinism regen-baselines keys-table help
 
@@ -57,6 +59,18 @@ regen-determinism: build
 	BEDLOAD_WRITE_FINGERPRINT=$(CURDIR)/tests/reference/determinism.txt \
 	  $(BUILD)/tests/test_scene_run --gtest_filter='Determinism.*' || true
 	@echo "new fingerprint: $$(cat tests/reference/determinism.txt) (review and commit)"
+
+# Speed: Google Benchmark stages, then both engines on the same settled scenes.
+# Installs Google Benchmark and LAMMPS on demand (never in make test).
+BENCH_BUILD ?= build-bench
+bench: deps-bench
+	$(call ensure_packages,lammps)
+	cmake -S . -B $(BENCH_BUILD) -DCMAKE_BUILD_TYPE=Release -DBEDLOAD_BUILD_BENCH=ON -DBEDLOAD_BUILD_TESTS=OFF
+	cmake --build $(BENCH_BUILD) -j $(JOBS)
+	@mkdir -p $(OUT)/bench
+	$(BENCH_BUILD)/bench/bench_stages --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+	  --benchmark_out=$(OUT)/bench/stages.json --benchmark_out_format=json $(BENCH_FLAGS)
+	bench/run_bench.sh $(BENCH_BUILD) $(OUT)/bench $(BENCH_STEPS)
 
 keys-table: build
 	@python3 -c 'import re,subprocess,sys; t=open("README.md").read(); k=subprocess.check_output(["$(BEDLOAD)","keys","--markdown"]).decode(); a="<!-- keys:begin -->\n"; b="<!-- keys:end -->"; i=t.index(a)+len(a); j=t.index(b); open("README.md","w").write(t[:i]+k+t[j:])'

@@ -1,4 +1,4 @@
-add_library(bedload_analysis STATIC fit.cpp laws.cpp summaries.cpp analyze.cpp check.cpp)
+add_library(bedload_analysis STATIC fit.cpp laws.cpp summaries.cpp analyze.cpp check.cpp convergence.cpp)
 target_include_directories(bedload_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bedload_analysis PUBLIC GSL::gsl nlohmann_json::nlohmann_json)
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "analyze.hpp"
+#include "convergence.hpp"
 #include "version.hpp"
 
 using nlohmann::json;
@@ -25,6 +26,8 @@ usage:
               [--tensile-strength PA] [--young PA] [--kv K]
   bedload-fit incision --phi-e W_PER_M2 [--tensile-strength PA] [--young PA] [--kv K]
   bedload-fit mill --mass KG --grain-d M --mill-d M [--rho-s KG_PER_M3]
+  bedload-fit convergence SUMMARY_OR_DIR... --knob KEY --reference VALUE [--tied KEY ...]
+              [--out F.json] [--table F.dat]
 
 Directories are searched for *.summary.json. Runs whose status is not
 "completed" are skipped and listed. Every fit reports its parameters with
@@ -117,6 +120,28 @@ int main(int argc, char** argv) {
       }
       if (std::isnan(mass) || std::isnan(d) || std::isnan(D)) throw std::invalid_argument("mill needs --mass, --grain-d, --mill-d");
       std::cout << json{{"sigma", laws::mill_sigma(mass, rho, d, D)}}.dump(2) << "\n";
+      return 0;
+    }
+    if (a[0] == "convergence") {
+      std::string knob, out = "convergence.json", table_path;
+      double ref = std::nan("");
+      std::vector<std::string> in, tied;
+      for (size_t i = 1; i < a.size(); ++i) {
+        if (a[i] == "--knob" && i + 1 < a.size()) knob = a[++i];
+        else if (a[i] == "--tied" && i + 1 < a.size()) tied.push_back(a[++i]);
+        else if (a[i] == "--reference") ref = number_arg(a, i);
+        else if (a[i] == "--out" && i + 1 < a.size()) out = a[++i];
+        else if (a[i] == "--table" && i + 1 < a.size()) table_path = a[++i];
+        else if (!a[i].empty() && a[i][0] == '-') throw std::invalid_argument("unknown option " + a[i]);
+        else in.push_back(a[i]);
+      }
+      if (knob.empty() || std::isnan(ref) || in.empty())
+        throw std::invalid_argument("convergence needs summaries, --knob and --reference");
+      std::string table;
+      const json j = analysis::convergence(in, knob, ref, table, tied);
+      write_atomic(out, j.dump(2) + "\n");
+      if (!table_path.empty()) write_atomic(table_path, table);
+      std::cout << table;
       return 0;
     }
     analysis::Options opt;

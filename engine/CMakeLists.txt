@@ -1,6 +1,6 @@
 add_library(bedload_engine STATIC
   params.cpp manifest.cpp fluid.cpp scene.cpp neighbors.cpp step.cpp observables.cpp run.cpp
-  output_h5.cpp study.cpp series_text.cpp)
+  output_h5.cpp study.cpp series_text.cpp bench_scene.cpp)
 target_include_directories(bedload_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                  ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(bedload_engine PUBLIC nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES})

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_scene.hpp"
 #include "manifest.hpp"
 #include "output_h5.hpp"
 #include "run.hpp"
@@ -35,6 +36,7 @@ usage:
   bedload validate MANIFEST.json [--set key=value ...]
   bedload info MANIFEST.json [--set key=value ...] [--json]
   bedload keys [--markdown]
+  bedload bench MANIFEST.json [--settle S] [--steps N] [--lammps-dir DIR] [--set key=value ...]
   bedload expand STUDY.json --out-dir DIR [--name NAME] [--set key=value ...]
   bedload --help | --version
 
@@ -43,6 +45,8 @@ run       simulate and write FILE.h5 (default: MANIFEST with .h5) and a summary
 validate  check the manifest only; exit 0, or 2 with a message naming the key
 info      print the derived quantities (N, N_b, m, U*, Gamma, T_coll, e, dt/T_coll, steps)
 keys      list every manifest key with its default, range and unit
+bench     settle the scene for S s, time N steps (median of 3), print JSON; with
+          --lammps-dir also write the settled state for LAMMPS (make bench)
 expand    turn a study (base manifest + swept keys) into DIR/runs/pNNNN.json and
           DIR/points.mk for make (see pipeline/README.md)
 
@@ -54,6 +58,9 @@ struct Cli {
   std::string command, manifest, out, summary, out_dir, name;
   std::vector<std::string> sets;
   bool quiet = false, as_json = false, markdown = false;
+  double settle = 1.0;
+  long long steps = 20000;
+  std::string lammps_dir;
 };
 
 Cli parse(int argc, char** argv) {
@@ -73,6 +80,9 @@ Cli parse(int argc, char** argv) {
     else if (a[i] == "--quiet") c.quiet = true;
     else if (a[i] == "--out-dir") c.out_dir = value("--out-dir");
     else if (a[i] == "--name") c.name = value("--name");
+    else if (a[i] == "--settle") c.settle = std::stod(value("--settle"));
+    else if (a[i] == "--steps") c.steps = std::stoll(value("--steps"));
+    else if (a[i] == "--lammps-dir") c.lammps_dir = value("--lammps-dir");
     else if (a[i] == "--json") c.as_json = true;
     else if (a[i] == "--markdown") c.markdown = true;
     else if (!a[i].empty() && a[i][0] == '-') throw ManifestError("unknown option " + a[i]);
@@ -261,6 +271,15 @@ int main(int argc, char** argv) {
       const auto points = expand_study(load_json_file(c.manifest), c.manifest, c.sets);
       write_study(points, name, c.out_dir);
       std::cout << c.manifest << ": " << points.size() << " runs -> " << c.out_dir << "/points.mk\n";
+      return 0;
+    }
+    if (c.command == "bench") {
+      const Loaded l = load(c);
+      BenchOptions o;
+      o.settle = c.settle;
+      o.steps = c.steps;
+      o.lammps_dir = c.lammps_dir;
+      std::cout << bench_scene(l.params, o).dump() << "\n";
       return 0;
     }
     if (c.command == "keys") {

@@ -18,7 +18,8 @@ STUDY_MAKE = $(MAKE) --no-print-directory -f pipeline/run_study.mk OUT=$(OUT) BU
 PAPER_STUDIES := fig03 fig05 theta_sweep sigma_sweep roughness_chi roughness_hb
 FIGURES := fig03 fig04 fig05 fig06 fig07 fig08 fig09 fig10 fig11 fig12 fig13 fig14 fig15
 
-ALL_STUDIES := $(PAPER_STUDIES) quick dt_scan
+SPEED_STUDIES := dt_scan k_scan k_scan_dense
+ALL_STUDIES := $(PAPER_STUDIES) quick $(SPEED_STUDIES)
 .PHONY: all quick figures report $(addprefix study-,$(ALL_STUDIES)) $(FIGURES) clean-out
 
 all: build report
@@ -76,3 +77,13 @@ regen-baselines: build
 
 clean-out:
 	rm -rf $(OUT)
+
+# speed against error (issue 3): runs differing in one knob, compared with the reference
+speed-error: $(addprefix study-,$(SPEED_STUDIES))
+	@mkdir -p $(OUT)/speed $(OUT)/figures
+	$(FIT) convergence $(OUT)/dt_scan/runs --knob time.dt --reference 1e-6 --out $(OUT)/speed/dt_scan.json --table $(OUT)/speed/dt_scan.dat
+	$(FIT) convergence $(OUT)/k_scan/runs --knob contact.stiffness --reference 2e8 --tied time.dt --out $(OUT)/speed/k_scan.json --table $(OUT)/speed/k_scan.dat
+	$(FIT) convergence $(OUT)/k_scan_dense/runs --knob contact.stiffness --reference 2e8 --tied time.dt --out $(OUT)/speed/k_scan_dense.json --table $(OUT)/speed/k_scan_dense.dat
+	$(GNUPLOT) -e "out='$(OUT)'" figures/speed_error.gp
+	@echo "wrote $(OUT)/speed/ and $(OUT)/figures/speed_error.png"
+.PHONY: speed-error

@@ -1,0 +1,96 @@
+// Speed against error (see convergence.hpp).
+#include "convergence.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace analysis {
+
+using nlohmann::json;
+
+namespace {
+struct Agg {
+  double sum[3] = {0, 0, 0}, var[3] = {0, 0, 0}, wall = 0, ns = 0;
+  int n = 0;
+};
+const char* kObs[3] = {"Q_s", "Phi_E", "cover"};
+}  // namespace
+
+json convergence(const std::vector<std::string>& inputs, const std::string& knob, double reference,
+                 std::string& table, const std::vector<std::string>& tied) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> files;
+  for (const auto& p : inputs) {
+    if (fs::is_directory(p)) {
+      for (const auto& e : fs::recursive_directory_iterator(p)) {
+        const std::string s = e.path().string();
+        if (s.size() > 13 && s.substr(s.size() - 13) == ".summary.json") files.push_back(s);
+      }
+    } else {
+      files.push_back(p);
+    }
+  }
+  // scene -> knob value -> aggregate
+  std::map<std::string, std::map<double, Agg>> groups;
+  for (const auto& f : files) {
+    std::ifstream in(f);
+    const json s = json::parse(in);
+    if (s.value("status", "") != "completed") continue;
+    json p = s.at("parameters");
+    if (!p.contains(knob)) throw std::invalid_argument(f + ": no parameter '" + knob + "'");
+    const double kv = p[knob].get<double>();
+    p.erase(knob);
+    p.erase("seed");
+    for (const auto& k : tied) p.erase(k);
+    p.erase("_study");
+    p.erase("_point");
+    Agg& a = groups[p.dump()][kv];
+    for (int o = 0; o < 3; ++o) {
+      a.sum[o] += s[kObs[o]]["mean"].get<double>();
+      const double e = s[kObs[o]]["stderr"].is_number() ? s[kObs[o]]["stderr"].get<double>() : 0.0;
+      a.var[o] += e * e;
+    }
+    a.wall += s["wall_s"].get<double>();
+    a.ns += s["ns_per_particle_step"].get<double>();
+    ++a.n;
+  }
+  json out = {{"knob", knob}, {"reference", reference}, {"scenes", json::array()}};
+  std::ostringstream t;
+  t << "# knob=" << knob << " reference=" << reference
+    << "\n# value wall_s ns_per_particle_step dQ_s dQ_s_err dPhi_E dPhi_E_err dC dC_err seeds   "
+       "(relative deviations from the reference; blocks: scenes)\n";
+  for (const auto& [scene, byk] : groups) {
+    auto ref = byk.find(reference);
+    if (ref == byk.end()) continue;
+    const Agg& r = ref->second;
+    json sj = {{"scene", json::parse(scene)}, {"points", json::array()}};
+    t << "\n\n# scene sigma=" << json::parse(scene).value("sediment.sigma", 0.0)
+      << " theta=" << json::parse(scene).value("flow.shields", 0.0) << "\n";
+    for (const auto& [kv, a] : byk) {
+      json pj = {{"value", kv}, {"seeds", a.n}, {"wall_s", a.wall / a.n}, {"ns_per_particle_step", a.ns / a.n}};
+      char line[512];
+      int len = std::snprintf(line, sizeof line, "%.6g %.6g %.4g", kv, a.wall / a.n, a.ns / a.n);
+      for (int o = 0; o < 3; ++o) {
+        const double m = a.sum[o] / a.n, mr = r.sum[o] / r.n;
+        const double e = std::sqrt(a.var[o]) / a.n, er = std::sqrt(r.var[o]) / r.n;
+        const double rel = mr != 0 ? (m - mr) / std::fabs(mr) : std::nan("");
+        const double rel_err = mr != 0 ? (kv == reference ? er : std::sqrt(e * e + er * er)) / std::fabs(mr) : std::nan("");
+        pj[kObs[o]] = {{"mean", m}, {"relative_deviation", rel}, {"relative_error", rel_err}};
+        len += std::snprintf(line + len, sizeof line - len, " %.5g %.5g", rel, rel_err);
+      }
+      std::snprintf(line + len, sizeof line - len, " %d\n", a.n);
+      t << line;
+      sj["points"].push_back(pj);
+    }
+    out["scenes"].push_back(sj);
+  }
+  table = t.str();
+  return out;
+}
+
+}  // namespace analysis

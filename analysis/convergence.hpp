@@ -1,0 +1,21 @@
+// Speed against error: runs that differ only in one knob (time step,
+// stiffness, run length...) compared with the reference value of that knob.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace analysis {
+
+// Reads summaries (files or directories); groups them by scene (every
+// parameter but the knob and the seed), averages seeds, and reports for each
+// knob value the mean wall time and the relative deviation of Q_s, Phi_E and
+// C from the reference value, with its standard error (seeds' block errors
+// combined). Returns JSON; `table` receives the gnuplot table.
+// `tied`: keys that change together with the knob (dt scaled with k).
+nlohmann::json convergence(const std::vector<std::string>& inputs, const std::string& knob,
+                           double reference, std::string& table,
+                           const std::vector<std::string>& tied = {});
+
+}  // namespace analysis

@@ -1,0 +1,89 @@
+// Micro-benchmarks of the hot stages (Google Benchmark), on settled scenes.
+// Each reports ns per mobile particle (items_per_second is particles/s).
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+
+#include "manifest.hpp"
+#include "neighbors.hpp"
+#include "observables.hpp"
+#include "scene.hpp"
+#include "step.hpp"
+
+using namespace bedload;
+
+namespace {
+
+struct Scene {
+  Model m;
+  State s;
+  Recorder r;
+};
+
+// one settled scene per sigma, built once (settling is the expensive part)
+Scene& settled(double sigma) {
+  static std::map<double, std::unique_ptr<Scene>> cache;
+  auto& slot = cache[sigma];
+  if (!slot) {
+    nlohmann::json in = {{"sediment.sigma", sigma}, {"flow.shields", 0.083}, {"time.dt", 5e-6},
+                         {"output.progress", false}};
+    const Params p = params_from_resolved(resolve_manifest(in, "bench"), "bench");
+    slot = std::make_unique<Scene>();
+    slot->m = make_model(p);
+    slot->s = make_initial_state(p, slot->m.d);
+    prepare_state(slot->m, slot->s);
+    for (int i = 0; i < 100000; ++i) step(slot->m, slot->s);  // 0.5 s
+    slot->r = make_recorder(slot->m, slot->s);
+  }
+  return *slot;
+}
+
+template <class F>
+void run_stage(benchmark::State& st, F stage) {
+  Scene& sc = settled(st.range(0) / 10.0);
+  State s = sc.s;  // a copy: every stage starts from the same state
+  for (auto _ : st) {
+    stage(sc.m, s);
+    benchmark::ClobberMemory();
+  }
+  st.SetItemsProcessed(st.iterations() * s.peb.n);
+  st.counters["ns_per_particle"] =
+      benchmark::Counter(double(st.iterations()) * s.peb.n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_FullStep(benchmark::State& st) { run_stage(st, [](const Model& m, State& s) { step(m, s); }); }
+void BM_NeighborBuild(benchmark::State& st) {
+  run_stage(st, [](const Model& m, State& s) { build_neighbors(m.p, s); });
+}
+void BM_PairForces(benchmark::State& st) { run_stage(st, pair_forces); }
+void BM_BedrockForces(benchmark::State& st) { run_stage(st, bedrock_forces); }
+void BM_FluidAndPlane(benchmark::State& st) { run_stage(st, body_forces); }
+void BM_SolidFraction(benchmark::State& st) { run_stage(st, update_solid_fraction); }
+void BM_Integration(benchmark::State& st) {
+  run_stage(st, [](const Model& m, State& s) {
+    kick_drift(m, s);
+    final_kick(m, s);
+  });
+}
+void BM_ObservableSample(benchmark::State& st) {
+  Scene& sc = settled(st.range(0) / 10.0);
+  run_stage(st, [&](const Model& m, State& s) {
+    double vmax;
+    benchmark::DoNotOptimize(static_cover(m, s, sc.r, &vmax));
+  });
+}
+
+#define SIGMAS ->Arg(3)->Arg(10)->Arg(20)->Arg(40)->ArgName("sigma_x10")
+BENCHMARK(BM_FullStep) SIGMAS;
+BENCHMARK(BM_NeighborBuild) SIGMAS;
+BENCHMARK(BM_PairForces) SIGMAS;
+BENCHMARK(BM_BedrockForces) SIGMAS;
+BENCHMARK(BM_FluidAndPlane) SIGMAS;
+BENCHMARK(BM_SolidFraction) SIGMAS;
+BENCHMARK(BM_Integration) SIGMAS;
+BENCHMARK(BM_ObservableSample) SIGMAS;
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,23 @@
+// Whole-run timing on a settled scene, and its export to LAMMPS, so that both
+// engines start from the same state (make bench).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "params.hpp"
+
+namespace bedload {
+
+struct BenchOptions {
+  double settle = 1.0;      // s simulated before timing
+  double settle_dt = 5e-6;  // time step while settling (the timed steps use the manifest's)
+  long long steps = 20000;  // timed steps
+  std::string lammps_dir;   // write state.data and params.in here ("" = no export)
+};
+
+// Settles, times `steps` steps (median of 3 repeats of steps/3 each), returns
+// ns per mobile particle-step and what it measured.
+nlohmann::json bench_scene(const Params& p, const BenchOptions& opt);
+
+}  // namespace bedload
