@@ -49,6 +49,8 @@ const std::vector<KeySpec>& manifest_keys() {
       {"time.dt", KeyType::Number, "1e-6", 1e-9, 1e-2, "s", "time step (paper 1e-6)", nullptr},
       {"time.duration", KeyType::Number, "20", 0, 1e6, "s", "simulated time", nullptr},
       {"time.transient", KeyType::Number, "5", 0, 1e6, "s", "time discarded before the means (< duration)", nullptr},
+      {"time.adaptive", KeyType::Boolean, "false", 0, 0, "-", "detect the end of the transient (MSER on q_s, at least time.transient) and stop once Q_s and Phi_E reach time.target_rel_error (time.duration is then the maximum)", nullptr},
+      {"time.target_rel_error", KeyType::Number, "0.02", 1e-4, 1, "-", "relative standard error of Q_s and Phi_E at which an adaptive run stops", nullptr},
       {"time.force_dt", KeyType::Boolean, "false", 0, 0, "-", "accept a dt beyond the stability bound", nullptr},
       {"neighbors.skin_over_radius", KeyType::Number, "0.1", 0.001, 2, "-", "Verlet-list skin / R", nullptr},
       {"output.window", KeyType::Number, "0.1", 1e-5, 1e6, "s", "q_s window delta t, Eq. 17 (paper 100 ms)", nullptr},
@@ -246,6 +248,8 @@ Params params_from_resolved(const json& r, const std::string& origin) {
   p.duration = num("time.duration");
   p.transient = num("time.transient");
   p.force_dt = flag("time.force_dt");
+  p.adaptive = flag("time.adaptive");
+  p.target_rel_error = num("time.target_rel_error");
   p.skin_over_radius = num("neighbors.skin_over_radius");
   p.window = num("output.window");
   p.sample_interval = num("output.sample_interval");

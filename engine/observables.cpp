@@ -175,6 +175,28 @@ Mean block_mean(const std::vector<double>& x, size_t first) {
   return out;
 }
 
+size_t mser_truncation(const std::vector<double>& x, size_t d_min) {
+  const size_t n = x.size();
+  if (n < 4 || d_min >= n / 2) return n;
+  // suffix sums make every candidate O(1)
+  std::vector<double> s1(n + 1, 0.0), s2(n + 1, 0.0);
+  for (size_t i = n; i-- > 0;) {
+    s1[i] = s1[i + 1] + x[i];
+    s2[i] = s2[i + 1] + x[i] * x[i];
+  }
+  size_t best = n;
+  double best_v = 1e300;
+  for (size_t d = d_min; d <= n / 2; ++d) {
+    const double m = n - d, mean = s1[d] / m;
+    const double v = std::max(0.0, s2[d] / m - mean * mean) / m;
+    if (v < best_v) {
+      best_v = v;
+      best = d;
+    }
+  }
+  return best >= n / 2 ? n : best;
+}
+
 void drop_last_window(WindowSeries& w) {
   for (auto* v : {&w.t_end, &w.q_s, &w.phi_e, &w.bed_friction, &w.pair_dissipation, &w.impacts,
                   &w.cover, &w.kinetic, &w.max_overlap, &w.max_speed})

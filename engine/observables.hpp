@@ -74,6 +74,12 @@ double kinetic_energy(const Model& m, const State& s);
 // block sizes that leave at least 8 blocks.
 Mean block_mean(const std::vector<double>& x, size_t first);
 
+// End of the transient by the marginal standard error rule (MSER, White 1997):
+// the truncation d in [d_min, n/2] that minimises the squared standard error
+// of the remaining mean, var(x[d:]) / (n - d). Returns n when d lands on n/2
+// (the series may still be drifting).
+size_t mser_truncation(const std::vector<double>& x, size_t d_min);
+
 // Removes the last window (the one in which a run failed).
 void drop_last_window(WindowSeries& w);
 

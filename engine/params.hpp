@@ -59,6 +59,8 @@ struct Params {
   double transient = 0;     // s discarded before time means
   double skin_over_radius = 0;  // Verlet-list skin / R
   bool force_dt = false;    // allow dt beyond the stability bound
+  bool adaptive = false;    // detect the transient, stop at the target error (duration = maximum)
+  double target_rel_error = 0.02;  // relative standard error of Q_s and Phi_E to stop at
 
   // observables and output
   double window = 0;           // q_s window delta t, s (Eq. 17)

@@ -100,6 +100,8 @@ RunResult run_simulation(const Params& p, const RunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   double next_report = 3.0;  // first progress line after 3 s of wall time
   res.status = "completed";
+  size_t adaptive_first = static_cast<size_t>(-1);  // transient (windows) an adaptive run found
+  std::string stop_reason = p.adaptive ? "maximum duration" : "duration";
   try {
     while (s.step < n_steps) {
       step(m, s);
@@ -113,6 +115,21 @@ RunResult run_simulation(const Params& p, const RunOptions& opt) {
               << " s): a contact overlap reached " << rec.series.max_overlap.back() / p.radius
               << " R (limit 0.25 R); lower time.dt or raise contact.stiffness";
           throw NumericalError(msg.str());
+        }
+        // adaptive run length: every 10 windows, find the transient and test the errors
+        if (p.adaptive && rec.series.t_end.size() % 10 == 0) {
+          const size_t d_min = first_window_after(rec.series, p.window, p.transient);
+          const size_t d = mser_truncation(rec.series.q_s, d_min);
+          if (d < rec.series.t_end.size() && rec.series.t_end.size() - d >= 20) {
+            const Mean q = block_mean(rec.series.q_s, d), e = block_mean(rec.series.phi_e, d);
+            const bool zero_flux = !(std::fabs(q.value) > 0);
+            if ((zero_flux || q.stderr_ <= p.target_rel_error * std::fabs(q.value)) &&
+                e.stderr_ <= p.target_rel_error * std::fabs(e.value) && q.plateau && e.plateau) {
+              adaptive_first = d;
+              stop_reason = "target error reached";
+              break;
+            }
+          }
         }
         if (opt.stop && opt.stop->load()) {
           res.status = "interrupted";
@@ -140,10 +157,21 @@ RunResult run_simulation(const Params& p, const RunOptions& opt) {
 
   // time means over the permanent regime
   const WindowSeries& w = rec.series;
-  const size_t first = first_window_after(w, p.window, p.transient);
+  size_t first = first_window_after(w, p.window, p.transient);
+  bool detected = false;
+  if (p.adaptive) {  // at the end too, if the target was never met
+    if (adaptive_first == static_cast<size_t>(-1)) adaptive_first = mser_truncation(w.q_s, first);
+    if (adaptive_first < w.t_end.size()) {
+      first = adaptive_first;
+      detected = true;
+    }
+  }
   json& sum = res.summary;
   sum["status"] = res.status;
-  sum["transient_s"] = p.transient;
+  sum["transient_s"] = first < w.t_end.size() ? w.t_end[first] - p.window : p.transient;
+  sum["transient_detected"] = detected;
+  sum["stop_reason"] = stop_reason;
+  if (p.adaptive) sum["target_rel_error"] = p.target_rel_error;
   sum["windows_total"] = w.t_end.size();
   sum["Q_s"] = mean_json(block_mean(w.q_s, first));
   sum["Phi_E"] = mean_json(block_mean(w.phi_e, first));

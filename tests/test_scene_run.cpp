@@ -202,3 +202,34 @@ TEST(Observables, RunWritesFluxEnergyAndCoverWithErrors) {
   EXPECT_TRUE(std::isfinite(r.summary["Q_s"]["stderr"].get<double>()));
   EXPECT_EQ(r.summary["Q_s"]["windows"].get<long>(), 4);
 }
+
+TEST(Observables, MserFindsTheEndOfARampTransient) {
+  // 40 windows of linear rise, then 200 of stationary noise
+  Rng rng(21);
+  std::vector<double> x;
+  for (int i = 0; i < 40; ++i) x.push_back(100.0 * i / 40 + (rng.uniform() - 0.5) * 4);
+  for (int i = 0; i < 200; ++i) x.push_back(100.0 + (rng.uniform() - 0.5) * 4);
+  const size_t d = mser_truncation(x, 0);
+  EXPECT_GE(d, 35u);
+  EXPECT_LE(d, 50u);
+  // a series still drifting has no end of transient
+  std::vector<double> ramp;
+  for (int i = 0; i < 100; ++i) ramp.push_back(i);
+  EXPECT_EQ(mser_truncation(ramp, 0), ramp.size());
+}
+
+TEST(Observables, AdaptiveRunStopsAtTheTargetErrorAndRecordsTheTransient) {
+  const Params p = params_of({{"sediment", {{"sigma", 0.3}}},
+                              {"time", {{"dt", 1e-5}, {"duration", 30.0}, {"transient", 0.5},
+                                        {"adaptive", true}, {"target_rel_error", 0.05}}},
+                              {"output", {{"progress", false}, {"snapshot_interval", 0.0}}}});
+  const RunResult r = run_simulation(p, {});
+  ASSERT_EQ(r.status, "completed");
+  const auto& s = r.summary;
+  EXPECT_EQ(s["stop_reason"], "target error reached");
+  EXPECT_LT(s["simulated_s"].get<double>(), 30.0);
+  EXPECT_TRUE(s["transient_detected"].get<bool>());
+  EXPECT_GE(s["transient_s"].get<double>(), 0.5);
+  EXPECT_LE(s["Q_s"]["stderr"].get<double>(), 0.05 * s["Q_s"]["mean"].get<double>());
+  EXPECT_LE(s["Phi_E"]["stderr"].get<double>(), 0.05 * s["Phi_E"]["mean"].get<double>());
+}
