@@ -62,6 +62,12 @@ struct FlowProfile {
   void setup(double height, double slice, double u_star, double kappa, double z0);
   // speed[] = log_speed[] where flowing[slice], else 0
   void apply_mask(const std::vector<unsigned char>& flowing);
+  // the same for one slice (the mask flickers near phi_b: touch only what changed)
+  void set_slice(int k, bool on) {
+    const size_t a = static_cast<size_t>(k) * (kNodes + 1);
+    if (a + kNodes >= speed.size()) return;
+    for (int j = 0; j <= kNodes; ++j) speed[a + j] = on ? log_speed[a + j] : 0.0;
+  }
   // V_f at z by linear interpolation within a slice
   double at(double z) const {
     if (!(z > 0)) return 0.0;

@@ -214,13 +214,13 @@ void update_solid_fraction(const Model& m, State& s) {
   const int lo = std::max(0, std::min(old_lo, s.mask_lo));
   const int hi = std::min(ns - 1, std::max(old_hi, s.mask_hi));
   const double phi_b = m.p.phi_b;
-  bool changed = false;
   for (int k = lo; k <= hi; ++k) {
     const unsigned char f = s.phi[k] < phi_b ? 1 : 0;
-    changed |= f != s.flowing[k];
-    s.flowing[k] = f;
+    if (f != s.flowing[k]) {
+      s.flowing[k] = f;
+      s.flow.set_slice(k, f);
+    }
   }
-  if (changed) s.flow.apply_mask(s.flowing);
 }
 
 // Immersed weight (Eq. 6), drag (Eqs. 14-15), viscous torque (Eq. 16) and
