@@ -30,7 +30,9 @@ json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 struct DatTable {
   std::ostringstream s;
   explicit DatTable(const std::string& header) { s << "# " << header << "\n"; }
-  void block(const std::string& title) { s << "\n\n# " << title << "\n"; }
+  // every block carries one undefined row so that gnuplot's `index` counts
+  // it even when a fit failed and the block has no other data
+  void block(const std::string& title) { s << "\n\n# " << title << "\nNaN NaN NaN\n"; }
   void row(const std::vector<double>& v) {
     for (size_t i = 0; i < v.size(); ++i) s << (i ? " " : "") << (std::isfinite(v[i]) ? fmt("%.10g", v[i]) : "NaN");
     s << "\n";

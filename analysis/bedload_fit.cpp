@@ -47,6 +47,8 @@ std::string iso_now() {
 }
 
 void write_atomic(const std::string& path, const std::string& text) {
+  const auto parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
   const std::string tmp = path + ".tmp." + std::to_string(getpid());
   {
     std::ofstream o(tmp);

@@ -16,3 +16,7 @@ set style increment user
 # number of data blocks in a table (blocks separated by two blank lines)
 blocks(f) = system(sprintf("awk '/^# .*(sigma|theta) = /{n++} END{print n+0}' %s", f)) + 0
 title_of(f, i) = system(sprintf("awk '/^# .*(sigma|theta) = /{if (n++ == %d) {sub(/^# .*(sigma|theta) = /, \"\"); print}}' %s", i, f))
+# indices (from 0) of the blocks whose value is one of `values` (e.g. the paper's four Theta)
+keep_blocks(f, values) = system(sprintf("awk -v keep=' %s ' '/^# .*(sigma|theta) = /{v=$0; sub(/^# .*(sigma|theta) = /, \"\", v); if (index(keep, \" \" v \" \")) printf \"%%d \", n; n++}' %s", values, f))
+PAPER_THETAS = "0.027 0.043 0.061 0.083"
+PAPER_SIGMAS = "0.3 0.6 1 2"
