@@ -69,8 +69,8 @@ const std::vector<KeySpec>& manifest_keys() {
 const std::vector<std::pair<std::string, std::vector<std::pair<std::string, double>>>>& presets() {
   static const std::vector<std::pair<std::string, std::vector<std::pair<std::string, double>>>> p = {
       {"paper", {{"time.dt", 1e-6}, {"time.duration", 60.0}, {"time.transient", 5.0}}},
-      {"standard", {{"time.dt", 5e-6}, {"time.duration", 30.0}, {"time.transient", 5.0}}},
-      {"fast", {{"time.dt", 1e-5}, {"time.duration", 15.0}, {"time.transient", 4.0}}},
+      {"standard", {{"time.dt", 2e-6}, {"time.duration", 30.0}, {"time.transient", 5.0}}},
+      {"fast", {{"time.dt", 5e-6}, {"time.duration", 15.0}, {"time.transient", 4.0}}},
   };
   return p;
 }
