@@ -34,20 +34,21 @@ $(OUT)/paper/fits.json: study-theta_sweep study-sigma_sweep
 	@mkdir -p $(OUT)/paper
 	$(FIT) $(OUT)/theta_sweep/runs $(OUT)/sigma_sweep/runs --out $@ --tables $(OUT)/paper/tables --keep-going
 
-$(OUT)/roughness/fits.json: study-roughness_chi study-roughness_hb
+$(OUT)/roughness/fits.json: study-roughness_chi study-roughness_hb $(OUT)/paper/fits.json
 	@mkdir -p $(OUT)/roughness
 	$(FIT) $(OUT)/roughness_chi/runs $(OUT)/roughness_hb/runs --theta-c-from $(OUT)/paper/fits.json \
 	  --out $@ --tables $(OUT)/roughness/tables --keep-going
 
-FIGDEPS_fig03 := study-fig03
-FIGDEPS_fig05 := study-fig05
-FIGDEPS_fig12 := $(OUT)/roughness/fits.json
-FIGDEPS_fig13 := $(OUT)/roughness/fits.json
+# each figure needs one study's runs or one set of fits; prerequisites, not
+# recursive makes, so that `make -j` builds each input once
 $(FIGURES): %: build
-	+$(MAKE) --no-print-directory $(or $(FIGDEPS_$*),$(OUT)/paper/fits.json) OUT=$(OUT) FIDELITY=$(FIDELITY)
 	@mkdir -p $(OUT)/figures
 	$(GNUPLOT) -e "out='$(OUT)'" figures/$*.gp
 	@echo "wrote $(OUT)/figures/$*.png"
+fig03: study-fig03
+fig05: study-fig05
+fig04 fig06 fig07 fig08 fig09 fig10 fig11 fig14 fig15: $(OUT)/paper/fits.json
+fig12 fig13: $(OUT)/roughness/fits.json
 
 figures: $(FIGURES)
 
