@@ -144,11 +144,17 @@ TEST(Stability, DenseStaticBedNeverGainsEnergy) {
 }
 
 TEST(Determinism, SameManifestAndSeedGiveTheSameBits) {
+  // 50 pebbles in a 0.4 m x 0.4 m box (sigma = 2.45, three lattice layers)
+  // falling onto the roughness and each other, in the flow: every kind of
+  // contact, the feedback and the drag take part
   const json in = {{"sediment", {{"count", 50}}},
-                   {"time", {{"duration", 0.02}, {"transient", 0.01}}},
+                   {"box", {{"length_x", 0.4}, {"width_y", 0.4}}},
+                   {"time", {{"dt", 1e-5}, {"duration", 0.3}, {"transient", 0.1}}},
                    {"output", {{"progress", false}}}};
   const Params p = params_of(in);
   const RunResult a = run_simulation(p, {}), b = run_simulation(p, {});
+  ASSERT_GT(a.summary["pair_dissipation_power"]["mean"].get<double>(), 0.0);
+  ASSERT_GT(a.summary["Phi_E"]["mean"].get<double>(), 0.0);
   const std::uint64_t ha = hash_state(a.state), hb = hash_state(b.state);
   EXPECT_EQ(ha, hb);
   // and against the stored fingerprint (tests/reference/determinism.txt);
