@@ -15,13 +15,4 @@ void FlowProfile::setup(double height, double slice, double u_star, double kappa
   speed = log_speed;
 }
 
-void FlowProfile::apply_mask(const std::vector<unsigned char>& flowing) {
-  const int stride = kNodes + 1;
-  const int slices = static_cast<int>(log_speed.size()) / stride;
-  for (int k = 0; k < slices; ++k) {
-    const bool on = k < static_cast<int>(flowing.size()) ? flowing[k] != 0 : true;
-    for (int j = 0; j < stride; ++j) speed[k * stride + j] = on ? log_speed[k * stride + j] : 0.0;
-  }
-}
-
 }  // namespace bedload

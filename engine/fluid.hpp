@@ -60,9 +60,8 @@ struct FlowProfile {
   std::vector<double> speed;      // same, with the feedback mask applied, m/s
 
   void setup(double height, double slice, double u_star, double kappa, double z0);
-  // speed[] = log_speed[] where flowing[slice], else 0
-  void apply_mask(const std::vector<unsigned char>& flowing);
-  // the same for one slice (the mask flickers near phi_b: touch only what changed)
+  // speed[] of slice k = log_speed[] if on, else 0 (the mask flickers near
+  // phi_b: only the slices that change are touched)
   void set_slice(int k, bool on) {
     const size_t a = static_cast<size_t>(k) * (kNodes + 1);
     if (a + kNodes >= speed.size()) return;

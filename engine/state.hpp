@@ -72,7 +72,7 @@ struct State {
   std::vector<double> phi;         // (slices) solid fraction, slice k = [k h, (k+1) h)
   std::vector<double> phi_fixed;   // (slices) roughness-sphere part (static)
   std::vector<std::uint8_t> flowing;  // (slices) 1 where phi < phi_b
-  std::vector<double> phi_lanes;   // (4 x slices) scratch of update_solid_fraction
+  std::vector<double> phi_moments;  // (4 x bins) scratch of the moment method (step.cpp)
   int mask_lo = 0, mask_hi = -1;   // slices that held pebbles at the last update
   long long step = 0;
   double time = 0;                 // s

@@ -110,7 +110,7 @@ void solid_fraction_by_moments(const Model& m, State& s) {
   const int span = m.slices_per_diameter;  // 2r / h, whole
   const int ns = static_cast<int>(s.phi.size());
   const int nb = ns + span;  // bins j = slice + span, so bottoms down to -2r fit
-  std::vector<double>& mom = s.phi_lanes;  // (4 x nb): counts, sum u, sum u^2, sum u^3
+  std::vector<double>& mom = s.phi_moments;  // (4 x nb): counts, sum u, sum u^2, sum u^3
   mom.assign(4 * static_cast<size_t>(nb), 0.0);
   double* __restrict m0 = mom.data();
   double* __restrict m1 = m0 + nb;

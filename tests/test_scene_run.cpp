@@ -95,20 +95,21 @@ double mechanical_energy(const Model& m, const State& s) {
     e += m.d.weight * s.peb.z[i];
     if (s.peb.z[i] < r) e += 0.5 * k * (r - s.peb.z[i]) * (r - s.peb.z[i]);
   }
+  // spring energy of one contact from the centre separation
+  auto spring = [&](double dx, double dy, double dz) {
+    const double d = 2 * r - std::sqrt(dx * dx + dy * dy + dz * dz);
+    return d > 0 ? 0.5 * k * d * d : 0.0;
+  };
   const NeighborList& nl = s.nl;
   for (size_t q = 0; q < nl.pi.size(); ++q) {
     const int i = nl.pi[q], j = nl.pj[q];
-    const double dx = s.peb.x[j] - s.peb.x[i] + nl.psx[q], dy = s.peb.y[j] - s.peb.y[i] + nl.psy[q],
-                 dz = s.peb.z[j] - s.peb.z[i];
-    const double d = 2 * r - std::sqrt(dx * dx + dy * dy + dz * dz);
-    if (d > 0) e += 0.5 * k * d * d;
+    e += spring(s.peb.x[j] - s.peb.x[i] + nl.psx[q], s.peb.y[j] - s.peb.y[i] + nl.psy[q],
+                s.peb.z[j] - s.peb.z[i]);
   }
   for (size_t q = 0; q < nl.bi.size(); ++q) {
     const int i = nl.bi[q], kk = nl.bk[q];
-    const double dx = s.bed.x[kk] - s.peb.x[i] + nl.bsx[q], dy = s.bed.y[kk] - s.peb.y[i] + nl.bsy[q],
-                 dz = s.bed.z[kk] - s.peb.z[i];
-    const double d = 2 * r - std::sqrt(dx * dx + dy * dy + dz * dz);
-    if (d > 0) e += 0.5 * k * d * d;
+    e += spring(s.bed.x[kk] - s.peb.x[i] + nl.bsx[q], s.bed.y[kk] - s.peb.y[i] + nl.bsy[q],
+                s.bed.z[kk] - s.peb.z[i]);
   }
   return e;
 }
