@@ -11,6 +11,21 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 # No -ffast-math: results must not depend on the compiler's reassociation.
+# -fno-math-errno drops the errno branch around sqrt, -fno-trapping-math lets
+# selects of computed values vectorise; neither changes a result (tested).
+add_compile_options(-fno-math-errno -fno-trapping-math)
+# '#pragma omp simd' only (order-free reductions such as a max); no threads.
+add_compile_options(-fopenmp-simd)
+# No contraction into fused multiply-adds: a*b + c rounds twice, as written,
+# on every instruction set, so a build with AVX-512 gives the same numbers as
+# a baseline x86-64 build (the determinism test checks a fingerprint).
+add_compile_options(-ffp-contract=off)
+# The hot loops are written to vectorise; the widest vectors of this machine
+# pay (about 25 % at sigma = 4). OFF for a binary that must run elsewhere.
+option(BEDLOAD_NATIVE "Compile for this machine's instruction set (-march=native)" ON)
+if(BEDLOAD_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 option(BEDLOAD_BUILD_TESTS "Build the CTest suite" ON)
 option(BEDLOAD_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" OFF)

@@ -41,35 +41,32 @@ struct ContactLaw {
 // approach speed covered in half a step.
 inline double edge_margin(double dt) { return 25.0 * dt; }
 
+// Written with selects instead of branches so that a batch of contacts
+// vectorises (step.cpp); each select picks exactly the value the branchy form
+// would compute, so results are bit-identical to it.
 inline ContactForce contact_force(const ContactLaw& law, double nx, double ny, double nz,
                                   double delta, double gx, double gy, double gz) {
   const double delta_dot = gx * nx + gy * ny + gz * nz;
-  double damping = law.gamma * delta_dot;
-  double w = 1.0;
+  // edge weight, used only within half a step of an edge (delta < half_travel)
   const double half_travel = 0.5 * std::fabs(delta_dot) * law.edge_dt;
-  if (delta < half_travel) {  // within half a step of an edge (rare)
-    w = half_travel > 0 ? 0.5 + 0.5 * delta / half_travel : (delta > 0 ? 1.0 : 0.0);
-    w = w < 0.0 ? 0.0 : (w > 1.0 ? 1.0 : w);  // ternaries: std::fmin is a libm call here
-    damping *= w;
-  }
-  const double spring = delta > 0 ? law.k * delta : 0.0;
+  const double ramp = 0.5 + 0.5 * delta / half_travel;  // inf or NaN when half_travel = 0: not selected then
+  double w = half_travel > 0 ? ramp : (delta > 0 ? 1.0 : 0.0);
+  w = w < 0.0 ? 0.0 : (w > 1.0 ? 1.0 : w);  // ternaries: std::fmin is a libm call here
+  w = delta < half_travel ? w : 1.0;
+  const double damping = (law.gamma * delta_dot) * w;
+  const double k_delta = law.k * delta;  // computed before the select: a select of two values vectorises
+  const double spring = delta > 0 ? k_delta : 0.0;
   const double normal = spring + damping;  // magnitude along -n
-  double fx = -normal * nx, fy = -normal * ny, fz = -normal * nz;
   // sliding velocity
   const double sx = gx - delta_dot * nx, sy = gy - delta_dot * ny, sz = gz - delta_dot * nz;
   const double s2 = sx * sx + sy * sy + sz * sz;
-  double friction_power = 0;
-  if (s2 > 0) {
-    const double s = std::sqrt(s2);
-    const double cap = law.mu * std::fabs(normal), viscous = law.g_t * s;
-    const double t = viscous < cap ? viscous : cap;
-    const double scale = t / s;
-    fx -= scale * sx;
-    fy -= scale * sy;
-    fz -= scale * sz;
-    friction_power = t * s;
-  }
-  return {fx, fy, fz, w * law.gamma * delta_dot * delta_dot, friction_power};
+  const double s = std::sqrt(s2);
+  const double cap = law.mu * std::fabs(normal), viscous = law.g_t * s;
+  const double t = viscous < cap ? viscous : cap;
+  const double t_over_s = t / s, t_times_s = t * s;
+  const double scale = s2 > 0 ? t_over_s : 0.0;  // no sliding: no friction
+  return {-normal * nx - scale * sx, -normal * ny - scale * sy, -normal * nz - scale * sz,
+          w * law.gamma * delta_dot * delta_dot, s2 > 0 ? t_times_s : 0.0};
 }
 
 }  // namespace bedload

@@ -8,10 +8,17 @@ void FlowProfile::setup(double height, double slice, double u_star, double kappa
   const double dz = slice / kNodes;
   inv_dz = 1.0 / dz;
   const int slices = static_cast<int>(std::ceil(height / slice)) + 1;
-  log_speed.assign(static_cast<size_t>(slices) * (kNodes + 1), 0.0);
+  nodes = static_cast<long>(slices) * (kNodes + 1);
+  log_speed.assign(nodes + 2, 0.0);
   for (int k = 0; k < slices; ++k)
     for (int j = 0; j <= kNodes; ++j)
       log_speed[k * (kNodes + 1) + j] = log_profile(k * slice + j * dz, u_star, kappa, z0);
+  log_speed[nodes] = log_speed[nodes + 1] = log_speed[nodes - 1];
+  // node i = floor(z / dz) is interpolated towards node i + 1 while i + i / kNodes + 1
+  // is a table node; from the first i where it is not, V_f is the last node's
+  long i_max = 0;
+  while ((i_max + 1) + ((i_max + 1) >> kShift) + 1 <= nodes - 1) ++i_max;
+  s_limit = static_cast<double>(i_max + 1);
   speed = log_speed;
 }
 

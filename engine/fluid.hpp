@@ -56,27 +56,43 @@ inline void deposit_sphere(std::vector<double>& volume, double slice, double c, 
 struct FlowProfile {
   static constexpr int kShift = 6, kNodes = 1 << kShift;
   double inv_dz = 0;              // 1 / table spacing, 1/m
-  std::vector<double> log_speed;  // (slices * (kNodes+1)) (U*/kappa) ln(z/z0), 0 below z0, m/s
+  long nodes = 0;                 // slices * (kNodes + 1) table nodes; two pad nodes follow
+  std::vector<double> log_speed;  // (nodes + 2) (U*/kappa) ln(z/z0), 0 below z0, m/s
   std::vector<double> speed;      // same, with the feedback mask applied, m/s
+  double s_limit = 0;             // table coordinate z / dz from which V_f is the last node's
 
   void setup(double height, double slice, double u_star, double kappa, double z0);
   // speed[] of slice k = log_speed[] if on, else 0 (the mask flickers near
   // phi_b: only the slices that change are touched)
   void set_slice(int k, bool on) {
-    const size_t a = static_cast<size_t>(k) * (kNodes + 1);
-    if (a + kNodes >= speed.size()) return;
+    const long a = static_cast<long>(k) * (kNodes + 1);
+    if (a + kNodes >= nodes) return;
     for (int j = 0; j <= kNodes; ++j) speed[a + j] = on ? log_speed[a + j] : 0.0;
+    if (a + kNodes == nodes - 1) speed[nodes] = speed[nodes + 1] = speed[nodes - 1];  // the pad follows
   }
   // V_f at z by linear interpolation within a slice
-  double at(double z) const {
-    if (!(z > 0)) return 0.0;
-    const double s = z * inv_dz;
-    const long i = static_cast<long>(s);
-    const long idx = i + (i >> kShift);  // slice k = i / kNodes owns nodes k (kNodes + 1) ...
-    if (idx + 1 >= static_cast<long>(speed.size())) return speed.back();  // above the box
-    const double f = s - static_cast<double>(i);
-    return speed[idx] + f * (speed[idx + 1] - speed[idx]);
-  }
+  double at(double z) const { return lookup().at(z); }
+
+  // The table as a plain view for loops over pebbles. No branches and no
+  // select after a load, so the loop vectorises: z <= 0 (or NaN) reads node
+  // 0, which is 0; from s_limit up (above the box) the pad, whose two nodes
+  // equal the last one, so the interpolation returns it exactly.
+  struct Lookup {
+    const double* speed;
+    double s_limit;
+    long pad;  // index of the first pad node
+    double inv_dz;
+    double at(double z) const {
+      const double s = z > 0 ? z * inv_dz : 0.0;
+      const bool inside = s < s_limit;
+      const double s_in = inside ? s : 0.0;
+      const long i = static_cast<long>(s_in);
+      const long idx = inside ? i + (i >> kShift) : pad;  // slice k = i / kNodes owns nodes k (kNodes + 1) ...
+      const double f = s_in - static_cast<double>(i);
+      return speed[idx] + f * (speed[idx + 1] - speed[idx]);
+    }
+  };
+  Lookup lookup() const { return {speed.data(), s_limit, nodes, inv_dz}; }
 };
 
 }  // namespace bedload

@@ -72,6 +72,8 @@ void kick_drift(const Model& m, State& s) {
   double* __restrict px = b.px.data(); double* __restrict py = b.py.data(); double* __restrict pz = b.pz.data();
   const double* __restrict fx = b.fx.data(); const double* __restrict fy = b.fy.data(); const double* __restrict fz = b.fz.data();
   double vmax2 = 0;
+  // a max does not depend on the order it is taken in: the pragma lets it vectorise
+#pragma omp simd reduction(max : vmax2)
   for (int i = 0; i < n; ++i) {
     const double dvx = hm * fx[i], dvy = hm * fy[i], dvz = hm * fz[i];
     const double ux = vx[i] + dvx, uy = vy[i] + dvy, uz = vz[i] + dvz;
@@ -79,7 +81,7 @@ void kick_drift(const Model& m, State& s) {
     x[i] += dt * ux; y[i] += dt * uy; z[i] += dt * uz;
     px[i] = ux + dvx; py[i] = uy + dvy; pz[i] = uz + dvz;
     const double v2 = ux * ux + uy * uy + uz * uz;
-    vmax2 = v2 > vmax2 ? v2 : vmax2;
+    vmax2 = std::max(vmax2, v2);
   }
   double* __restrict wx = b.wx.data(); double* __restrict wy = b.wy.data(); double* __restrict wz = b.wz.data();
   double* __restrict qx = b.pwx.data(); double* __restrict qy = b.pwy.data(); double* __restrict qz = b.pwz.data();
@@ -225,79 +227,173 @@ void update_solid_fraction(const Model& m, State& s) {
 
 // Immersed weight (Eq. 6), drag (Eqs. 14-15), viscous torque (Eq. 16) and
 // contacts with the plane z = 0 (a sphere of infinite radius and mass).
+// The fluid loop has no branches (it vectorises); the plane loop touches only
+// the few pebbles within reach of the plane.
 void body_forces(const Model& m, State& s) {
   Pebbles& b = s.peb;
-  const double r = m.p.radius, w = m.d.weight;
+  const int n = b.n;
+  const double r = m.p.radius, w = m.d.weight, rot = m.rot_drag;
+  const DragLaw drag = m.drag;
+  const FlowProfile::Lookup flow = s.flow.lookup();
+  {
+    const double* __restrict z = b.z.data();
+    const double* __restrict px = b.px.data(); const double* __restrict py = b.py.data(); const double* __restrict pz = b.pz.data();
+    const double* __restrict qx = b.pwx.data(); const double* __restrict qy = b.pwy.data(); const double* __restrict qz = b.pwz.data();
+    double* __restrict fx = b.fx.data(); double* __restrict fy = b.fy.data(); double* __restrict fz = b.fz.data();
+    double* __restrict tx = b.tx.data(); double* __restrict ty = b.ty.data(); double* __restrict tz = b.tz.data();
+    std::uint8_t* __restrict on = b.on_bed.data();
+    for (int i = 0; i < n; ++i) {
+      const double ux = flow.at(z[i]) - px[i], uy = -py[i], uz = -pz[i];
+      const double c = drag_factor(drag, ux, uy, uz);
+      fx[i] = c * ux; fy[i] = c * uy; fz[i] = c * uz - w;
+      tx[i] = -rot * qx[i]; ty[i] = -rot * qy[i]; tz[i] = -rot * qz[i];
+      on[i] = 0;
+    }
+  }
   const ContactLaw& law = m.plane_law;
   double max_overlap = s.acc.max_overlap;
   double damp_work = 0, fric_work = 0;
-  for (int i = 0; i < b.n; ++i) {
-    const double ux = s.flow.at(b.z[i]) - b.px[i], uy = -b.py[i], uz = -b.pz[i];
-    const double c = drag_factor(m.drag, ux, uy, uz);
-    double fx = c * ux, fy = c * uy, fz = c * uz - w;
-    double tx = -m.rot_drag * b.pwx[i], ty = -m.rot_drag * b.pwy[i], tz = -m.rot_drag * b.pwz[i];
+  for (int i = 0; i < n; ++i) {
     const double delta = r - b.z[i];
-    b.on_bed[i] = 0;
-    if (delta > -m.edge_margin) {
-      // n = -e_z; contact point velocity g = v + w x (-R e_z)
-      const double gx = b.px[i] - r * b.pwy[i], gy = b.py[i] + r * b.pwx[i], gz = b.pz[i];
-      const ContactForce cf = contact_force(law, 0, 0, -1, delta, gx, gy, gz);
-      fx += cf.fx; fy += cf.fy; fz += cf.fz;
-      // torque R n x T with n = -e_z, T = tangential part (x, y of cf)
-      tx += r * cf.fy;
-      ty -= r * cf.fx;
-      damp_work += cf.damping_power;
-      fric_work += cf.friction_power;
-      max_overlap = std::max(max_overlap, delta);
-      b.on_bed[i] = delta > 0;
-    }
-    b.fx[i] = fx; b.fy[i] = fy; b.fz[i] = fz;
-    b.tx[i] = tx; b.ty[i] = ty; b.tz[i] = tz;
+    if (!(delta > -m.edge_margin)) continue;
+    // n = -e_z; contact point velocity g = v + w x (-R e_z)
+    const double gx = b.px[i] - r * b.pwy[i], gy = b.py[i] + r * b.pwx[i], gz = b.pz[i];
+    const ContactForce cf = contact_force(law, 0, 0, -1, delta, gx, gy, gz);
+    b.fx[i] += cf.fx; b.fy[i] += cf.fy; b.fz[i] += cf.fz;
+    // torque R n x T with n = -e_z, T = tangential part (x, y of cf)
+    b.tx[i] += r * cf.fy;
+    b.ty[i] -= r * cf.fx;
+    damp_work += cf.damping_power;
+    fric_work += cf.friction_power;
+    max_overlap = std::max(max_overlap, delta);
+    b.on_bed[i] = delta > 0;
   }
   s.acc.bed_damping_work += damp_work * m.p.dt;
   s.acc.bed_friction_work += fric_work * m.p.dt;
   s.acc.max_overlap = max_overlap;
 }
 
-void pair_forces(const Model& m, State& s) {
-  Pebbles& b = s.peb;
-  const NeighborList& nl = s.nl;
-  const double r = m.p.radius, d2 = (2 * r + m.edge_margin) * (2 * r + m.edge_margin);
-  const ContactLaw& law = m.pair_law;
-  double max_overlap = s.acc.max_overlap;
-  double damp_work = 0, fric_work = 0;
-  const int np = static_cast<int>(nl.pi.size());
-  for (int q = 0; q < np; ++q) {
-    const int i = nl.pi[q], j = nl.pj[q];
-    const double dx = b.x[j] - b.x[i] + nl.psx[q], dy = b.y[j] - b.y[i] + nl.psy[q],
-                 dz = b.z[j] - b.z[i];
-    const double dist2 = dx * dx + dy * dy + dz * dz;
-    if (dist2 >= d2) continue;
-    const double dist = std::sqrt(dist2), inv = 1.0 / dist;
-    const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
-    // contact-point velocity of i relative to j: v_i - v_j + R (w_i + w_j) x n
-    const double sx = b.pwx[i] + b.pwx[j], sy = b.pwy[i] + b.pwy[j], sz = b.pwz[i] + b.pwz[j];
-    const double gx = b.px[i] - b.px[j] + r * (sy * nz - sz * ny);
-    const double gy = b.py[i] - b.py[j] + r * (sz * nx - sx * nz);
-    const double gz = b.pz[i] - b.pz[j] + r * (sx * ny - sy * nx);
+// Contacts are evaluated in batches: a scan of the list keeps the entries
+// within reach (branch-free: most list entries do not touch, and a branch per
+// entry mispredicts about once in three), then the contact law runs over the
+// batch as plain arrays (independent contacts, no stores into pebble arrays,
+// so the compiler vectorises it and the sqrt/div chains overlap), then the
+// results are added to the pebbles in list order, so every sum is the one a
+// single loop over the list gives.
+namespace {
+
+constexpr int kBatch = 64;
+
+struct ContactBatch {
+  int n = 0;
+  int entry[kBatch];                          // index into the pair list
+  double dx[kBatch], dy[kBatch], dz[kBatch];  // partner centre - pebble centre, m
+  double vx[kBatch], vy[kBatch], vz[kBatch];  // predicted velocity of i relative to the partner, m/s
+  double sx[kBatch], sy[kBatch], sz[kBatch];  // w_i + w_partner (w_i for a fixed sphere), rad/s
+  // results
+  double fx[kBatch], fy[kBatch], fz[kBatch];  // force on i, N
+  double qx[kBatch], qy[kBatch], qz[kBatch];  // torque R n x T, N m (on both bodies)
+  double delta[kBatch], damping[kBatch], friction[kBatch];
+};
+
+// Eqs. 8-10 for two spheres of radius r, contact point halfway: n = d/|d|,
+// g = v + r s x n.
+void evaluate_batch(const ContactLaw& law, double r, ContactBatch& c) {
+  const int n = c.n;
+  for (int t = 0; t < n; ++t) {
+    const double dist = std::sqrt(c.dx[t] * c.dx[t] + c.dy[t] * c.dy[t] + c.dz[t] * c.dz[t]);
+    const double inv = 1.0 / dist;
+    const double nx = c.dx[t] * inv, ny = c.dy[t] * inv, nz = c.dz[t] * inv;
+    const double sx = c.sx[t], sy = c.sy[t], sz = c.sz[t];
+    const double gx = c.vx[t] + r * (sy * nz - sz * ny);
+    const double gy = c.vy[t] + r * (sz * nx - sx * nz);
+    const double gz = c.vz[t] + r * (sx * ny - sy * nx);
     const double delta = 2 * r - dist;
     const ContactForce cf = contact_force(law, nx, ny, nz, delta, gx, gy, gz);
     // tangential part of the force for the torque: T = f - (f.n) n
     const double fn = cf.fx * nx + cf.fy * ny + cf.fz * nz;
     const double tnx = cf.fx - fn * nx, tny = cf.fy - fn * ny, tnz = cf.fz - fn * nz;
-    const double qx = r * (ny * tnz - nz * tny), qy = r * (nz * tnx - nx * tnz),
-                 qz = r * (nx * tny - ny * tnx);
-    b.fx[i] += cf.fx; b.fy[i] += cf.fy; b.fz[i] += cf.fz;
-    b.fx[j] -= cf.fx; b.fy[j] -= cf.fy; b.fz[j] -= cf.fz;
-    b.tx[i] += qx; b.ty[i] += qy; b.tz[i] += qz;
-    b.tx[j] += qx; b.ty[j] += qy; b.tz[j] += qz;
-    damp_work += cf.damping_power;
-    fric_work += cf.friction_power;
-    max_overlap = std::max(max_overlap, delta);
+    c.fx[t] = cf.fx; c.fy[t] = cf.fy; c.fz[t] = cf.fz;
+    c.qx[t] = r * (ny * tnz - nz * tny);
+    c.qy[t] = r * (nz * tnx - nx * tnz);
+    c.qz[t] = r * (nx * tny - ny * tnx);
+    c.delta[t] = delta;
+    c.damping[t] = cf.damping_power;
+    c.friction[t] = cf.friction_power;
   }
-  s.acc.pair_damping_work += damp_work * m.p.dt;
-  s.acc.pair_friction_work += fric_work * m.p.dt;
-  s.acc.max_overlap = max_overlap;
+}
+
+struct ContactSums {
+  double damping = 0, friction = 0, max_overlap = 0;
+};
+
+void flush_pairs(const ContactLaw& law, double r, const NeighborList& nl, Pebbles& b, ContactBatch& c,
+                 ContactSums& sums) {
+  for (int t = 0; t < c.n; ++t) {
+    const int q = c.entry[t], i = nl.pi[q], j = nl.pj[q];
+    c.vx[t] = b.px[i] - b.px[j]; c.vy[t] = b.py[i] - b.py[j]; c.vz[t] = b.pz[i] - b.pz[j];
+    c.sx[t] = b.pwx[i] + b.pwx[j]; c.sy[t] = b.pwy[i] + b.pwy[j]; c.sz[t] = b.pwz[i] + b.pwz[j];
+  }
+  evaluate_batch(law, r, c);
+  for (int t = 0; t < c.n; ++t) {
+    const int q = c.entry[t], i = nl.pi[q], j = nl.pj[q];
+    b.fx[i] += c.fx[t]; b.fy[i] += c.fy[t]; b.fz[i] += c.fz[t];
+    b.fx[j] -= c.fx[t]; b.fy[j] -= c.fy[t]; b.fz[j] -= c.fz[t];
+    b.tx[i] += c.qx[t]; b.ty[i] += c.qy[t]; b.tz[i] += c.qz[t];
+    b.tx[j] += c.qx[t]; b.ty[j] += c.qy[t]; b.tz[j] += c.qz[t];
+    sums.damping += c.damping[t];
+    sums.friction += c.friction[t];
+    sums.max_overlap = std::max(sums.max_overlap, c.delta[t]);
+  }
+  c.n = 0;
+}
+
+void flush_spheres(const ContactLaw& law, double r, const NeighborList& nl, Pebbles& b, ContactBatch& c,
+                   ContactSums& sums) {
+  for (int t = 0; t < c.n; ++t) {
+    const int i = nl.bi[c.entry[t]];  // the sphere is at rest
+    c.vx[t] = b.px[i]; c.vy[t] = b.py[i]; c.vz[t] = b.pz[i];
+    c.sx[t] = b.pwx[i]; c.sy[t] = b.pwy[i]; c.sz[t] = b.pwz[i];
+  }
+  evaluate_batch(law, r, c);
+  for (int t = 0; t < c.n; ++t) {
+    const int i = nl.bi[c.entry[t]];
+    b.fx[i] += c.fx[t]; b.fy[i] += c.fy[t]; b.fz[i] += c.fz[t];
+    b.tx[i] += c.qx[t]; b.ty[i] += c.qy[t]; b.tz[i] += c.qz[t];
+    sums.damping += c.damping[t];
+    sums.friction += c.friction[t];
+    sums.max_overlap = std::max(sums.max_overlap, c.delta[t]);
+    b.on_bed[i] |= c.delta[t] > 0;
+  }
+  c.n = 0;
+}
+
+}  // namespace
+
+void pair_forces(const Model& m, State& s) {
+  Pebbles& b = s.peb;
+  const NeighborList& nl = s.nl;
+  const double r = m.p.radius, d2 = (2 * r + m.edge_margin) * (2 * r + m.edge_margin);
+  ContactSums sums{0, 0, s.acc.max_overlap};
+  ContactBatch c;
+  const int np = static_cast<int>(nl.pi.size());
+  const int* __restrict pi = nl.pi.data();
+  const int* __restrict pj = nl.pj.data();
+  const double* __restrict x = b.x.data();
+  const double* __restrict y = b.y.data();
+  const double* __restrict z = b.z.data();
+  for (int q = 0; q < np; ++q) {
+    const int i = pi[q], j = pj[q];
+    const double dx = x[j] - x[i] + nl.psx[q], dy = y[j] - y[i] + nl.psy[q], dz = z[j] - z[i];
+    c.entry[c.n] = q;
+    c.dx[c.n] = dx; c.dy[c.n] = dy; c.dz[c.n] = dz;
+    c.n += dx * dx + dy * dy + dz * dz < d2;  // keep the slot only when within reach
+    if (c.n == kBatch) flush_pairs(m.pair_law, r, nl, b, c, sums);
+  }
+  flush_pairs(m.pair_law, r, nl, b, c, sums);
+  s.acc.pair_damping_work += sums.damping * m.p.dt;
+  s.acc.pair_friction_work += sums.friction * m.p.dt;
+  s.acc.max_overlap = sums.max_overlap;
 }
 
 void bedrock_forces(const Model& m, State& s) {
@@ -305,38 +401,22 @@ void bedrock_forces(const Model& m, State& s) {
   const NeighborList& nl = s.nl;
   const Bedrock& bed = s.bed;
   const double r = m.p.radius, d2 = (2 * r + m.edge_margin) * (2 * r + m.edge_margin);
-  const ContactLaw& law = m.sphere_law;
-  double max_overlap = s.acc.max_overlap;
-  double damp_work = 0, fric_work = 0;
+  ContactSums sums{0, 0, s.acc.max_overlap};
+  ContactBatch c;
   const int np = static_cast<int>(nl.bi.size());
   for (int q = 0; q < np; ++q) {
     const int i = nl.bi[q], k = nl.bk[q];
     const double dx = bed.x[k] - b.x[i] + nl.bsx[q], dy = bed.y[k] - b.y[i] + nl.bsy[q],
                  dz = bed.z[k] - b.z[i];
-    const double dist2 = dx * dx + dy * dy + dz * dz;
-    if (dist2 >= d2) continue;
-    const double dist = std::sqrt(dist2), inv = 1.0 / dist;
-    const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
-    // the sphere is at rest: g = v_i + R w_i x n
-    const double gx = b.px[i] + r * (b.pwy[i] * nz - b.pwz[i] * ny);
-    const double gy = b.py[i] + r * (b.pwz[i] * nx - b.pwx[i] * nz);
-    const double gz = b.pz[i] + r * (b.pwx[i] * ny - b.pwy[i] * nx);
-    const double delta = 2 * r - dist;
-    const ContactForce cf = contact_force(law, nx, ny, nz, delta, gx, gy, gz);
-    const double fn = cf.fx * nx + cf.fy * ny + cf.fz * nz;
-    const double tnx = cf.fx - fn * nx, tny = cf.fy - fn * ny, tnz = cf.fz - fn * nz;
-    b.fx[i] += cf.fx; b.fy[i] += cf.fy; b.fz[i] += cf.fz;
-    b.tx[i] += r * (ny * tnz - nz * tny);
-    b.ty[i] += r * (nz * tnx - nx * tnz);
-    b.tz[i] += r * (nx * tny - ny * tnx);
-    damp_work += cf.damping_power;
-    fric_work += cf.friction_power;
-    max_overlap = std::max(max_overlap, delta);
-    b.on_bed[i] |= delta > 0;
+    c.entry[c.n] = q;
+    c.dx[c.n] = dx; c.dy[c.n] = dy; c.dz[c.n] = dz;
+    c.n += dx * dx + dy * dy + dz * dz < d2;
+    if (c.n == kBatch) flush_spheres(m.sphere_law, r, nl, b, c, sums);
   }
-  s.acc.bed_damping_work += damp_work * m.p.dt;
-  s.acc.bed_friction_work += fric_work * m.p.dt;
-  s.acc.max_overlap = max_overlap;
+  flush_spheres(m.sphere_law, r, nl, b, c, sums);
+  s.acc.bed_damping_work += sums.damping * m.p.dt;
+  s.acc.bed_friction_work += sums.friction * m.p.dt;
+  s.acc.max_overlap = sums.max_overlap;
 }
 
 void final_kick(const Model& m, State& s) {

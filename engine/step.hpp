@@ -32,7 +32,7 @@ Model make_model(const Params& p);
 // Builds neighbour structures, the static solid fraction and the initial forces.
 void prepare_state(const Model& m, State& s);
 
-// Advance one step. Returns false, with a message, if the state went non-finite.
+// Advance one step (a non-finite state is caught at the next neighbour build or health check).
 void step(const Model& m, State& s);
 
 // Stages, exposed for tests and benchmarks.

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <limits>
 
 #include "scene.hpp"
 #include "scene_builder.hpp"
@@ -107,6 +109,38 @@ TEST(Fluid, TabulatedProfileMatchesTheLogLaw) {
   }
   EXPECT_LT(worst, 1e-5);
   EXPECT_EQ(f.at(0.5 * z0), 0.0);
+}
+
+// The branch-free lookup must give exactly what the plain interpolation gives:
+// 0 at z <= 0 or NaN, the last node above the table, linear within a slice,
+// also with slices masked (including the last, which the pad follows).
+TEST(Fluid, BranchFreeLookupEqualsPlainInterpolationBitForBit) {
+  FlowProfile f;
+  const double slice = 0.05 / 3.5;
+  f.setup(0.3, slice, 0.35, 0.41, 0.05 / 15);
+  const int slices = static_cast<int>(f.nodes / (FlowProfile::kNodes + 1));
+  auto plain = [&](double z) {
+    if (!(z > 0)) return 0.0;
+    const double s = z * f.inv_dz;
+    if (s >= 1e15) return f.speed[f.nodes - 1];
+    const long i = static_cast<long>(s);
+    const long idx = i + (i >> FlowProfile::kShift);
+    if (idx + 1 >= f.nodes) return f.speed[f.nodes - 1];
+    const double t = s - static_cast<double>(i);
+    return f.speed[idx] + t * (f.speed[idx + 1] - f.speed[idx]);
+  };
+  std::vector<double> zs = {-1.0, -0.0, 0.0, 1e-300, std::nan(""), 1e300, std::numeric_limits<double>::infinity()};
+  for (double z = -0.01; z < 0.4; z += 0.0000917) zs.push_back(z);
+  for (long i = 0; i < f.nodes + 3; ++i) zs.push_back(i / f.inv_dz);  // node points and the top edge
+  for (int pass = 0; pass < 3; ++pass) {
+    if (pass == 1)
+      for (int k = 0; k < slices; k += 3) f.set_slice(k, false);
+    if (pass == 2) f.set_slice(slices - 1, false);
+    for (double z : zs) {
+      const double a = f.at(z), b = plain(z);
+      ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "z = " << z << " pass " << pass << ": " << a << " vs " << b;
+    }
+  }
 }
 
 TEST(Fluid, ShieldsAndShearVelocityRoundTrip) {
