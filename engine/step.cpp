@@ -86,6 +86,7 @@ void kick_drift(const Model& m, State& s) {
   double* __restrict wx = b.wx.data(); double* __restrict wy = b.wy.data(); double* __restrict wz = b.wz.data();
   double* __restrict qx = b.pwx.data(); double* __restrict qy = b.pwy.data(); double* __restrict qz = b.pwz.data();
   const double* __restrict tx = b.tx.data(); const double* __restrict ty = b.ty.data(); const double* __restrict tz = b.tz.data();
+#pragma omp simd  // distinct arrays: no dependence between iterations
   for (int i = 0; i < n; ++i) {
     const double dwx = hi * tx[i], dwy = hi * ty[i], dwz = hi * tz[i];
     const double ux = wx[i] + dwx, uy = wy[i] + dwy, uz = wz[i] + dwz;
@@ -242,6 +243,7 @@ void body_forces(const Model& m, State& s) {
     double* __restrict fx = b.fx.data(); double* __restrict fy = b.fy.data(); double* __restrict fz = b.fz.data();
     double* __restrict tx = b.tx.data(); double* __restrict ty = b.ty.data(); double* __restrict tz = b.tz.data();
     std::uint8_t* __restrict on = b.on_bed.data();
+#pragma omp simd  // distinct arrays: no dependence between iterations
     for (int i = 0; i < n; ++i) {
       const double ux = flow.at(z[i]) - px[i], uy = -py[i], uz = -pz[i];
       const double c = drag_factor(drag, ux, uy, uz);
@@ -428,6 +430,7 @@ void final_kick(const Model& m, State& s) {
   const double* __restrict fx = b.fx.data(); const double* __restrict fy = b.fy.data(); const double* __restrict fz = b.fz.data();
   const double* __restrict tx = b.tx.data(); const double* __restrict ty = b.ty.data(); const double* __restrict tz = b.tz.data();
   double sum_vx = 0;
+#pragma omp simd  // distinct arrays: no dependence between iterations
   for (int i = 0; i < n; ++i) {
     vx[i] += hm * fx[i]; vy[i] += hm * fy[i]; vz[i] += hm * fz[i];
     wx[i] += hi * tx[i]; wy[i] += hi * ty[i]; wz[i] += hi * tz[i];
