@@ -64,13 +64,15 @@ regen-determinism: build
 # Installs Google Benchmark and LAMMPS on demand (never in make test).
 BENCH_BUILD ?= build-bench
 bench: deps-bench
-	$(call ensure_packages,lammps)
+	$(call ensure_packages,lammps time)
 	cmake -S . -B $(BENCH_BUILD) -DCMAKE_BUILD_TYPE=Release -DBEDLOAD_BUILD_BENCH=ON -DBEDLOAD_BUILD_TESTS=OFF
 	cmake --build $(BENCH_BUILD) -j $(JOBS)
 	@mkdir -p $(OUT)/bench
 	$(BENCH_BUILD)/bench/bench_stages --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
 	  --benchmark_out=$(OUT)/bench/stages.json --benchmark_out_format=json $(BENCH_FLAGS)
 	bench/run_bench.sh $(BENCH_BUILD) $(OUT)/bench $(BENCH_STEPS)
+	bench/run_scaling.sh $(BENCH_BUILD) $(OUT)/bench
+	@command -v gnuplot > /dev/null && gnuplot -e 'out="$(OUT)"' figures/bench_scaling.gp && echo "figure: $(OUT)/figures/bench_scaling.png" || true
 
 keys-table: build
 	@python3 -c 'import re,subprocess,sys; t=open("README.md").read(); k=subprocess.check_output(["$(BEDLOAD)","keys","--markdown"]).decode(); a="<!-- keys:begin -->\n"; b="<!-- keys:end -->"; i=t.index(a)+len(a); j=t.index(b); open("README.md","w").write(t[:i]+k+t[j:])'

@@ -65,6 +65,16 @@ CMAKE_BINARY_DIR = /work/main/build-exp
 #=============================================================================
 # Targets provided globally by CMake.
 
+# Special rule for the target test
+test:
+	@$(CMAKE_COMMAND) -E cmake_echo_color --switch=$(COLOR) --cyan "Running tests..."
+	/usr/bin/ctest --force-new-ctest-process $(ARGS)
+.PHONY : test
+
+# Special rule for the target test
+test/fast: test
+.PHONY : test/fast
+
 # Special rule for the target edit_cache
 edit_cache:
 	@$(CMAKE_COMMAND) -E cmake_echo_color --switch=$(COLOR) --cyan "No interactive CMake dialog available..."
@@ -207,6 +217,84 @@ bedload-baseline/fast:
 	$(MAKE) $(MAKESILENT) -f analysis/CMakeFiles/bedload-baseline.dir/build.make analysis/CMakeFiles/bedload-baseline.dir/build
 .PHONY : bedload-baseline/fast
 
+#=============================================================================
+# Target rules for targets named test_manifest
+
+# Build rule for target.
+test_manifest: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 test_manifest
+.PHONY : test_manifest
+
+# fast build rule for target.
+test_manifest/fast:
+	$(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_manifest.dir/build.make tests/CMakeFiles/test_manifest.dir/build
+.PHONY : test_manifest/fast
+
+#=============================================================================
+# Target rules for targets named test_contact
+
+# Build rule for target.
+test_contact: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 test_contact
+.PHONY : test_contact
+
+# fast build rule for target.
+test_contact/fast:
+	$(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_contact.dir/build.make tests/CMakeFiles/test_contact.dir/build
+.PHONY : test_contact/fast
+
+#=============================================================================
+# Target rules for targets named test_fluid
+
+# Build rule for target.
+test_fluid: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 test_fluid
+.PHONY : test_fluid
+
+# fast build rule for target.
+test_fluid/fast:
+	$(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_fluid.dir/build.make tests/CMakeFiles/test_fluid.dir/build
+.PHONY : test_fluid/fast
+
+#=============================================================================
+# Target rules for targets named test_friction_periodic
+
+# Build rule for target.
+test_friction_periodic: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 test_friction_periodic
+.PHONY : test_friction_periodic
+
+# fast build rule for target.
+test_friction_periodic/fast:
+	$(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_friction_periodic.dir/build.make tests/CMakeFiles/test_friction_periodic.dir/build
+.PHONY : test_friction_periodic/fast
+
+#=============================================================================
+# Target rules for targets named test_scene_run
+
+# Build rule for target.
+test_scene_run: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 test_scene_run
+.PHONY : test_scene_run
+
+# fast build rule for target.
+test_scene_run/fast:
+	$(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_scene_run.dir/build.make tests/CMakeFiles/test_scene_run.dir/build
+.PHONY : test_scene_run/fast
+
+#=============================================================================
+# Target rules for targets named test_fits
+
+# Build rule for target.
+test_fits: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 test_fits
+.PHONY : test_fits
+
+# fast build rule for target.
+test_fits/fast:
+	$(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_fits.dir/build.make tests/CMakeFiles/test_fits.dir/build
+.PHONY : test_fits/fast
+
 # Help Target
 help:
 	@echo "The following are some of the valid targets for this Makefile:"
@@ -215,6 +303,7 @@ help:
 	@echo "... depend"
 	@echo "... edit_cache"
 	@echo "... rebuild_cache"
+	@echo "... test"
 	@echo "... bedload_version"
 	@echo "... bedload"
 	@echo "... bedload-baseline"
@@ -222,6 +311,12 @@ help:
 	@echo "... bedload-fit"
 	@echo "... bedload_analysis"
 	@echo "... bedload_engine"
+	@echo "... test_contact"
+	@echo "... test_fits"
+	@echo "... test_fluid"
+	@echo "... test_friction_periodic"
+	@echo "... test_manifest"
+	@echo "... test_scene_run"
 .PHONY : help
 
 

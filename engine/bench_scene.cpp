@@ -57,6 +57,56 @@ void export_lammps(const Model& m, const State& s, const std::string& dir) {
     << "variable nmobile equal " << s.peb.n << "\n";
 }
 
+// The settled box repeated tile x tile times; positions wrapped first.
+State tile_state(const State& s, const Params& p, int tile) {
+  State t;
+  const int copies = tile * tile;
+  t.bed.n = s.bed.n * copies;
+  t.peb.resize(s.peb.n * copies);
+  int k = 0, i = 0;
+  for (int a = 0; a < tile; ++a)
+    for (int c = 0; c < tile; ++c) {
+      const double ox = a * p.box_x, oy = c * p.box_y;
+      for (int q = 0; q < s.bed.n; ++q, ++k) {
+        t.bed.x.push_back(s.bed.x[q] + ox);
+        t.bed.y.push_back(s.bed.y[q] + oy);
+        t.bed.z.push_back(s.bed.z[q]);
+      }
+      for (int q = 0; q < s.peb.n; ++q, ++i) {
+        t.peb.x[i] = s.peb.x[q] - p.box_x * std::floor(s.peb.x[q] / p.box_x) + ox;
+        t.peb.y[i] = s.peb.y[q] - p.box_y * std::floor(s.peb.y[q] / p.box_y) + oy;
+        t.peb.z[i] = s.peb.z[q];
+        t.peb.vx[i] = s.peb.vx[q]; t.peb.vy[i] = s.peb.vy[q]; t.peb.vz[i] = s.peb.vz[q];
+        t.peb.wx[i] = s.peb.wx[q]; t.peb.wy[i] = s.peb.wy[q]; t.peb.wz[i] = s.peb.wz[q];
+      }
+    }
+  return t;
+}
+
+template <class T>
+double bytes(const std::vector<T>& v) {
+  return static_cast<double>(v.capacity() * sizeof(T));
+}
+
+// Heap bytes held by the run's state (every array the step reads or writes).
+double state_bytes(const State& s) {
+  const Pebbles& b = s.peb;
+  double sum = 0;
+  for (const auto* v : {&b.x, &b.y, &b.z, &b.vx, &b.vy, &b.vz, &b.px, &b.py, &b.pz, &b.wx, &b.wy, &b.wz, &b.pwx,
+                        &b.pwy, &b.pwz, &b.fx, &b.fy, &b.fz, &b.tx, &b.ty, &b.tz})
+    sum += bytes(*v);
+  sum += bytes(b.on_bed) + bytes(b.was_on_bed);
+  sum += bytes(s.bed.x) + bytes(s.bed.y) + bytes(s.bed.z);
+  const NeighborList& nl = s.nl;
+  sum += bytes(nl.pi) + bytes(nl.pj) + bytes(nl.psx) + bytes(nl.psy);
+  sum += bytes(nl.bi) + bytes(nl.bk) + bytes(nl.bsx) + bytes(nl.bsy);
+  const NeighborGrid& g = s.grid;
+  sum += bytes(g.bed_start) + bytes(g.bed_index) + bytes(g.cell_start) + bytes(g.cell_index) + bytes(g.cell_of);
+  sum += bytes(s.flow.log_speed) + bytes(s.flow.speed);
+  sum += bytes(s.phi) + bytes(s.phi_fixed) + bytes(s.flowing) + bytes(s.phi_moments);
+  return sum;
+}
+
 }  // namespace
 
 json bench_scene(const Params& p, const BenchOptions& opt) {
@@ -70,20 +120,29 @@ json bench_scene(const Params& p, const BenchOptions& opt) {
     const long long settle_steps = std::llround(opt.settle / ps.dt);
     for (long long i = 0; i < settle_steps; ++i) step(ms, s);
   }
+  Params pt = p;
+  if (opt.tile > 1) {
+    s = tile_state(s, p, opt.tile);
+    pt.box_x *= opt.tile;
+    pt.box_y *= opt.tile;
+    pt.pebble_count = s.peb.n;
+  }
+  const Model mt = make_model(pt);
   // forces and lists for the timed model (its dt enters the contact-edge weighting)
-  prepare_state(m, s);
-  if (!opt.lammps_dir.empty()) export_lammps(m, s, opt.lammps_dir);
+  prepare_state(mt, s);
+  if (!opt.lammps_dir.empty()) export_lammps(mt, s, opt.lammps_dir);
   std::vector<double> ns;
   const long long chunk = std::max(1LL, opt.steps / 3);
   for (int rep = 0; rep < 3; ++rep) {
     const auto t0 = std::chrono::steady_clock::now();
-    for (long long i = 0; i < chunk; ++i) step(m, s);
+    for (long long i = 0; i < chunk; ++i) step(mt, s);
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ns.push_back(1e9 * sec / (double(chunk) * s.peb.n));
   }
   std::sort(ns.begin(), ns.end());
   double pairs = static_cast<double>(s.nl.pi.size()) / std::max(1, s.peb.n);
-  return {{"n_mobile", s.peb.n}, {"n_bedrock", s.bed.n}, {"timed_steps", 3 * chunk},
+  return {{"n_mobile", s.peb.n}, {"n_bedrock", s.bed.n}, {"timed_steps", 3 * chunk}, {"tile", opt.tile},
+          {"box", {pt.box_x, pt.box_y}}, {"state_bytes_per_pebble", state_bytes(s) / std::max(1, s.peb.n)},
           {"settle_s", opt.settle}, {"settle_dt", opt.settle_dt}, {"ns_per_particle_step_median", ns[1]},
           {"ns_per_particle_step_all", ns}, {"pair_list_per_pebble", pairs},
           {"feedback", p.feedback}, {"dt", p.dt}};

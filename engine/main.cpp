@@ -36,7 +36,7 @@ usage:
   bedload validate MANIFEST.json [--set key=value ...]
   bedload info MANIFEST.json [--set key=value ...] [--json]
   bedload keys [--markdown]
-  bedload bench MANIFEST.json [--settle S] [--steps N] [--lammps-dir DIR] [--set key=value ...]
+  bedload bench MANIFEST.json [--settle S] [--steps N] [--tile N] [--lammps-dir DIR] [--set key=value ...]
   bedload expand STUDY.json --out-dir DIR [--name NAME] [--set key=value ...]
   bedload --help | --version
 
@@ -46,7 +46,8 @@ validate  check the manifest only; exit 0, or 2 with a message naming the key
 info      print the derived quantities (N, N_b, m, U*, Gamma, T_coll, e, dt/T_coll, steps)
 keys      list every manifest key with its default, range and unit
 bench     settle the scene for S s, time N steps (median of 3), print JSON; with
-          --lammps-dir also write the settled state for LAMMPS (make bench)
+          --tile N time an N x N periodic copy of the settled box instead (scaling
+          in N); --lammps-dir also writes the settled state for LAMMPS (make bench)
 expand    turn a study (base manifest + swept keys) into DIR/runs/pNNNN.json and
           DIR/points.mk for make (see pipeline/README.md)
 
@@ -60,6 +61,7 @@ struct Cli {
   bool quiet = false, as_json = false, markdown = false;
   double settle = 1.0;
   long long steps = 20000;
+  int tile = 1;
   std::string lammps_dir;
 };
 
@@ -83,6 +85,10 @@ Cli parse(int argc, char** argv) {
     else if (a[i] == "--settle") c.settle = std::stod(value("--settle"));
     else if (a[i] == "--steps") c.steps = std::stoll(value("--steps"));
     else if (a[i] == "--lammps-dir") c.lammps_dir = value("--lammps-dir");
+    else if (a[i] == "--tile") {
+      c.tile = std::stoi(value("--tile"));
+      if (c.tile < 1 || c.tile > 100) throw ManifestError("--tile must be in [1, 100], got " + std::to_string(c.tile));
+    }
     else if (a[i] == "--json") c.as_json = true;
     else if (a[i] == "--markdown") c.markdown = true;
     else if (!a[i].empty() && a[i][0] == '-') throw ManifestError("unknown option " + a[i]);
@@ -279,6 +285,7 @@ int main(int argc, char** argv) {
       o.settle = c.settle;
       o.steps = c.steps;
       o.lammps_dir = c.lammps_dir;
+      o.tile = c.tile;
       std::cout << bench_scene(l.params, o).dump() << "\n";
       return 0;
     }

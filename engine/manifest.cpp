@@ -1,6 +1,8 @@
 // The key table (defaults, units, ranges, sources) and the JSON front end.
 #include "manifest.hpp"
 
+#include "contact.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -277,6 +279,12 @@ void check_consistency(const Params& p, const Derived& d, const std::string& ori
   if (p.box_x < 3 * cutoff || p.box_y < 3 * cutoff)
     fail("box.length_x and box.width_y must each be at least " + std::to_string(3 * cutoff) +
          " m (3 neighbour cells of 2R + skin)");
+  // the list must reach the pairs the contact-edge weighting looks at
+  const double margin = p.edge_correction ? edge_margin(p.dt) : 0.0;
+  if (p.skin_over_radius * p.radius <= 2 * margin)
+    fail("neighbors.skin_over_radius = " + std::to_string(p.skin_over_radius) + " is too small for time.dt = " +
+         std::to_string(p.dt) + ": the skin must exceed 2 x 25 dt = " + std::to_string(2 * margin) +
+         " m (allowed: skin_over_radius > " + std::to_string(2 * margin / p.radius) + ")");
   // lattice capacity: layers of spacing 2.02 R from z = 8 cm (scaled with R) up to the lid
   const double a = 2.02 * p.radius;
   const long per_layer = static_cast<long>(std::floor(p.box_x / a)) *

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "contact.hpp"
 #include "errors.hpp"
 
 namespace bedload {
@@ -20,6 +21,7 @@ int cell_of_coord(double v, double cell, int n) {
 NeighborGrid make_neighbor_grid(const Params& p, const Bedrock& bed) {
   NeighborGrid g;
   g.skin = p.skin_over_radius * p.radius;
+  g.margin = p.edge_correction ? edge_margin(p.dt) : 0.0;
   g.cutoff = 2 * p.radius + g.skin;
   g.nx = std::max(3, static_cast<int>(p.box_x / g.cutoff));
   g.ny = std::max(3, static_cast<int>(p.box_y / g.cutoff));

@@ -17,9 +17,11 @@ NeighborGrid make_neighbor_grid(const Params& p, const Bedrock& bed);
 // Wraps positions into the box, rebuilds both pair lists, resets drift_bound.
 void build_neighbors(const Params& p, State& s);
 
-// True when the list may miss a contact: 2 * drift_bound >= skin.
+// True when the list may miss a pair within reach of the law: two pebbles
+// farther apart than 2R + skin at the build come within 2R + margin only
+// after 2 * drift_bound >= skin - margin.
 inline bool neighbors_stale(const State& s) {
-  return 2.0 * s.nl.drift_bound >= s.grid.skin;
+  return 2.0 * s.nl.drift_bound >= s.grid.skin - s.grid.margin;
 }
 
 }  // namespace bedload

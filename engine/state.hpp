@@ -56,6 +56,7 @@ struct Accumulators {
 struct NeighborGrid {
   double cutoff = 0;  // 2R + skin, m
   double skin = 0;    // m
+  double margin = 0;  // m, contacts are evaluated from this far before touching (contact.hpp)
   int nx = 0, ny = 0;
   double cell_x = 0, cell_y = 0;
   std::vector<int> bed_start, bed_index;  // roughness spheres, (nx*ny + 1) CSR, built once

@@ -18,7 +18,7 @@ STUDY_MAKE = $(MAKE) --no-print-directory -f pipeline/run_study.mk OUT=$(OUT) BU
 PAPER_STUDIES := fig03 fig05 theta_sweep sigma_sweep roughness_chi roughness_hb
 FIGURES := fig03 fig04 fig05 fig06 fig07 fig08 fig09 fig10 fig11 fig12 fig13 fig14 fig15
 
-SPEED_STUDIES := dt_scan k_scan k_scan_dense
+SPEED_STUDIES := dt_scan k_scan k_scan_dense run_length transient_scan box_scan
 ALL_STUDIES := $(PAPER_STUDIES) quick $(SPEED_STUDIES)
 .PHONY: all quick figures report $(addprefix study-,$(ALL_STUDIES)) $(FIGURES) clean-out
 
@@ -85,6 +85,9 @@ speed-error: $(addprefix study-,$(SPEED_STUDIES))
 	$(FIT) convergence $(OUT)/dt_scan/runs --knob time.dt --reference 1e-6 --out $(OUT)/speed/dt_scan.json --table $(OUT)/speed/dt_scan.dat
 	$(FIT) convergence $(OUT)/k_scan/runs --knob contact.stiffness --reference 2e8 --tied time.dt --out $(OUT)/speed/k_scan.json --table $(OUT)/speed/k_scan.dat
 	$(FIT) convergence $(OUT)/k_scan_dense/runs --knob contact.stiffness --reference 2e8 --tied time.dt --out $(OUT)/speed/k_scan_dense.json --table $(OUT)/speed/k_scan_dense.dat
+	$(FIT) convergence $(OUT)/run_length/runs --knob time.duration --reference 22 --out $(OUT)/speed/run_length.json --table $(OUT)/speed/run_length.dat
+	$(FIT) convergence $(OUT)/transient_scan/runs --knob time.transient --reference 4 --out $(OUT)/speed/transient_scan.json --table $(OUT)/speed/transient_scan.dat
+	$(FIT) convergence $(OUT)/box_scan/runs --knob box.length_x --reference 2 --tied box.width_y --out $(OUT)/speed/box_scan.json --table $(OUT)/speed/box_scan.dat
 	$(GNUPLOT) -e "out='$(OUT)'" figures/speed_error.gp
 	@echo "wrote $(OUT)/speed/ and $(OUT)/figures/speed_error.png"
 .PHONY: speed-error
