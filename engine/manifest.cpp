@@ -281,10 +281,13 @@ void check_consistency(const Params& p, const Derived& d, const std::string& ori
          " m (3 neighbour cells of 2R + skin)");
   // the list must reach the pairs the contact-edge weighting looks at
   const double margin = p.edge_correction ? edge_margin(p.dt) : 0.0;
-  if (p.skin_over_radius * p.radius <= 2 * margin)
-    fail("neighbors.skin_over_radius = " + std::to_string(p.skin_over_radius) + " is too small for time.dt = " +
-         std::to_string(p.dt) + ": the skin must exceed 2 x 25 dt = " + std::to_string(2 * margin) +
-         " m (allowed: skin_over_radius > " + std::to_string(2 * margin / p.radius) + ")");
+  if (p.skin_over_radius * p.radius <= 2 * margin) {
+    std::ostringstream msg;
+    msg << "neighbors.skin_over_radius = " << p.skin_over_radius << " is too small for time.dt = " << p.dt
+        << ": the skin must exceed 2 x 25 dt = " << 2 * margin << " m (allowed: skin_over_radius > "
+        << 2 * margin / p.radius << ")";
+    fail(msg.str());
+  }
   // lattice capacity: layers of spacing 2.02 R from z = 8 cm (scaled with R) up to the lid
   const double a = 2.02 * p.radius;
   const long per_layer = static_cast<long>(std::floor(p.box_x / a)) *

@@ -31,6 +31,8 @@ cli_test(NegativeRadiusNamesRange "'pebble.radius' = -0.05: out of range; allowe
 cli_test(SigmaTooLarge "sediment supply too large for the box.*rc=2" sh -c "$<TARGET_FILE:bedload> validate ${CASES}/bad_sigma_too_large.json 2>&1 || echo rc=$?")
 cli_test(NonNumericValue "'flow.shields' = \"high\": not a number" sh -c "$<TARGET_FILE:bedload> validate ${CASES}/bad_non_numeric.json 2>&1")
 cli_test(BadJsonSyntax "not valid JSON.*rc=2" sh -c "$<TARGET_FILE:bedload> validate ${CASES}/bad_syntax.json 2>&1 || echo rc=$?")
+cli_test(SkinBelowEdgeMarginIsRefused "neighbors.skin_over_radius = 0.001.* too small for time.dt.*rc=2" sh -c "$<TARGET_FILE:bedload> validate ${CASES}/tiny_run.json --set neighbors.skin_over_radius=0.001 --set time.dt=2e-5 2>&1 || echo rc=$?")
+cli_test(BenchTileOutOfRange "--tile must be in \\[1, 100\\], got 0.*rc=2" sh -c "$<TARGET_FILE:bedload> bench ${CASES}/tiny_run.json --tile 0 2>&1 || echo rc=$?")
 cli_test(InfoPrintsContactTypes "pebble-pebble.*pebble-sphere.*pebble-plane" sh -c "$<TARGET_FILE:bedload> info ${CASES}/tiny_run.json | tr '\\n' ' '")
 cli_test(RunWritesH5SummaryAndSeries "ok-series" sh -c
   "d=$(mktemp -d) && $<TARGET_FILE:bedload> run ${CASES}/tiny_run.json --out $d/t.h5 --quiet && h5ls -r $d/t.h5 | grep -q '/observables/q_s/value' && echo ok-h5 && grep -q '\"Q_s\"' $d/t.summary.json && echo ok-summary && test -s $d/t.series.dat && echo ok-series")
