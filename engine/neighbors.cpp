@@ -22,6 +22,9 @@ NeighborGrid make_neighbor_grid(const Params& p, const Bedrock& bed) {
   NeighborGrid g;
   g.skin = p.skin_over_radius * p.radius;
   g.margin = p.edge_correction ? edge_margin(p.dt) : 0.0;
+  // a near skin no wider than the Verlet skin, and wide enough to last a step
+  const double near = p.near_skin_over_radius * p.radius;
+  g.near_skin = near > g.margin && near < g.skin ? near : 0.0;
   g.cutoff = 2 * p.radius + g.skin;
   g.nx = std::max(3, static_cast<int>(p.box_x / g.cutoff));
   g.ny = std::max(3, static_cast<int>(p.box_y / g.cutoff));
@@ -66,6 +69,7 @@ void build_neighbors(const Params& p, State& s) {
   nl.bi.clear(); nl.bk.clear(); nl.bsx.clear(); nl.bsy.clear();
   nl.drift_bound = 0;
   ++nl.builds;
+  nl.near_valid = false;
   if (b.n == 0) return;
 
   // pebble grid over the occupied height only
@@ -145,6 +149,36 @@ void build_neighbors(const Params& p, State& s) {
         }
       }
   }
+}
+
+void build_near_lists(const Params& p, State& s) {
+  NeighborList& nl = s.nl;
+  const Pebbles& b = s.peb;
+  const Bedrock& bed = s.bed;
+  const double reach = 2 * p.radius + s.grid.near_skin, reach2 = reach * reach;
+  const bool all = s.grid.near_skin <= 0;  // no near list: every entry, every step
+  const int np = static_cast<int>(nl.pi.size()), nb = static_cast<int>(nl.bi.size());
+  nl.near_pairs.resize(np);
+  nl.near_spheres.resize(nb);
+  int n = 0;
+  for (int q = 0; q < np; ++q) {
+    const int i = nl.pi[q], j = nl.pj[q];
+    const double dx = b.x[j] - b.x[i] + nl.psx[q], dy = b.y[j] - b.y[i] + nl.psy[q], dz = b.z[j] - b.z[i];
+    nl.near_pairs[n] = q;
+    n += all || dx * dx + dy * dy + dz * dz < reach2;
+  }
+  nl.near_pairs.resize(n);
+  n = 0;
+  for (int q = 0; q < nb; ++q) {
+    const int i = nl.bi[q], k = nl.bk[q];
+    const double dx = bed.x[k] - b.x[i] + nl.bsx[q], dy = bed.y[k] - b.y[i] + nl.bsy[q], dz = bed.z[k] - b.z[i];
+    nl.near_spheres[n] = q;
+    n += all || dx * dx + dy * dy + dz * dz < reach2;
+  }
+  nl.near_spheres.resize(n);
+  nl.near_drift = 0;
+  nl.near_valid = true;
+  ++nl.near_builds;
 }
 
 }  // namespace bedload

@@ -24,4 +24,15 @@ inline bool neighbors_stale(const State& s) {
   return 2.0 * s.nl.drift_bound >= s.grid.skin - s.grid.margin;
 }
 
+// The near lists are stale once a pair outside them may have come within
+// 2R + margin: 2 * near_drift >= near_skin - margin (or after a full build).
+// Without a near skin the near lists are the whole lists, valid until the next full build.
+inline bool near_lists_stale(const State& s) {
+  if (!s.nl.near_valid) return true;
+  return s.grid.near_skin > 0 && 2.0 * s.nl.near_drift >= s.grid.near_skin - s.grid.margin;
+}
+
+// Rebuilds the near lists from the Verlet lists (no grid, no wrapping).
+void build_near_lists(const Params& p, State& s);
+
 }  // namespace bedload

@@ -58,6 +58,7 @@ struct Params {
   double duration = 0;      // s of simulated time
   double transient = 0;     // s discarded before time means
   double skin_over_radius = 0;  // Verlet-list skin / R
+  double near_skin_over_radius = 0;  // near-list skin / R (0: no near list)
   bool force_dt = false;    // allow dt beyond the stability bound
   bool adaptive = false;    // detect the transient, stop at the target error (duration = maximum)
   double target_rel_error = 0.02;  // relative standard error of Q_s and Phi_E to stop at

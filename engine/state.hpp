@@ -39,6 +39,13 @@ struct NeighborList {
   std::vector<double> bsx, bsy;       // image shift added to r_k - r_i, m
   double drift_bound = 0;             // upper bound of any displacement since the build, m
   long long builds = 0;
+  // Near lists: the entries of the lists above within 2R + near skin at their
+  // own (cheap, frequent) build, in list order; the per-step contact scan
+  // reads only these.
+  std::vector<int> near_pairs, near_spheres;  // indices into (pi, pj) and (bi, bk)
+  double near_drift = 0;                      // displacement bound since the near build, m
+  bool near_valid = false;                    // false after a full build
+  long long near_builds = 0;
 };
 
 // Running sums of the observables over the current window (observables.cpp).
@@ -57,6 +64,7 @@ struct NeighborGrid {
   double cutoff = 0;  // 2R + skin, m
   double skin = 0;    // m
   double margin = 0;  // m, contacts are evaluated from this far before touching (contact.hpp)
+  double near_skin = 0;  // m, 0: no near list
   int nx = 0, ny = 0;
   double cell_x = 0, cell_y = 0;
   std::vector<int> bed_start, bed_index;  // roughness spheres, (nx*ny + 1) CSR, built once

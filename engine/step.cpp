@@ -93,7 +93,9 @@ void kick_drift(const Model& m, State& s) {
     wx[i] = ux; wy[i] = uy; wz[i] = uz;
     qx[i] = ux + dwx; qy[i] = uy + dwy; qz[i] = uz + dwz;
   }
-  s.nl.drift_bound += dt * std::sqrt(vmax2);
+  const double drift = dt * std::sqrt(vmax2);
+  s.nl.drift_bound += drift;
+  s.nl.near_drift += drift;
 }
 
 // Solid fraction of slices (Sect. 2.3): exact slab-sphere volumes.
@@ -373,19 +375,21 @@ void flush_spheres(const ContactLaw& law, double r, const NeighborList& nl, Pebb
 }  // namespace
 
 void pair_forces(const Model& m, State& s) {
+  if (near_lists_stale(s)) build_near_lists(m.p, s);  // both near lists, so also for bedrock_forces
   Pebbles& b = s.peb;
   const NeighborList& nl = s.nl;
   const double r = m.p.radius, d2 = (2 * r + m.edge_margin) * (2 * r + m.edge_margin);
   ContactSums sums{0, 0, s.acc.max_overlap};
   ContactBatch c;
-  const int np = static_cast<int>(nl.pi.size());
+  const int nn = static_cast<int>(nl.near_pairs.size());
+  const int* __restrict near = nl.near_pairs.data();
   const int* __restrict pi = nl.pi.data();
   const int* __restrict pj = nl.pj.data();
   const double* __restrict x = b.x.data();
   const double* __restrict y = b.y.data();
   const double* __restrict z = b.z.data();
-  for (int q = 0; q < np; ++q) {
-    const int i = pi[q], j = pj[q];
+  for (int t = 0; t < nn; ++t) {
+    const int q = near[t], i = pi[q], j = pj[q];
     const double dx = x[j] - x[i] + nl.psx[q], dy = y[j] - y[i] + nl.psy[q], dz = z[j] - z[i];
     c.entry[c.n] = q;
     c.dx[c.n] = dx; c.dy[c.n] = dy; c.dz[c.n] = dz;
@@ -399,15 +403,16 @@ void pair_forces(const Model& m, State& s) {
 }
 
 void bedrock_forces(const Model& m, State& s) {
+  if (near_lists_stale(s)) build_near_lists(m.p, s);
   Pebbles& b = s.peb;
   const NeighborList& nl = s.nl;
   const Bedrock& bed = s.bed;
   const double r = m.p.radius, d2 = (2 * r + m.edge_margin) * (2 * r + m.edge_margin);
   ContactSums sums{0, 0, s.acc.max_overlap};
   ContactBatch c;
-  const int np = static_cast<int>(nl.bi.size());
-  for (int q = 0; q < np; ++q) {
-    const int i = nl.bi[q], k = nl.bk[q];
+  const int nn = static_cast<int>(nl.near_spheres.size());
+  for (int t = 0; t < nn; ++t) {
+    const int q = nl.near_spheres[t], i = nl.bi[q], k = nl.bk[q];
     const double dx = bed.x[k] - b.x[i] + nl.bsx[q], dy = bed.y[k] - b.y[i] + nl.bsy[q],
                  dz = bed.z[k] - b.z[i];
     c.entry[c.n] = q;

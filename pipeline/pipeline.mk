@@ -72,6 +72,7 @@ quick: build
 
 # regenerate the quick baselines: only on purpose, and read the diff
 regen-baselines: build
+	rm -rf $(QUICK_OUT)  # runs depend on their manifests, not on the engine: never reuse old ones here
 	+$(MAKE) --no-print-directory -f pipeline/run_study.mk STUDY=quick OUT=$(QUICK_OUT) BUILD=$(BUILD)
 	$(BASELINE) $(QUICK_OUT)/quick/fits.json > reference_data/baselines/quick.json
 	@echo "reference_data/baselines/quick.json regenerated: review with git diff"
