@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build-exp/tests/test_contact[1]_tests.cmake")
-  include("/work/main/build-exp/tests/test_contact[1]_tests.cmake")
-else()
-  add_test(test_contact_NOT_BUILT test_contact_NOT_BUILT)
-endif()

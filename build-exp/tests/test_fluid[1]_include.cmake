@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build-exp/tests/test_fluid[1]_tests.cmake")
-  include("/work/main/build-exp/tests/test_fluid[1]_tests.cmake")
-else()
-  add_test(test_fluid_NOT_BUILT test_fluid_NOT_BUILT)
-endif()

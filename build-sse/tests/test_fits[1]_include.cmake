@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build-sse/tests/test_fits[1]_tests.cmake")
-  include("/work/main/build-sse/tests/test_fits[1]_tests.cmake")
-else()
-  add_test(test_fits_NOT_BUILT test_fits_NOT_BUILT)
-endif()

@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build-sse/tests/test_friction_periodic[1]_tests.cmake")
-  include("/work/main/build-sse/tests/test_friction_periodic[1]_tests.cmake")
-else()
-  add_test(test_friction_periodic_NOT_BUILT test_friction_periodic_NOT_BUILT)
-endif()
