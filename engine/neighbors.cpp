@@ -154,28 +154,25 @@ void build_neighbors(const Params& p, State& s) {
 void build_near_lists(const Params& p, State& s) {
   NeighborList& nl = s.nl;
   const Pebbles& b = s.peb;
-  const Bedrock& bed = s.bed;
   const double reach = 2 * p.radius + s.grid.near_skin, reach2 = reach * reach;
   const bool all = s.grid.near_skin <= 0;  // no near list: every entry, every step
-  const int np = static_cast<int>(nl.pi.size()), nb = static_cast<int>(nl.bi.size());
-  nl.near_pairs.resize(np);
-  nl.near_spheres.resize(nb);
-  int n = 0;
-  for (int q = 0; q < np; ++q) {
-    const int i = nl.pi[q], j = nl.pj[q];
-    const double dx = b.x[j] - b.x[i] + nl.psx[q], dy = b.y[j] - b.y[i] + nl.psy[q], dz = b.z[j] - b.z[i];
-    nl.near_pairs[n] = q;
-    n += all || dx * dx + dy * dy + dz * dz < reach2;
-  }
-  nl.near_pairs.resize(n);
-  n = 0;
-  for (int q = 0; q < nb; ++q) {
-    const int i = nl.bi[q], k = nl.bk[q];
-    const double dx = bed.x[k] - b.x[i] + nl.bsx[q], dy = bed.y[k] - b.y[i] + nl.bsy[q], dz = bed.z[k] - b.z[i];
-    nl.near_spheres[n] = q;
-    n += all || dx * dx + dy * dy + dz * dz < reach2;
-  }
-  nl.near_spheres.resize(n);
+  // entries q of a list (pebble own[q], partner other[q] at (px, py, pz)[other[q]] + shift) within reach
+  auto draw = [&](const std::vector<int>& own, const std::vector<int>& other, const std::vector<double>& sx,
+                  const std::vector<double>& sy, const std::vector<double>& px, const std::vector<double>& py,
+                  const std::vector<double>& pz, std::vector<int>& out) {
+    const int count = static_cast<int>(own.size());
+    out.resize(count);
+    int n = 0;
+    for (int q = 0; q < count; ++q) {
+      const int i = own[q], j = other[q];
+      const double dx = px[j] - b.x[i] + sx[q], dy = py[j] - b.y[i] + sy[q], dz = pz[j] - b.z[i];
+      out[n] = q;
+      n += all || dx * dx + dy * dy + dz * dz < reach2;
+    }
+    out.resize(n);
+  };
+  draw(nl.pi, nl.pj, nl.psx, nl.psy, b.x, b.y, b.z, nl.near_pairs);
+  draw(nl.bi, nl.bk, nl.bsx, nl.bsy, s.bed.x, s.bed.y, s.bed.z, nl.near_spheres);
   nl.near_drift = 0;
   nl.near_valid = true;
   ++nl.near_builds;
