@@ -56,6 +56,9 @@ void BM_FullStep(benchmark::State& st) { run_stage(st, [](const Model& m, State&
 void BM_NeighborBuild(benchmark::State& st) {
   run_stage(st, [](const Model& m, State& s) { build_neighbors(m.p, s); });
 }
+void BM_NearLists(benchmark::State& st) {
+  run_stage(st, [](const Model& m, State& s) { build_near_lists(m.p, s); });
+}
 void BM_PairForces(benchmark::State& st) { run_stage(st, pair_forces); }
 void BM_BedrockForces(benchmark::State& st) { run_stage(st, bedrock_forces); }
 void BM_FluidAndPlane(benchmark::State& st) { run_stage(st, body_forces); }
@@ -77,6 +80,7 @@ void BM_ObservableSample(benchmark::State& st) {
 #define SIGMAS ->Arg(3)->Arg(10)->Arg(20)->Arg(40)->ArgName("sigma_x10")
 BENCHMARK(BM_FullStep) SIGMAS;
 BENCHMARK(BM_NeighborBuild) SIGMAS;
+BENCHMARK(BM_NearLists) SIGMAS;
 BENCHMARK(BM_PairForces) SIGMAS;
 BENCHMARK(BM_BedrockForces) SIGMAS;
 BENCHMARK(BM_FluidAndPlane) SIGMAS;
