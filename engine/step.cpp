@@ -434,13 +434,19 @@ void final_kick(const Model& m, State& s) {
   double* __restrict wx = b.wx.data(); double* __restrict wy = b.wy.data(); double* __restrict wz = b.wz.data();
   const double* __restrict fx = b.fx.data(); const double* __restrict fy = b.fy.data(); const double* __restrict fz = b.fz.data();
   const double* __restrict tx = b.tx.data(); const double* __restrict ty = b.ty.data(); const double* __restrict tz = b.tz.data();
-  double sum_vx = 0;
 #pragma omp simd  // distinct arrays: no dependence between iterations
   for (int i = 0; i < n; ++i) {
     vx[i] += hm * fx[i]; vy[i] += hm * fy[i]; vz[i] += hm * fz[i];
     wx[i] += hi * tx[i]; wy[i] += hi * ty[i]; wz[i] += hi * tz[i];
   }
-  for (int i = 0; i < n; ++i) sum_vx += vx[i];  // kept in order: the sum must not depend on vector width
+  // Eq. 17 integrand in eight partial sums (lane k adds pebbles k, k + 8, ...) joined in a
+  // fixed order: the same bits at every vector width, without one long chain of dependent adds
+  double part[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  int i8 = 0;
+  for (; i8 + 8 <= n; i8 += 8)
+    for (int k = 0; k < 8; ++k) part[k] += vx[i8 + k];
+  for (int k = 0; i8 < n; ++i8, ++k) part[k] += vx[i8];
+  const double sum_vx = ((part[0] + part[1]) + (part[2] + part[3])) + ((part[4] + part[5]) + (part[6] + part[7]));
   long long impacts = 0;
   std::uint8_t* __restrict on = b.on_bed.data();
   std::uint8_t* __restrict was = b.was_on_bed.data();
