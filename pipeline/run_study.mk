@@ -19,8 +19,11 @@ all: $(DIR)/fits.json
 # changes only when its text does
 $(shell mkdir -p $(DIR) && (echo '$(EXPAND_SETS)' | cmp -s - $(DIR)/.expand-settings || echo '$(EXPAND_SETS)' > $(DIR)/.expand-settings))
 
-# the expansion validates every point before any run starts
-$(DIR)/points.mk: pipeline/studies/$(STUDY).json $(DIR)/.expand-settings | $(BEDLOAD)
+# the expansion validates every point before any run starts. It reruns when the
+# engine is rebuilt (a preset or a default may have changed) but rewrites a run's
+# manifest only when its text changes, so only runs whose resolved manifest
+# changed are run again.
+$(DIR)/points.mk: pipeline/studies/$(STUDY).json $(DIR)/.expand-settings $(BEDLOAD)
 	$(BEDLOAD) expand $< --out-dir $(DIR) --name $(STUDY) $(EXPAND_SETS)
 
 include $(DIR)/points.mk
