@@ -1,9 +1,10 @@
 // Speed against error (see convergence.hpp).
 #include "convergence.hpp"
 
+#include "summaries.hpp"
+
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -23,21 +24,9 @@ const char* kObs[3] = {"Q_s", "Phi_E", "cover"};
 
 json convergence(const std::vector<std::string>& inputs, const std::string& knob, double reference,
                  std::string& table, const std::vector<std::string>& tied) {
-  namespace fs = std::filesystem;
-  std::vector<std::string> files;
-  for (const auto& p : inputs) {
-    if (fs::is_directory(p)) {
-      for (const auto& e : fs::recursive_directory_iterator(p)) {
-        const std::string s = e.path().string();
-        if (s.size() > 13 && s.substr(s.size() - 13) == ".summary.json") files.push_back(s);
-      }
-    } else {
-      files.push_back(p);
-    }
-  }
   // scene -> knob value -> aggregate
   std::map<std::string, std::map<double, Agg>> groups;
-  for (const auto& f : files) {
+  for (const auto& f : summary_files(inputs)) {
     std::ifstream in(f);
     const json s = json::parse(in);
     if (s.value("status", "") != "completed") continue;

@@ -58,7 +58,7 @@ Run run_from_summary(const json& j, const std::string& file) {
   return r;
 }
 
-Table read_summaries(const std::vector<std::string>& paths) {
+std::vector<std::string> summary_files(const std::vector<std::string>& paths) {
   std::vector<std::string> files;
   for (const auto& p : paths) {
     if (fs::is_directory(p)) {
@@ -74,8 +74,12 @@ Table read_summaries(const std::vector<std::string>& paths) {
     }
   }
   std::sort(files.begin(), files.end());
+  return files;
+}
+
+Table read_summaries(const std::vector<std::string>& paths) {
   Table t;
-  for (const auto& f : files) {
+  for (const auto& f : summary_files(paths)) {
     std::ifstream in(f, std::ios::binary);
     std::stringstream ss;
     ss << in.rdbuf();

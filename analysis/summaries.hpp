@@ -23,6 +23,10 @@ struct Table {
   std::vector<std::string> skipped;  // "file: why"
 };
 
+// The summary files named by paths: files as given, directories searched
+// recursively for *.summary.json; sorted. Throws for a path that does not exist.
+std::vector<std::string> summary_files(const std::vector<std::string>& paths);
+
 // Files and directories (searched recursively for *.summary.json).
 Table read_summaries(const std::vector<std::string>& paths);
 

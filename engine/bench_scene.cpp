@@ -63,11 +63,11 @@ State tile_state(const State& s, const Params& p, int tile) {
   const int copies = tile * tile;
   t.bed.n = s.bed.n * copies;
   t.peb.resize(s.peb.n * copies);
-  int k = 0, i = 0;
+  int i = 0;
   for (int a = 0; a < tile; ++a)
     for (int c = 0; c < tile; ++c) {
       const double ox = a * p.box_x, oy = c * p.box_y;
-      for (int q = 0; q < s.bed.n; ++q, ++k) {
+      for (int q = 0; q < s.bed.n; ++q) {
         t.bed.x.push_back(s.bed.x[q] + ox);
         t.bed.y.push_back(s.bed.y[q] + oy);
         t.bed.z.push_back(s.bed.z[q]);
@@ -100,6 +100,7 @@ double state_bytes(const State& s) {
   const NeighborList& nl = s.nl;
   sum += bytes(nl.pi) + bytes(nl.pj) + bytes(nl.psx) + bytes(nl.psy);
   sum += bytes(nl.bi) + bytes(nl.bk) + bytes(nl.bsx) + bytes(nl.bsy);
+  sum += bytes(nl.near_pairs) + bytes(nl.near_spheres);
   const NeighborGrid& g = s.grid;
   sum += bytes(g.bed_start) + bytes(g.bed_index) + bytes(g.cell_start) + bytes(g.cell_index) + bytes(g.cell_of);
   sum += bytes(s.flow.log_speed) + bytes(s.flow.speed);

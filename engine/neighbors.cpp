@@ -69,8 +69,10 @@ void build_neighbors(const Params& p, State& s) {
   nl.bi.clear(); nl.bk.clear(); nl.bsx.clear(); nl.bsy.clear();
   nl.drift_bound = 0;
   ++nl.builds;
-  nl.near_valid = false;
-  if (b.n == 0) return;
+  if (b.n == 0) {
+    build_near_lists(p, s);
+    return;
+  }
 
   // pebble grid over the occupied height only
   // layers of cells over the occupied height; a pebble flung far away must
@@ -149,6 +151,7 @@ void build_neighbors(const Params& p, State& s) {
         }
       }
   }
+  build_near_lists(p, s);  // the near lists are drawn from the lists just built
 }
 
 void build_near_lists(const Params& p, State& s) {
@@ -174,7 +177,6 @@ void build_near_lists(const Params& p, State& s) {
   draw(nl.pi, nl.pj, nl.psx, nl.psy, b.x, b.y, b.z, nl.near_pairs);
   draw(nl.bi, nl.bk, nl.bsx, nl.bsy, s.bed.x, s.bed.y, s.bed.z, nl.near_spheres);
   nl.near_drift = 0;
-  nl.near_valid = true;
   ++nl.near_builds;
 }
 

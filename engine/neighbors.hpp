@@ -14,7 +14,8 @@ namespace bedload {
 
 NeighborGrid make_neighbor_grid(const Params& p, const Bedrock& bed);
 
-// Wraps positions into the box, rebuilds both pair lists, resets drift_bound.
+// Wraps positions into the box, rebuilds both pair lists and their near
+// lists, resets drift_bound.
 void build_neighbors(const Params& p, State& s);
 
 // True when the list may miss a pair within reach of the law: two pebbles
@@ -25,10 +26,9 @@ inline bool neighbors_stale(const State& s) {
 }
 
 // The near lists are stale once a pair outside them may have come within
-// 2R + margin: 2 * near_drift >= near_skin - margin (or after a full build).
-// Without a near skin the near lists are the whole lists, valid until the next full build.
+// 2R + margin: 2 * near_drift >= near_skin - margin. Without a near skin they
+// are the whole lists, valid until the next full build.
 inline bool near_lists_stale(const State& s) {
-  if (!s.nl.near_valid) return true;
   return s.grid.near_skin > 0 && 2.0 * s.nl.near_drift >= s.grid.near_skin - s.grid.margin;
 }
 

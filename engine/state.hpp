@@ -44,7 +44,6 @@ struct NeighborList {
   // reads only these.
   std::vector<int> near_pairs, near_spheres;  // indices into (pi, pj) and (bi, bk)
   double near_drift = 0;                      // displacement bound since the near build, m
-  bool near_valid = false;                    // false after a full build
   long long near_builds = 0;
 };
 

@@ -375,7 +375,6 @@ void flush_spheres(const ContactLaw& law, double r, const NeighborList& nl, Pebb
 }  // namespace
 
 void pair_forces(const Model& m, State& s) {
-  if (near_lists_stale(s)) build_near_lists(m.p, s);  // both near lists, so also for bedrock_forces
   Pebbles& b = s.peb;
   const NeighborList& nl = s.nl;
   const double r = m.p.radius, d2 = (2 * r + m.edge_margin) * (2 * r + m.edge_margin);
@@ -403,7 +402,6 @@ void pair_forces(const Model& m, State& s) {
 }
 
 void bedrock_forces(const Model& m, State& s) {
-  if (near_lists_stale(s)) build_near_lists(m.p, s);
   Pebbles& b = s.peb;
   const NeighborList& nl = s.nl;
   const Bedrock& bed = s.bed;
@@ -460,7 +458,10 @@ void final_kick(const Model& m, State& s) {
 
 void step(const Model& m, State& s) {
   kick_drift(m, s);
-  if (neighbors_stale(s)) build_neighbors(m.p, s);
+  if (neighbors_stale(s))
+    build_neighbors(m.p, s);  // near lists included
+  else if (near_lists_stale(s))
+    build_near_lists(m.p, s);
   update_solid_fraction(m, s);
   body_forces(m, s);
   pair_forces(m, s);
