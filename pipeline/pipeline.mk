@@ -2,7 +2,7 @@
 # Included by the top-level Makefile. Each study runs in its own make
 # (pipeline/run_study.mk) so that `make test` never expands a study.
 #
-#   make all                  everything (about 3 hours on 2 cores at FIDELITY=standard)
+#   make all                  everything (about 2 hours on 2 cores at FIDELITY=standard)
 #   make all FIDELITY=fast    the same chain with the cheaper preset
 #   make study-NAME           one study's runs and fits
 #   make fig07                one figure (and what it needs)
@@ -72,7 +72,7 @@ quick: build
 
 # regenerate the quick baselines: only on purpose, and read the diff
 regen-baselines: build
-	rm -rf $(QUICK_OUT)  # runs depend on their manifests, not on the engine: never reuse old ones here
+	rm -rf $(QUICK_OUT)  # an engine code change alone does not rerun a run: never reuse old ones here
 	+$(MAKE) --no-print-directory -f pipeline/run_study.mk STUDY=quick OUT=$(QUICK_OUT) BUILD=$(BUILD)
 	$(BASELINE) $(QUICK_OUT)/quick/fits.json > reference_data/baselines/quick.json
 	@echo "reference_data/baselines/quick.json regenerated: review with git diff"
