@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "fluid.hpp"
@@ -82,6 +83,9 @@ struct State {
   std::vector<std::uint8_t> flowing;  // (slices) 1 where phi < phi_b
   std::vector<double> phi_moments;  // (4 x bins) scratch of the moment method (step.cpp)
   int mask_lo = 0, mask_hi = -1;   // slices that held pebbles at the last update
+  // largest predicted speed of any pebble this step, m/s (bounds the approach
+  // speed of every contact; set by kick_drift, infinite until then)
+  double max_predicted_speed = std::numeric_limits<double>::infinity();
   long long step = 0;
   double time = 0;                 // s
 };

@@ -29,6 +29,9 @@ struct Model {
 
 Model make_model(const Params& p);
 
+// Contacts are evaluated down to delta > -contact_margin (at most edge_margin).
+double contact_margin(const Model& m, const State& s);
+
 // Builds neighbour structures, the static solid fraction and the initial forces.
 void prepare_state(const Model& m, State& s);
 

@@ -2,7 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
 
+#include "scene.hpp"
 #include "scene_builder.hpp"
 
 using namespace bedload;
@@ -183,4 +188,86 @@ TEST(Contact, NormalForceIsNotClippedAtTheEndOfAContact) {
   const ContactLaw law{2e8, 1e4, 0.6, 5};
   const ContactForce f = contact_force(law, 0, 0, -1, 1e-7, 0, 0, 1.0);  // g.n = -1: separating
   EXPECT_LT(f.fz, 0.0);  // pulls the pebble back down towards the plane
+}
+
+namespace {
+// forces of one state from all three force stages
+State forces_of(const Model& m, State s) {
+  s.acc = Accumulators{};
+  body_forces(m, s);
+  pair_forces(m, s);
+  bedrock_forces(m, s);
+  return s;
+}
+// "" when every force, torque, contact flag and accumulator is the same. Forces
+// compare by value: a left-out pair would have added an exact zero, which can
+// turn a force of -0 into +0 and nothing else (and v + (+-0) = v for every v
+// but -0, which no addition makes). The accumulators compare bit for bit.
+std::string first_difference(const State& a, const State& b) {
+  const char* names[] = {"fx", "fy", "fz", "tx", "ty", "tz"};
+  const std::vector<double>* va[] = {&a.peb.fx, &a.peb.fy, &a.peb.fz, &a.peb.tx, &a.peb.ty, &a.peb.tz};
+  const std::vector<double>* vb[] = {&b.peb.fx, &b.peb.fy, &b.peb.fz, &b.peb.tx, &b.peb.ty, &b.peb.tz};
+  for (int k = 0; k < 6; ++k)
+    for (size_t i = 0; i < va[k]->size(); ++i)
+      if ((*va[k])[i] != (*vb[k])[i])
+        return std::string(names[k]) + "[" + std::to_string(i) + "]: " + std::to_string((*va[k])[i]) + " vs " +
+               std::to_string((*vb[k])[i]);
+  if (a.peb.on_bed != b.peb.on_bed) return "on_bed";
+  if (std::memcmp(&a.acc, &b.acc, sizeof a.acc) != 0) return "accumulators";
+  return "";
+}
+std::string margin_changes_bits(const Model& m, const State& s) {
+  State unbounded = s;
+  unbounded.max_predicted_speed = std::numeric_limits<double>::infinity();  // margin = the fixed 25 dt
+  return first_difference(forces_of(m, s), forces_of(m, unbounded));
+}
+}  // namespace
+
+TEST(Contact, SpeedBoundedMarginLeavesOutOnlyExactZeros) {
+  // Pairs farther apart than v_max dt cannot carry an edge-weighted force, so
+  // the per-step margin (contact_margin) must give the same bits as the fixed
+  // 25 dt margin. A sigma = 4 pile dropped in the flow at dt = 1e-5 (fast
+  // approaches, many pairs within 25 dt but beyond v_max dt), checked every 500 steps.
+  const nlohmann::json in = {{"sediment", {{"sigma", 4.0}}}, {"box", {{"length_x", 0.6}, {"width_y", 0.6}}},
+                             {"flow", {{"shields", 0.083}}}, {"time", {{"dt", 1e-5}}}};
+  const Params p = params_from_resolved(resolve_manifest(in, "test"), "test");
+  const Model m = make_model(p);
+  State s = make_initial_state(p, m.d);
+  prepare_state(m, s);
+  long long in_band = 0, in_contact = 0;
+  for (int k = 0; k < 100; ++k) {  // 0.5 s: falling, landing, a flowing pile
+    for (int i = 0; i < 500; ++i) step(m, s);
+    ASSERT_LT(contact_margin(m, s), m.edge_margin);
+    ASSERT_EQ(margin_changes_bits(m, s), "") << "step " << s.step;
+    for (size_t q = 0; q < s.nl.pi.size(); ++q) {
+      const int i = s.nl.pi[q], j = s.nl.pj[q];
+      const double dx = s.peb.x[j] - s.peb.x[i] + s.nl.psx[q], dy = s.peb.y[j] - s.peb.y[i] + s.nl.psy[q],
+                   dz = s.peb.z[j] - s.peb.z[i];
+      const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - 2 * p.radius;
+      in_band += gap > contact_margin(m, s) && gap < m.edge_margin;
+      in_contact += gap < 0;
+    }
+  }
+  EXPECT_GT(in_band, 100) << "the scene never put pairs in the band the check is about";
+  EXPECT_GT(in_contact, 100);
+}
+
+TEST(Contact, SpeedBoundedMarginKeepsTheHalfStepBeforeAFastContact) {
+  // head-on pairs at 2 m/s closing speed: the edge weight is nonzero while the
+  // gap is below |delta_dot| dt / 2 = 1e-6 m at dt = 1e-6; just inside and just
+  // outside that gap, and the same against a roughness sphere and the plane
+  const Params p = vacuum_params({{"time.dt", 1e-6}});
+  const Model m = model_of(p);
+  const double r = p.radius, v = 1.0, reach = v * p.dt;  // half of 2 v dt
+  for (double f : {0.5, 0.98, 1.02, 3.0}) {
+    const double gap = f * reach;
+    State s = custom_state(m, {{0.5, 0.5, 0.5, v, 0, 0}, {0.5 + 2 * r + gap, 0.5, 0.5, -v, 0, 0},
+                               {1.5, 0.5, r + 0.5 * gap, 0, 0, -v}, {1.0, 0.2, 0.3 + 0.5 * gap, 0, 0, -v}},
+                           {{1.0, 0.2, 0.3 - 2 * r}});
+    ASSERT_EQ(margin_changes_bits(m, s), "") << f;
+    s.acc = Accumulators{};
+    pair_forces(m, s);
+    if (f < 1) EXPECT_GT(s.acc.pair_damping_work, 0) << f;  // the weighted damping acts
+    else EXPECT_EQ(s.acc.pair_damping_work, 0) << f;
+  }
 }
