@@ -83,6 +83,26 @@ State tile_state(const State& s, const Params& p, int tile) {
   return t;
 }
 
+// Pebble-pebble list entries per pebble: in the near list, within reach of the
+// contact law this step (contact_margin), and touching.
+json pair_counts(const Model& m, const State& s) {
+  const NeighborList& nl = s.nl;
+  const double r = m.p.radius;
+  long long within = 0, touching = 0;
+  for (size_t q = 0; q < nl.pi.size(); ++q) {
+    const int i = nl.pi[q], j = nl.pj[q];
+    const double dx = s.peb.x[j] - s.peb.x[i] + nl.psx[q], dy = s.peb.y[j] - s.peb.y[i] + nl.psy[q],
+                 dz = s.peb.z[j] - s.peb.z[i];
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    const double reach = 2 * r + contact_margin(m.edge_margin, m.p.dt, s.peb.speed[i] + s.peb.speed[j]);
+    within += d2 < reach * reach;
+    touching += d2 < 4 * r * r;
+  }
+  const double n = std::max(1, s.peb.n);
+  return {{"list", nl.pi.size() / n}, {"near", nl.near_pairs.size() / n}, {"within_reach", within / n},
+          {"touching", touching / n}};
+}
+
 template <class T>
 double bytes(const std::vector<T>& v) {
   return static_cast<double>(v.capacity() * sizeof(T));
@@ -146,6 +166,7 @@ json bench_scene(const Params& p, const BenchOptions& opt) {
           {"box", {pt.box_x, pt.box_y}}, {"state_bytes_per_pebble", state_bytes(s) / std::max(1, s.peb.n)},
           {"settle_s", opt.settle}, {"settle_dt", opt.settle_dt}, {"ns_per_particle_step_median", ns[1]},
           {"ns_per_particle_step_all", ns}, {"pair_list_per_pebble", pairs},
+          {"pairs_per_pebble_at_end", pair_counts(mt, s)},
           {"feedback", p.feedback}, {"dt", p.dt}};
 }
 

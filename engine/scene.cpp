@@ -2,6 +2,7 @@
 #include "scene.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -12,6 +13,7 @@ void Pebbles::resize(int count) {
   for (auto* a : {&x, &y, &z, &vx, &vy, &vz, &px, &py, &pz, &wx, &wy, &wz, &pwx, &pwy, &pwz, &fx,
                   &fy, &fz, &tx, &ty, &tz})
     a->assign(count, 0.0);
+  speed.assign(count, std::numeric_limits<double>::infinity());  // no bound until a step sets it
   on_bed.assign(count, 0);
   was_on_bed.assign(count, 0);
 }

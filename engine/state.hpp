@@ -4,7 +4,6 @@
 #pragma once
 
 #include <cstdint>
-#include <limits>
 #include <vector>
 
 #include "fluid.hpp"
@@ -18,6 +17,7 @@ struct Pebbles {
   std::vector<double> px, py, pz;      // (n) m/s, velocity predicted at the new time (forces use it)
   std::vector<double> wx, wy, wz;      // (n) rad/s, angular velocity (same staging as v)
   std::vector<double> pwx, pwy, pwz;   // (n) rad/s, predicted angular velocity
+  std::vector<double> speed;           // (n) m/s, |predicted velocity|: bounds each contact's approach speed
   std::vector<double> fx, fy, fz;      // (n) N, total force at the current positions
   std::vector<double> tx, ty, tz;      // (n) N m, total torque
   std::vector<std::uint8_t> on_bed;    // (n) touching the bedrock this step (impact counting)
@@ -83,9 +83,6 @@ struct State {
   std::vector<std::uint8_t> flowing;  // (slices) 1 where phi < phi_b
   std::vector<double> phi_moments;  // (4 x bins) scratch of the moment method (step.cpp)
   int mask_lo = 0, mask_hi = -1;   // slices that held pebbles at the last update
-  // largest predicted speed of any pebble this step, m/s (bounds the approach
-  // speed of every contact; set by kick_drift, infinite until then)
-  double max_predicted_speed = std::numeric_limits<double>::infinity();
   long long step = 0;
   double time = 0;                 // s
 };

@@ -32,19 +32,6 @@ Model make_model(const Params& p) {
   return m;
 }
 
-// How far below touching (delta > -margin) a contact can carry force this step.
-// The edge weight (contact.hpp) is zero unless delta > -|delta_dot| dt / 2, and
-// |delta_dot| <= 2 v_max for two pebbles (v_max for a fixed sphere or the
-// plane; the spin part of g is normal to n), so pairs farther apart than
-// v_max dt add exact zeros: leaving them out changes no result. The 1 % and
-// the floor cover rounding; the fixed margin (25 m/s) stays the upper bound,
-// the one the Verlet skin was sized for.
-double contact_margin(const Model& m, const State& s) {
-  if (m.edge_margin <= 0) return 0.0;
-  const double moving = 1.01 * m.p.dt * s.max_predicted_speed + 1e-6 * m.edge_margin;
-  return moving < m.edge_margin ? moving : m.edge_margin;
-}
-
 void prepare_state(const Model& m, State& s) {
   const Params& p = m.p;
   s.grid = make_neighbor_grid(p, s.bed);
@@ -65,9 +52,7 @@ void prepare_state(const Model& m, State& s) {
   Pebbles& b = s.peb;
   b.px = b.vx; b.py = b.vy; b.pz = b.vz;
   b.pwx = b.wx; b.pwy = b.wy; b.pwz = b.wz;
-  double p2 = 0;
-  for (int i = 0; i < b.n; ++i) p2 = std::max(p2, b.px[i] * b.px[i] + b.py[i] * b.py[i] + b.pz[i] * b.pz[i]);
-  s.max_predicted_speed = std::sqrt(p2);
+  for (int i = 0; i < b.n; ++i) b.speed[i] = std::sqrt(b.px[i] * b.px[i] + b.py[i] * b.py[i] + b.pz[i] * b.pz[i]);
   update_solid_fraction(m, s);
   body_forces(m, s);
   pair_forces(m, s);
@@ -87,9 +72,10 @@ void kick_drift(const Model& m, State& s) {
   double* __restrict vx = b.vx.data(); double* __restrict vy = b.vy.data(); double* __restrict vz = b.vz.data();
   double* __restrict px = b.px.data(); double* __restrict py = b.py.data(); double* __restrict pz = b.pz.data();
   const double* __restrict fx = b.fx.data(); const double* __restrict fy = b.fy.data(); const double* __restrict fz = b.fz.data();
-  double vmax2 = 0, pmax2 = 0;
+  double* __restrict speed = b.speed.data();
+  double vmax2 = 0;
   // a max does not depend on the order it is taken in: the pragma lets it vectorise
-#pragma omp simd reduction(max : vmax2, pmax2)
+#pragma omp simd reduction(max : vmax2)
   for (int i = 0; i < n; ++i) {
     const double dvx = hm * fx[i], dvy = hm * fy[i], dvz = hm * fz[i];
     const double ux = vx[i] + dvx, uy = vy[i] + dvy, uz = vz[i] + dvz;
@@ -97,11 +83,10 @@ void kick_drift(const Model& m, State& s) {
     x[i] += dt * ux; y[i] += dt * uy; z[i] += dt * uz;
     const double qx = ux + dvx, qy = uy + dvy, qz = uz + dvz;
     px[i] = qx; py[i] = qy; pz[i] = qz;
-    const double v2 = ux * ux + uy * uy + uz * uz, p2 = qx * qx + qy * qy + qz * qz;
+    speed[i] = std::sqrt(qx * qx + qy * qy + qz * qz);
+    const double v2 = ux * ux + uy * uy + uz * uz;
     vmax2 = std::max(vmax2, v2);
-    pmax2 = std::max(pmax2, p2);
   }
-  s.max_predicted_speed = std::sqrt(pmax2);
   double* __restrict wx = b.wx.data(); double* __restrict wy = b.wy.data(); double* __restrict wz = b.wz.data();
   double* __restrict qx = b.pwx.data(); double* __restrict qy = b.pwy.data(); double* __restrict qz = b.pwz.data();
   const double* __restrict tx = b.tx.data(); const double* __restrict ty = b.ty.data(); const double* __restrict tz = b.tz.data();
@@ -274,12 +259,12 @@ void body_forces(const Model& m, State& s) {
     }
   }
   const ContactLaw& law = m.plane_law;
-  const double margin = contact_margin(m, s);
+  const double em = m.edge_margin, dt = m.p.dt;
   double max_overlap = s.acc.max_overlap;
   double damp_work = 0, fric_work = 0;
   for (int i = 0; i < n; ++i) {
     const double delta = r - b.z[i];
-    if (!(delta > -margin)) continue;
+    if (!(delta > -contact_margin(em, dt, b.speed[i]))) continue;
     // n = -e_z; contact point velocity g = v + w x (-R e_z)
     const double gx = b.px[i] - r * b.pwy[i], gy = b.py[i] + r * b.pwx[i], gz = b.pz[i];
     const ContactForce cf = contact_force(law, 0, 0, -1, delta, gx, gy, gz);
@@ -397,7 +382,7 @@ void flush_spheres(const ContactLaw& law, double r, const NeighborList& nl, Pebb
 void pair_forces(const Model& m, State& s) {
   Pebbles& b = s.peb;
   const NeighborList& nl = s.nl;
-  const double r = m.p.radius, reach = 2 * r + contact_margin(m, s), d2 = reach * reach;
+  const double r = m.p.radius, em = m.edge_margin, dt = m.p.dt;
   ContactSums sums{0, 0, s.acc.max_overlap};
   ContactBatch c;
   const int nn = static_cast<int>(nl.near_pairs.size());
@@ -407,12 +392,14 @@ void pair_forces(const Model& m, State& s) {
   const double* __restrict x = b.x.data();
   const double* __restrict y = b.y.data();
   const double* __restrict z = b.z.data();
+  const double* __restrict speed = b.speed.data();
   for (int t = 0; t < nn; ++t) {
     const int q = near[t], i = pi[q], j = pj[q];
     const double dx = x[j] - x[i] + nl.psx[q], dy = y[j] - y[i] + nl.psy[q], dz = z[j] - z[i];
+    const double reach = 2 * r + contact_margin(em, dt, speed[i] + speed[j]);
     c.entry[c.n] = q;
     c.dx[c.n] = dx; c.dy[c.n] = dy; c.dz[c.n] = dz;
-    c.n += dx * dx + dy * dy + dz * dz < d2;  // keep the slot only when within reach
+    c.n += dx * dx + dy * dy + dz * dz < reach * reach;  // keep the slot only when within reach
     if (c.n == kBatch) flush_pairs(m.pair_law, r, nl, b, c, sums);
   }
   flush_pairs(m.pair_law, r, nl, b, c, sums);
@@ -425,7 +412,7 @@ void bedrock_forces(const Model& m, State& s) {
   Pebbles& b = s.peb;
   const NeighborList& nl = s.nl;
   const Bedrock& bed = s.bed;
-  const double r = m.p.radius, reach = 2 * r + contact_margin(m, s), d2 = reach * reach;
+  const double r = m.p.radius, em = m.edge_margin, dt = m.p.dt;
   ContactSums sums{0, 0, s.acc.max_overlap};
   ContactBatch c;
   const int nn = static_cast<int>(nl.near_spheres.size());
@@ -433,9 +420,10 @@ void bedrock_forces(const Model& m, State& s) {
     const int q = nl.near_spheres[t], i = nl.bi[q], k = nl.bk[q];
     const double dx = bed.x[k] - b.x[i] + nl.bsx[q], dy = bed.y[k] - b.y[i] + nl.bsy[q],
                  dz = bed.z[k] - b.z[i];
+    const double reach = 2 * r + contact_margin(em, dt, b.speed[i]);  // the sphere is at rest
     c.entry[c.n] = q;
     c.dx[c.n] = dx; c.dy[c.n] = dy; c.dz[c.n] = dz;
-    c.n += dx * dx + dy * dy + dz * dz < d2;
+    c.n += dx * dx + dy * dy + dz * dz < reach * reach;
     if (c.n == kBatch) flush_spheres(m.sphere_law, r, nl, b, c, sums);
   }
   flush_spheres(m.sphere_law, r, nl, b, c, sums);

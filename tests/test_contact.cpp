@@ -218,16 +218,16 @@ std::string first_difference(const State& a, const State& b) {
 }
 std::string margin_changes_bits(const Model& m, const State& s) {
   State unbounded = s;
-  unbounded.max_predicted_speed = std::numeric_limits<double>::infinity();  // margin = the fixed 25 dt
+  for (double& v : unbounded.peb.speed) v = std::numeric_limits<double>::infinity();  // margin = the fixed 25 dt
   return first_difference(forces_of(m, s), forces_of(m, unbounded));
 }
 }  // namespace
 
 TEST(Contact, SpeedBoundedMarginLeavesOutOnlyExactZeros) {
-  // Pairs farther apart than v_max dt cannot carry an edge-weighted force, so
-  // the per-step margin (contact_margin) must give the same bits as the fixed
-  // 25 dt margin. A sigma = 4 pile dropped in the flow at dt = 1e-5 (fast
-  // approaches, many pairs within 25 dt but beyond v_max dt), checked every 500 steps.
+  // Pairs farther apart than (|v_i| + |v_j|) dt / 2 cannot carry an
+  // edge-weighted force, so the per-pair margin (contact_margin) must give the
+  // same forces as the fixed 25 dt margin. A sigma = 4 pile dropped in the flow at dt = 1e-5 (fast
+  // approaches, many pairs within 25 dt but beyond their bound), checked every 500 steps.
   const nlohmann::json in = {{"sediment", {{"sigma", 4.0}}}, {"box", {{"length_x", 0.6}, {"width_y", 0.6}}},
                              {"flow", {{"shields", 0.083}}}, {"time", {{"dt", 1e-5}}}};
   const Params p = params_from_resolved(resolve_manifest(in, "test"), "test");
@@ -237,14 +237,13 @@ TEST(Contact, SpeedBoundedMarginLeavesOutOnlyExactZeros) {
   long long in_band = 0, in_contact = 0;
   for (int k = 0; k < 100; ++k) {  // 0.5 s: falling, landing, a flowing pile
     for (int i = 0; i < 500; ++i) step(m, s);
-    ASSERT_LT(contact_margin(m, s), m.edge_margin);
     ASSERT_EQ(margin_changes_bits(m, s), "") << "step " << s.step;
     for (size_t q = 0; q < s.nl.pi.size(); ++q) {
       const int i = s.nl.pi[q], j = s.nl.pj[q];
       const double dx = s.peb.x[j] - s.peb.x[i] + s.nl.psx[q], dy = s.peb.y[j] - s.peb.y[i] + s.nl.psy[q],
                    dz = s.peb.z[j] - s.peb.z[i];
       const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - 2 * p.radius;
-      in_band += gap > contact_margin(m, s) && gap < m.edge_margin;
+      in_band += gap > contact_margin(m.edge_margin, p.dt, s.peb.speed[i] + s.peb.speed[j]) && gap < m.edge_margin;
       in_contact += gap < 0;
     }
   }
