@@ -22,19 +22,25 @@ struct Scene {
   Recorder r;
 };
 
-// one settled scene per sigma, built once (settling is the expensive part)
+// one settled scene per sigma, built once (settling is the expensive part):
+// settled 0.5 s at dt = 5e-6, then 0.02 s at the whole-run benchmark's dt = 1e-6
+// (bench/run_bench.sh), whose model the stages then run with
 Scene& settled(double sigma) {
   static std::map<double, std::unique_ptr<Scene>> cache;
   auto& slot = cache[sigma];
   if (!slot) {
     nlohmann::json in = {{"sediment.sigma", sigma}, {"flow.shields", 0.083}, {"time.dt", 5e-6},
                          {"output.progress", false}};
-    const Params p = params_from_resolved(resolve_manifest(in, "bench"), "bench");
+    const Params ps = params_from_resolved(resolve_manifest(in, "bench"), "bench");
     slot = std::make_unique<Scene>();
-    slot->m = make_model(p);
-    slot->s = make_initial_state(p, slot->m.d);
+    const Model settle = make_model(ps);
+    slot->s = make_initial_state(ps, settle.d);
+    prepare_state(settle, slot->s);
+    for (int i = 0; i < 100000; ++i) step(settle, slot->s);
+    in["time.dt"] = 1e-6;
+    slot->m = make_model(params_from_resolved(resolve_manifest(in, "bench"), "bench"));
     prepare_state(slot->m, slot->s);
-    for (int i = 0; i < 100000; ++i) step(slot->m, slot->s);  // 0.5 s
+    for (int i = 0; i < 20000; ++i) step(slot->m, slot->s);
     slot->r = make_recorder(slot->m, slot->s);
   }
   return *slot;

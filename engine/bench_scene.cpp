@@ -124,7 +124,7 @@ double state_bytes(const State& s) {
   const NeighborGrid& g = s.grid;
   sum += bytes(g.bed_start) + bytes(g.bed_index) + bytes(g.cell_start) + bytes(g.cell_index) + bytes(g.cell_of);
   sum += bytes(s.flow.log_speed) + bytes(s.flow.speed);
-  sum += bytes(s.phi) + bytes(s.phi_fixed) + bytes(s.flowing) + bytes(s.phi_moments);
+  sum += bytes(s.phi) + bytes(s.phi_fixed) + bytes(s.flowing) + bytes(s.phi_moments) + bytes(s.phi_moment_sums);
   return sum;
 }
 
@@ -153,6 +153,7 @@ json bench_scene(const Params& p, const BenchOptions& opt) {
   prepare_state(mt, s);
   if (!opt.lammps_dir.empty()) export_lammps(mt, s, opt.lammps_dir);
   std::vector<double> ns;
+  const long long builds0 = s.nl.builds, near0 = s.nl.near_builds;
   const long long chunk = std::max(1LL, opt.steps / 3);
   for (int rep = 0; rep < 3; ++rep) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -167,6 +168,8 @@ json bench_scene(const Params& p, const BenchOptions& opt) {
           {"settle_s", opt.settle}, {"settle_dt", opt.settle_dt}, {"ns_per_particle_step_median", ns[1]},
           {"ns_per_particle_step_all", ns}, {"pair_list_per_pebble", pairs},
           {"pairs_per_pebble_at_end", pair_counts(mt, s)},
+          {"steps_per_list_build", 3.0 * chunk / std::max(1LL, s.nl.builds - builds0)},
+          {"steps_per_near_build", 3.0 * chunk / std::max(1LL, s.nl.near_builds - near0)},
           {"feedback", p.feedback}, {"dt", p.dt}};
 }
 

@@ -81,7 +81,9 @@ struct State {
   std::vector<double> phi;         // (slices) solid fraction, slice k = [k h, (k+1) h)
   std::vector<double> phi_fixed;   // (slices) roughness-sphere part (static)
   std::vector<std::uint8_t> flowing;  // (slices) 1 where phi < phi_b
-  std::vector<double> phi_moments;  // (4 x bins) scratch of the moment method (step.cpp)
+  std::vector<std::int64_t> phi_moments;  // (4 copies x 4 moments x bins) fixed-point scratch of the
+                                          // moment method, zero between updates (step.cpp)
+  std::vector<double> phi_moment_sums;    // (4 moments x bins) the copies joined, m^k (step.cpp)
   int mask_lo = 0, mask_hi = -1;   // slices that held pebbles at the last update
   long long step = 0;
   double time = 0;                 // s

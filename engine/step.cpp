@@ -119,26 +119,52 @@ void solid_fraction_by_moments(const Model& m, State& s) {
   const int span = m.slices_per_diameter;  // 2r / h, whole
   const int ns = static_cast<int>(s.phi.size());
   const int nb = ns + span;  // bins j = slice + span, so bottoms down to -2r fit
-  std::vector<double>& mom = s.phi_moments;  // (4 x nb): counts, sum u, sum u^2, sum u^3
-  mom.assign(4 * static_cast<size_t>(nb), 0.0);
-  double* __restrict m0 = mom.data();
-  double* __restrict m1 = m0 + nb;
-  double* __restrict m2 = m1 + nb;
-  double* __restrict m3 = m2 + nb;
+  // The moments are sums of U^k, U = u / h in [0, 1), in fixed point with
+  // `bits` fractional bits (int64, room for n pebbles in one bin): integer
+  // sums are exact, so they do not depend on the order pebbles are added in,
+  // and four interleaved copies (pebble i into copy i % 4) break the chains of
+  // dependent adds that one histogram forms when pebbles share a bin.
+  // Resolution 2^-bits of a slice: 2e-16 (n < 1024) to 3e-14 (n = 10^5).
+  int bits = 62;
+  for (long long n = b.n; n > 0; n >>= 1) --bits;
+  bits = std::min(bits, 52);
+  const double one = std::ldexp(1.0, bits);
+  std::vector<std::int64_t>& hist = s.phi_moments;
+  if (hist.size() != 16 * static_cast<size_t>(nb)) hist.assign(16 * static_cast<size_t>(nb), 0);
+  std::int64_t* __restrict hs = hist.data();  // copy c, moment k, bin j at (4 c + k) nb + j
   int j_lo = nb, j_hi = -1;
   for (int i = 0; i < b.n; ++i) {
     const double q = (b.z[i] - r) * inv_h + span;  // bin coordinate of the bottom
     // fully below z = 0, above the table, or non-finite (the health check reports it)
     if (!(q >= 0) || !(q < nb)) continue;
     const int j = static_cast<int>(q);
-    const double u = (q - j) * h;
-    m0[j] += 1;
-    m1[j] += u;
-    m2[j] += u * u;
-    m3[j] += u * u * u;
+    const double u = q - j;
+    std::int64_t* c = hs + 4 * (i & 3) * static_cast<std::ptrdiff_t>(nb) + j;
+    c[0] += 1;
+    c[nb] += static_cast<std::int64_t>(u * one);
+    c[2 * nb] += static_cast<std::int64_t>(u * u * one);
+    c[3 * nb] += static_cast<std::int64_t>(u * u * u * one);
     j_lo = j < j_lo ? j : j_lo;
     j_hi = j > j_hi ? j : j_hi;
   }
+  // the four copies joined (and zeroed for the next update), back to metres
+  std::vector<double>& mom = s.phi_moment_sums;  // (4 x nb), valid on [j_lo, j_hi]
+  mom.resize(4 * static_cast<size_t>(nb));
+  const double hk[4] = {1.0, h / one, h * h / one, h * h * h / one};
+  for (int k = 0; k < 4; ++k)
+    for (int j = j_lo; j <= j_hi; ++j) {
+      std::int64_t sum = 0;
+      for (int c = 0; c < 4; ++c) {
+        std::int64_t& v = hs[(4 * c + k) * static_cast<std::ptrdiff_t>(nb) + j];
+        sum += v;
+        v = 0;
+      }
+      mom[k * static_cast<size_t>(nb) + j] = static_cast<double>(sum) * hk[k];
+    }
+  const double* m0 = mom.data();
+  const double* m1 = m0 + nb;
+  const double* m2 = m1 + nb;
+  const double* m3 = m2 + nb;
   std::vector<double>& phi = s.phi;
   if (m.p.feedback_counts_fixed)
     std::copy(s.phi_fixed.begin(), s.phi_fixed.end(), phi.begin());
@@ -152,8 +178,7 @@ void solid_fraction_by_moments(const Model& m, State& s) {
   // boundaries that see any pebble: k from the lowest bin to the highest + span
   const int k_first = std::max(0, j_lo - span), k_last = std::min(ns, j_hi + 1);
   const double full = 4 * r * r * r;
-  double below_all = 0;  // pebbles entirely below the current boundary
-  for (int j = 0; j < j_lo; ++j) below_all += m0[j];
+  double below_all = 0;  // pebbles entirely below the current boundary (none below bin j_lo)
   double prev = 0;
   const double scale = 1.0471975511965976 / (m.p.box_x * m.p.box_y * h);
   for (int k = k_first; k <= k_last; ++k) {
@@ -168,7 +193,7 @@ void solid_fraction_by_moments(const Model& m, State& s) {
     }
     if (k > k_first) phi[k - 1] += (cum - prev) * scale;
     prev = cum;
-    below_all += m0[k];  // bin k (bottoms below (k + 1 - span) h) is fully below boundary k + 1
+    if (k >= j_lo && k <= j_hi) below_all += m0[k];  // bin k (bottoms below (k + 1 - span) h) is fully below boundary k + 1
   }
   s.mask_lo = std::max(0, k_first);
   s.mask_hi = std::min(ns - 1, k_last);
@@ -230,56 +255,6 @@ void update_solid_fraction(const Model& m, State& s) {
       s.flow.set_slice(k, f);
     }
   }
-}
-
-// Immersed weight (Eq. 6), drag (Eqs. 14-15), viscous torque (Eq. 16) and
-// contacts with the plane z = 0 (a sphere of infinite radius and mass).
-// The fluid loop has no branches (it vectorises); the plane loop touches only
-// the few pebbles within reach of the plane.
-void body_forces(const Model& m, State& s) {
-  Pebbles& b = s.peb;
-  const int n = b.n;
-  const double r = m.p.radius, w = m.d.weight, rot = m.rot_drag;
-  const DragLaw drag = m.drag;
-  const FlowProfile::Lookup flow = s.flow.lookup();
-  {
-    const double* __restrict z = b.z.data();
-    const double* __restrict px = b.px.data(); const double* __restrict py = b.py.data(); const double* __restrict pz = b.pz.data();
-    const double* __restrict qx = b.pwx.data(); const double* __restrict qy = b.pwy.data(); const double* __restrict qz = b.pwz.data();
-    double* __restrict fx = b.fx.data(); double* __restrict fy = b.fy.data(); double* __restrict fz = b.fz.data();
-    double* __restrict tx = b.tx.data(); double* __restrict ty = b.ty.data(); double* __restrict tz = b.tz.data();
-    std::uint8_t* __restrict on = b.on_bed.data();
-#pragma omp simd  // distinct arrays: no dependence between iterations
-    for (int i = 0; i < n; ++i) {
-      const double ux = flow.at(z[i]) - px[i], uy = -py[i], uz = -pz[i];
-      const double c = drag_factor(drag, ux, uy, uz);
-      fx[i] = c * ux; fy[i] = c * uy; fz[i] = c * uz - w;
-      tx[i] = -rot * qx[i]; ty[i] = -rot * qy[i]; tz[i] = -rot * qz[i];
-      on[i] = 0;
-    }
-  }
-  const ContactLaw& law = m.plane_law;
-  const double em = m.edge_margin, dt = m.p.dt;
-  double max_overlap = s.acc.max_overlap;
-  double damp_work = 0, fric_work = 0;
-  for (int i = 0; i < n; ++i) {
-    const double delta = r - b.z[i];
-    if (!(delta > -contact_margin(em, dt, b.speed[i]))) continue;
-    // n = -e_z; contact point velocity g = v + w x (-R e_z)
-    const double gx = b.px[i] - r * b.pwy[i], gy = b.py[i] + r * b.pwx[i], gz = b.pz[i];
-    const ContactForce cf = contact_force(law, 0, 0, -1, delta, gx, gy, gz);
-    b.fx[i] += cf.fx; b.fy[i] += cf.fy; b.fz[i] += cf.fz;
-    // torque R n x T with n = -e_z, T = tangential part (x, y of cf)
-    b.tx[i] += r * cf.fy;
-    b.ty[i] -= r * cf.fx;
-    damp_work += cf.damping_power;
-    fric_work += cf.friction_power;
-    max_overlap = std::max(max_overlap, delta);
-    b.on_bed[i] = delta > 0;
-  }
-  s.acc.bed_damping_work += damp_work * m.p.dt;
-  s.acc.bed_friction_work += fric_work * m.p.dt;
-  s.acc.max_overlap = max_overlap;
 }
 
 // Contacts are evaluated in batches: a scan of the list keeps the entries
@@ -377,7 +352,80 @@ void flush_spheres(const ContactLaw& law, double r, const NeighborList& nl, Pebb
   c.n = 0;
 }
 
+// Plane contacts of a batch (n = -e_z, delta = R - z in dx): g = v + w x (-R e_z).
+void flush_plane(const ContactLaw& law, double r, Pebbles& b, ContactBatch& c, ContactSums& sums) {
+  for (int t = 0; t < c.n; ++t) {
+    const int i = c.entry[t];
+    c.vx[t] = b.px[i] - r * b.pwy[i]; c.vy[t] = b.py[i] + r * b.pwx[i]; c.vz[t] = b.pz[i];
+  }
+  const int n = c.n;
+  for (int t = 0; t < n; ++t) {
+    const ContactForce cf = contact_force(law, 0, 0, -1, c.dx[t], c.vx[t], c.vy[t], c.vz[t]);
+    c.fx[t] = cf.fx; c.fy[t] = cf.fy; c.fz[t] = cf.fz;
+    c.damping[t] = cf.damping_power;
+    c.friction[t] = cf.friction_power;
+  }
+  for (int t = 0; t < n; ++t) {
+    const int i = c.entry[t];
+    b.fx[i] += c.fx[t]; b.fy[i] += c.fy[t]; b.fz[i] += c.fz[t];
+    // torque R n x T with n = -e_z, T = tangential part (x, y of the force)
+    b.tx[i] += r * c.fy[t];
+    b.ty[i] -= r * c.fx[t];
+    sums.damping += c.damping[t];
+    sums.friction += c.friction[t];
+    sums.max_overlap = std::max(sums.max_overlap, c.dx[t]);
+    b.on_bed[i] = c.dx[t] > 0;
+  }
+  c.n = 0;
+}
+
 }  // namespace
+
+
+// Immersed weight (Eq. 6), drag (Eqs. 14-15), viscous torque (Eq. 16) and
+// contacts with the plane z = 0 (a sphere of infinite radius and mass).
+// The fluid loop has no branches (it vectorises); the plane contacts are
+// batched like the pair contacts below.
+void body_forces(const Model& m, State& s) {
+  Pebbles& b = s.peb;
+  const int n = b.n;
+  const double r = m.p.radius, w = m.d.weight, rot = m.rot_drag;
+  const DragLaw drag = m.drag;
+  const FlowProfile::Lookup flow = s.flow.lookup();
+  {
+    const double* __restrict z = b.z.data();
+    const double* __restrict px = b.px.data(); const double* __restrict py = b.py.data(); const double* __restrict pz = b.pz.data();
+    const double* __restrict qx = b.pwx.data(); const double* __restrict qy = b.pwy.data(); const double* __restrict qz = b.pwz.data();
+    double* __restrict fx = b.fx.data(); double* __restrict fy = b.fy.data(); double* __restrict fz = b.fz.data();
+    double* __restrict tx = b.tx.data(); double* __restrict ty = b.ty.data(); double* __restrict tz = b.tz.data();
+    std::uint8_t* __restrict on = b.on_bed.data();
+#pragma omp simd  // distinct arrays: no dependence between iterations
+    for (int i = 0; i < n; ++i) {
+      const double ux = flow.at(z[i]) - px[i], uy = -py[i], uz = -pz[i];
+      const double c = drag_factor(drag, ux, uy, uz);
+      fx[i] = c * ux; fy[i] = c * uy; fz[i] = c * uz - w;
+      tx[i] = -rot * qx[i]; ty[i] = -rot * qy[i]; tz[i] = -rot * qz[i];
+      on[i] = 0;
+    }
+  }
+  // plane contacts: a branch-free scan for pebbles within reach, the law over each batch
+  const double em = m.edge_margin, dt = m.p.dt;
+  ContactSums sums{0, 0, s.acc.max_overlap};
+  ContactBatch c;
+  const double* __restrict z = b.z.data();
+  const double* __restrict speed = b.speed.data();
+  for (int i = 0; i < n; ++i) {
+    const double delta = r - z[i];
+    if (!(delta > -contact_margin(em, dt, speed[i]))) continue;
+    c.entry[c.n] = i;
+    c.dx[c.n] = delta;
+    if (++c.n == kBatch) flush_plane(m.plane_law, r, b, c, sums);
+  }
+  flush_plane(m.plane_law, r, b, c, sums);
+  s.acc.bed_damping_work += sums.damping * m.p.dt;
+  s.acc.bed_friction_work += sums.friction * m.p.dt;
+  s.acc.max_overlap = sums.max_overlap;
+}
 
 void pair_forces(const Model& m, State& s) {
   Pebbles& b = s.peb;
