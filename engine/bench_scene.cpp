@@ -139,7 +139,7 @@ json bench_scene(const Params& p, const BenchOptions& opt) {
     const Model ms = make_model(ps);
     prepare_state(ms, s);
     const long long settle_steps = std::llround(opt.settle / ps.dt);
-    for (long long i = 0; i < settle_steps; ++i) step(ms, s);
+    advance(ms, s, settle_steps);
   }
   Params pt = p;
   if (opt.tile > 1) {
@@ -157,7 +157,7 @@ json bench_scene(const Params& p, const BenchOptions& opt) {
   const long long chunk = std::max(1LL, opt.steps / 3);
   for (int rep = 0; rep < 3; ++rep) {
     const auto t0 = std::chrono::steady_clock::now();
-    for (long long i = 0; i < chunk; ++i) step(mt, s);
+    advance(mt, s, chunk);
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ns.push_back(1e9 * sec / (double(chunk) * s.peb.n));
   }

@@ -1,6 +1,8 @@
 // The time loop: steps, observables, snapshots, health, progress.
 #include "run.hpp"
 
+#include <algorithm>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -104,7 +106,10 @@ RunResult run_simulation(const Params& p, const RunOptions& opt) {
   std::string stop_reason = p.adaptive ? "maximum duration" : "duration";
   try {
     while (s.step < n_steps) {
-      step(m, s);
+      // run to the next step anything looks at: a sample, a window, a snapshot or the end
+      long long next = std::min({n_steps, rec.next_sample_step, rec.next_window_step});
+      if (snap_every) next = std::min(next, (s.step / snap_every + 1) * snap_every);
+      advance(m, s, std::max(1LL, next - s.step));
       record(m, s, rec);
       if (snap_every && s.step % snap_every == 0 && s.step < n_steps) take_snapshot(s, res.snapshots);
       if (s.step % rec.window_steps == 0) {  // health and control once per window

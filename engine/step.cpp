@@ -480,6 +480,94 @@ void bedrock_forces(const Model& m, State& s) {
   s.acc.max_overlap = sums.max_overlap;
 }
 
+namespace {
+
+// Eq. 17 integrand sum_i v_x(i) in eight partial sums (lane k adds pebbles k,
+// k + 8, ...) joined in a fixed order: the same bits at every vector width,
+// without one long chain of dependent adds. vx_of(i) gives v_x(t + dt).
+template <class VxOf>
+double momentum_sum(int n, VxOf vx_of) {
+  double part[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  int i8 = 0;
+  for (; i8 + 8 <= n; i8 += 8)
+    for (int k = 0; k < 8; ++k) part[k] += vx_of(i8 + k);
+  for (int k = 0; i8 < n; ++i8, ++k) part[k] += vx_of(i8);
+  return ((part[0] + part[1]) + (part[2] + part[3])) + ((part[4] + part[5]) + (part[6] + part[7]));
+}
+
+// The step's sums that need v(t + dt) and the contact flags; then the clock.
+void close_step(const Model& m, State& s, double sum_vx) {
+  Pebbles& b = s.peb;
+  long long impacts = 0;
+  std::uint8_t* __restrict on = b.on_bed.data();
+  std::uint8_t* __restrict was = b.was_on_bed.data();
+  for (int i = 0; i < b.n; ++i) {
+    impacts += on[i] & (was[i] ^ 1);
+    was[i] = on[i];
+  }
+  s.acc.momentum_x_dt += m.d.mass * sum_vx * m.p.dt;  // Eq. 17 integrand
+  s.acc.bed_impacts += impacts;
+  ++s.step;
+  s.time = s.step * m.p.dt;
+}
+
+// Neighbours, solid fraction and flow, and every force at the new positions.
+void forces(const Model& m, State& s) {
+  if (neighbors_stale(s))
+    build_neighbors(m.p, s);  // near lists included
+  else if (near_lists_stale(s))
+    build_near_lists(m.p, s);
+  update_solid_fraction(m, s);
+  body_forces(m, s);
+  pair_forces(m, s);
+  bedrock_forces(m, s);
+}
+
+// The final half kick of one step and the kick-drift of the next in one pass
+// over the arrays (the same operations as final_kick then kick_drift: the
+// same bits, with the forces read and v, w written once instead of twice).
+void kick_across_steps(const Model& m, State& s) {
+  Pebbles& b = s.peb;
+  const int n = b.n;
+  const double dt = m.p.dt, h = 0.5 * dt, hm = h * m.inv_mass, hi = h * m.inv_inertia;
+  const double* __restrict fx = b.fx.data(); const double* __restrict fy = b.fy.data(); const double* __restrict fz = b.fz.data();
+  const double* __restrict tx = b.tx.data(); const double* __restrict ty = b.ty.data(); const double* __restrict tz = b.tz.data();
+  double* __restrict vx = b.vx.data(); double* __restrict vy = b.vy.data(); double* __restrict vz = b.vz.data();
+  // v(t + dt) = v_half + dt/2 a, as final_kick computes it
+  close_step(m, s, momentum_sum(n, [&](int i) { return vx[i] + hm * fx[i]; }));
+  double* __restrict x = b.x.data(); double* __restrict y = b.y.data(); double* __restrict z = b.z.data();
+  double* __restrict px = b.px.data(); double* __restrict py = b.py.data(); double* __restrict pz = b.pz.data();
+  double* __restrict speed = b.speed.data();
+  double vmax2 = 0;
+#pragma omp simd reduction(max : vmax2)
+  for (int i = 0; i < n; ++i) {
+    const double dvx = hm * fx[i], dvy = hm * fy[i], dvz = hm * fz[i];
+    const double ex = vx[i] + dvx, ey = vy[i] + dvy, ez = vz[i] + dvz;  // end of this step
+    const double ux = ex + dvx, uy = ey + dvy, uz = ez + dvz;            // half step of the next
+    vx[i] = ux; vy[i] = uy; vz[i] = uz;
+    x[i] += dt * ux; y[i] += dt * uy; z[i] += dt * uz;
+    const double qx = ux + dvx, qy = uy + dvy, qz = uz + dvz;
+    px[i] = qx; py[i] = qy; pz[i] = qz;
+    speed[i] = std::sqrt(qx * qx + qy * qy + qz * qz);
+    vmax2 = std::max(vmax2, ux * ux + uy * uy + uz * uz);
+  }
+  double* __restrict wx = b.wx.data(); double* __restrict wy = b.wy.data(); double* __restrict wz = b.wz.data();
+  double* __restrict qx = b.pwx.data(); double* __restrict qy = b.pwy.data(); double* __restrict qz = b.pwz.data();
+#pragma omp simd  // distinct arrays: no dependence between iterations
+  for (int i = 0; i < n; ++i) {
+    const double dwx = hi * tx[i], dwy = hi * ty[i], dwz = hi * tz[i];
+    const double ex = wx[i] + dwx, ey = wy[i] + dwy, ez = wz[i] + dwz;
+    const double ux = ex + dwx, uy = ey + dwy, uz = ez + dwz;
+    wx[i] = ux; wy[i] = uy; wz[i] = uz;
+    qx[i] = ux + dwx; qy[i] = uy + dwy; qz[i] = uz + dwz;
+  }
+  const double drift = dt * std::sqrt(vmax2);
+  s.nl.drift_bound += drift;
+  s.nl.near_drift += drift;
+}
+
+}  // namespace
+
 void final_kick(const Model& m, State& s) {
   Pebbles& b = s.peb;
   const double h = 0.5 * m.p.dt, hm = h * m.inv_mass, hi = h * m.inv_inertia;
@@ -493,38 +581,20 @@ void final_kick(const Model& m, State& s) {
     vx[i] += hm * fx[i]; vy[i] += hm * fy[i]; vz[i] += hm * fz[i];
     wx[i] += hi * tx[i]; wy[i] += hi * ty[i]; wz[i] += hi * tz[i];
   }
-  // Eq. 17 integrand in eight partial sums (lane k adds pebbles k, k + 8, ...) joined in a
-  // fixed order: the same bits at every vector width, without one long chain of dependent adds
-  double part[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-  int i8 = 0;
-  for (; i8 + 8 <= n; i8 += 8)
-    for (int k = 0; k < 8; ++k) part[k] += vx[i8 + k];
-  for (int k = 0; i8 < n; ++i8, ++k) part[k] += vx[i8];
-  const double sum_vx = ((part[0] + part[1]) + (part[2] + part[3])) + ((part[4] + part[5]) + (part[6] + part[7]));
-  long long impacts = 0;
-  std::uint8_t* __restrict on = b.on_bed.data();
-  std::uint8_t* __restrict was = b.was_on_bed.data();
-  for (int i = 0; i < n; ++i) {
-    impacts += on[i] & (was[i] ^ 1);
-    was[i] = on[i];
-  }
-  s.acc.momentum_x_dt += m.d.mass * sum_vx * m.p.dt;  // Eq. 17 integrand
-  s.acc.bed_impacts += impacts;
+  close_step(m, s, momentum_sum(n, [&](int i) { return vx[i]; }));
 }
 
-void step(const Model& m, State& s) {
+void advance(const Model& m, State& s, long long count) {
+  if (count <= 0) return;
   kick_drift(m, s);
-  if (neighbors_stale(s))
-    build_neighbors(m.p, s);  // near lists included
-  else if (near_lists_stale(s))
-    build_near_lists(m.p, s);
-  update_solid_fraction(m, s);
-  body_forces(m, s);
-  pair_forces(m, s);
-  bedrock_forces(m, s);
+  for (long long k = 1; k < count; ++k) {
+    forces(m, s);
+    kick_across_steps(m, s);
+  }
+  forces(m, s);
   final_kick(m, s);
-  ++s.step;
-  s.time = s.step * m.p.dt;
 }
+
+void step(const Model& m, State& s) { advance(m, s, 1); }
 
 }  // namespace bedload

@@ -48,12 +48,17 @@ void prepare_state(const Model& m, State& s);
 // Advance one step (a non-finite state is caught at the next neighbour build or health check).
 void step(const Model& m, State& s);
 
+// Advance `count` steps: the same bits as calling step() count times, faster
+// (the half kicks that meet between two steps share one pass). The state is
+// at a whole step only at the end: observe it between calls.
+void advance(const Model& m, State& s, long long count);
+
 // Stages, exposed for tests and benchmarks.
 void kick_drift(const Model& m, State& s);
 void update_solid_fraction(const Model& m, State& s);
 void body_forces(const Model& m, State& s);     // weight, drag, viscous torque, plane contacts
 void pair_forces(const Model& m, State& s);     // pebble-pebble contacts
 void bedrock_forces(const Model& m, State& s);  // pebble-roughness contacts
-void final_kick(const Model& m, State& s);      // also accumulates the step's momentum
+void final_kick(const Model& m, State& s);      // also accumulates the step's momentum, advances the clock
 
 }  // namespace bedload

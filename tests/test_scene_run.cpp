@@ -171,6 +171,28 @@ TEST(Determinism, SameManifestAndSeedGiveTheSameBits) {
   }
 }
 
+TEST(Determinism, AdvanceEqualsSteppingOneStepAtATime) {
+  // advance() fuses the half kicks that meet between steps; it must give the
+  // bits of step() called as often, accumulators and clock included
+  const Params p = params_of({{"sediment", {{"count", 50}}},
+                              {"box", {{"length_x", 0.4}, {"width_y", 0.4}}},
+                              {"time", {{"dt", 1e-5}}}});
+  const Model m = make_model(p);
+  State a = make_initial_state(p, m.d);
+  prepare_state(m, a);
+  State b = a;
+  for (int i = 0; i < 20000; ++i) step(m, a);  // 0.2 s: falling, landing, rolling in the flow
+  for (int chunk : {1, 2, 7, 990, 19000}) advance(m, b, chunk);
+  ASSERT_EQ(a.step, b.step);
+  EXPECT_EQ(a.time, b.time);
+  EXPECT_EQ(hash_state(a), hash_state(b));
+  EXPECT_EQ(0, std::memcmp(&a.acc, &b.acc, sizeof a.acc));
+  EXPECT_GT(a.acc.bed_impacts, 0);
+  EXPECT_GT(a.acc.momentum_x_dt, 0);
+  for (auto v : {&Pebbles::px, &Pebbles::pwx, &Pebbles::fx, &Pebbles::tz, &Pebbles::speed})
+    EXPECT_EQ(0, std::memcmp((a.peb.*v).data(), (b.peb.*v).data(), a.peb.n * sizeof(double)));
+}
+
 TEST(Observables, BlockAveragingRecoversTheErrorOfACorrelatedSeries) {
   // AR(1) with coefficient a: the true standard error of the mean is
   // sigma_x / sqrt(n) * sqrt((1 + a) / (1 - a)).
