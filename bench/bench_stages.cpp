@@ -85,7 +85,7 @@ void BM_PairForces(benchmark::State& st) {
 }
 void BM_BedrockForces(benchmark::State& st) { run_stage(st, bedrock_forces); }
 void BM_FluidAndPlane(benchmark::State& st) { run_stage(st, body_forces); }
-void BM_SolidFraction(benchmark::State& st) { run_stage(st, update_solid_fraction); }
+void BM_SolidFraction(benchmark::State& st) { run_stage(st, compute_solid_fraction); }  // the exact update (whole runs skip most)
 void BM_Integration(benchmark::State& st) {
   run_stage(st, [](const Model& m, State& s) {
     kick_drift(m, s);

@@ -153,7 +153,7 @@ json bench_scene(const Params& p, const BenchOptions& opt) {
   prepare_state(mt, s);
   if (!opt.lammps_dir.empty()) export_lammps(mt, s, opt.lammps_dir);
   std::vector<double> ns;
-  const long long builds0 = s.nl.builds, near0 = s.nl.near_builds;
+  const long long builds0 = s.nl.builds, near0 = s.nl.near_builds, phi0 = s.phi_updates;
   const long long chunk = std::max(1LL, opt.steps / 3);
   for (int rep = 0; rep < 3; ++rep) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -170,6 +170,7 @@ json bench_scene(const Params& p, const BenchOptions& opt) {
           {"pairs_per_pebble_at_end", pair_counts(mt, s)},
           {"steps_per_list_build", 3.0 * chunk / std::max(1LL, s.nl.builds - builds0)},
           {"steps_per_near_build", 3.0 * chunk / std::max(1LL, s.nl.near_builds - near0)},
+          {"steps_per_solid_fraction_update", 3.0 * chunk / std::max(1LL, s.phi_updates - phi0)},
           {"feedback", p.feedback}, {"dt", p.dt}};
 }
 

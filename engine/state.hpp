@@ -78,13 +78,20 @@ struct State {
   Accumulators acc;
   NeighborGrid grid;
   FlowProfile flow;                // V_f(z) table with the current feedback mask
-  std::vector<double> phi;         // (slices) solid fraction, slice k = [k h, (k+1) h)
+  std::vector<double> phi;         // (slices) solid fraction, slice k = [k h, (k+1) h), at the
+                                   // last exact update (the mask is always exact; step.cpp)
   std::vector<double> phi_fixed;   // (slices) roughness-sphere part (static)
   std::vector<std::uint8_t> flowing;  // (slices) 1 where phi < phi_b
   std::vector<std::int64_t> phi_moments;  // (4 copies x 4 moments x bins) fixed-point scratch of the
                                           // moment method, zero between updates (step.cpp)
   std::vector<double> phi_moment_sums;    // (4 moments x bins) the copies joined, m^k (step.cpp)
   int mask_lo = 0, mask_hi = -1;   // slices that held pebbles at the last update
+  double phi_drift = 0;            // m, displacement bound of any pebble since that update
+  double phi_path = 0;             // m, sum of the pebbles' vertical paths since that update
+  double phi_valid_drift = 0;      // m, no mask can flip while phi_drift stays below (0: update now)
+  double phi_valid_path = 0;       // m, ... or while phi_path does (step.cpp)
+  long long phi_updates = 0;       // exact updates so far
+  std::vector<int> phi_reach_count;  // (slices + 1) scratch: pebbles within reach of each slab
   long long step = 0;
   double time = 0;                 // s
 };

@@ -53,7 +53,7 @@ void prepare_state(const Model& m, State& s) {
   b.px = b.vx; b.py = b.vy; b.pz = b.vz;
   b.pwx = b.wx; b.pwy = b.wy; b.pwz = b.wz;
   for (int i = 0; i < b.n; ++i) b.speed[i] = std::sqrt(b.px[i] * b.px[i] + b.py[i] * b.py[i] + b.pz[i] * b.pz[i]);
-  update_solid_fraction(m, s);
+  compute_solid_fraction(m, s);
   body_forces(m, s);
   pair_forces(m, s);
   bedrock_forces(m, s);
@@ -73,9 +73,10 @@ void kick_drift(const Model& m, State& s) {
   double* __restrict px = b.px.data(); double* __restrict py = b.py.data(); double* __restrict pz = b.pz.data();
   const double* __restrict fx = b.fx.data(); const double* __restrict fy = b.fy.data(); const double* __restrict fz = b.fz.data();
   double* __restrict speed = b.speed.data();
-  double vmax2 = 0;
-  // a max does not depend on the order it is taken in: the pragma lets it vectorise
-#pragma omp simd reduction(max : vmax2)
+  double vmax2 = 0, zpath = 0;
+  // a max does not depend on the order it is taken in: the pragma lets it
+  // vectorise; the sum only decides when phi is recomputed, never its value
+#pragma omp simd reduction(max : vmax2) reduction(+ : zpath)
   for (int i = 0; i < n; ++i) {
     const double dvx = hm * fx[i], dvy = hm * fy[i], dvz = hm * fz[i];
     const double ux = vx[i] + dvx, uy = vy[i] + dvy, uz = vz[i] + dvz;
@@ -86,6 +87,7 @@ void kick_drift(const Model& m, State& s) {
     speed[i] = std::sqrt(qx * qx + qy * qy + qz * qz);
     const double v2 = ux * ux + uy * uy + uz * uz;
     vmax2 = std::max(vmax2, v2);
+    zpath += std::fabs(uz);
   }
   double* __restrict wx = b.wx.data(); double* __restrict wy = b.wy.data(); double* __restrict wz = b.wz.data();
   double* __restrict qx = b.pwx.data(); double* __restrict qy = b.pwy.data(); double* __restrict qz = b.pwz.data();
@@ -100,6 +102,8 @@ void kick_drift(const Model& m, State& s) {
   const double drift = dt * std::sqrt(vmax2);
   s.nl.drift_bound += drift;
   s.nl.near_drift += drift;
+  s.phi_drift += drift;
+  s.phi_path += dt * zpath;
 }
 
 // Solid fraction of slices (Sect. 2.3): exact slab-sphere volumes.
@@ -236,7 +240,54 @@ void solid_fraction_by_sweep(const Model& m, State& s) {
 
 }  // namespace
 
-void update_solid_fraction(const Model& m, State& s) {
+namespace {
+
+// When the mask could next flip. A pebble displaced by dz changes the volume
+// it puts in a slab by at most pi R^2 |dz| (the slab volume's derivative is
+// the difference of two cross-sections), so slice k's phi has moved by at most
+//   c n_k D   and by at most   c Z,   c = pi R^2 / (A h),
+// while no pebble has moved more than D (n_k: pebbles within reach of slab k,
+// its height widened by the pad P on each side, valid while D <= P) and the
+// pebbles' vertical paths add up to Z. While either bound stays below
+// |phi_k - phi_b| - slack for every slice within reach, no mask can flip and
+// the next exact update would give the same mask: skipping it changes no
+// result. The slack (1e-9) covers the rounding of phi and of the bounds.
+void set_mask_validity(const Model& m, State& s) {
+  const Pebbles& b = s.peb;
+  const double r = m.p.radius, h = m.d.slice, pad = h;
+  const int ns = static_cast<int>(s.phi.size());
+  s.phi_drift = s.phi_path = 0;
+  s.phi_valid_drift = s.phi_valid_path = 0;  // update every step unless set below
+  std::vector<int>& count = s.phi_reach_count;  // difference array, then counts
+  count.assign(ns + 1, 0);
+  for (int i = 0; i < b.n; ++i) {
+    const double lo = (b.z[i] - r - pad) / h, hi = (b.z[i] + r + pad) / h;
+    if (!(lo < ns) || !(hi >= 0)) {
+      if (!std::isfinite(b.z[i])) return;  // no bound: the health check will stop the run
+      continue;
+    }
+    ++count[lo > 0 ? static_cast<int>(lo) : 0];
+    --count[hi < ns - 1 ? static_cast<int>(hi) + 1 : ns];
+  }
+  const double c = 3.14159265358979323846 * r * r / (m.p.box_x * m.p.box_y * h);
+  const double slack = 1e-9;
+  double drift = pad, margin_min = 1e300;
+  int n_k = 0;
+  for (int k = 0; k < ns; ++k) {
+    n_k += count[k];
+    if (n_k == 0) continue;
+    const double margin = std::fabs(s.phi[k] - m.p.phi_b) - slack;
+    if (!(margin > 0)) return;
+    drift = std::min(drift, margin / (n_k * c));
+    margin_min = std::min(margin_min, margin);
+  }
+  s.phi_valid_drift = drift;
+  s.phi_valid_path = margin_min / c;
+}
+
+}  // namespace
+
+void compute_solid_fraction(const Model& m, State& s) {
   if (!m.p.feedback) return;  // the profile stays logarithmic everywhere
   const int old_lo = s.mask_lo, old_hi = s.mask_hi;
   if (m.slices_per_diameter > 0)
@@ -255,6 +306,15 @@ void update_solid_fraction(const Model& m, State& s) {
       s.flow.set_slice(k, f);
     }
   }
+  set_mask_validity(m, s);
+  ++s.phi_updates;
+}
+
+void update_solid_fraction(const Model& m, State& s) {
+  // no mask can have flipped (set_mask_validity)
+  const double pad = m.d.slice;
+  if (s.phi_drift < s.phi_valid_drift || (s.phi_drift <= pad && s.phi_path < s.phi_valid_path)) return;
+  compute_solid_fraction(m, s);
 }
 
 // Contacts are evaluated in batches: a scan of the list keeps the entries
@@ -538,8 +598,8 @@ void kick_across_steps(const Model& m, State& s) {
   double* __restrict x = b.x.data(); double* __restrict y = b.y.data(); double* __restrict z = b.z.data();
   double* __restrict px = b.px.data(); double* __restrict py = b.py.data(); double* __restrict pz = b.pz.data();
   double* __restrict speed = b.speed.data();
-  double vmax2 = 0;
-#pragma omp simd reduction(max : vmax2)
+  double vmax2 = 0, zpath = 0;
+#pragma omp simd reduction(max : vmax2) reduction(+ : zpath)
   for (int i = 0; i < n; ++i) {
     const double dvx = hm * fx[i], dvy = hm * fy[i], dvz = hm * fz[i];
     const double ex = vx[i] + dvx, ey = vy[i] + dvy, ez = vz[i] + dvz;  // end of this step
@@ -550,6 +610,7 @@ void kick_across_steps(const Model& m, State& s) {
     px[i] = qx; py[i] = qy; pz[i] = qz;
     speed[i] = std::sqrt(qx * qx + qy * qy + qz * qz);
     vmax2 = std::max(vmax2, ux * ux + uy * uy + uz * uz);
+    zpath += std::fabs(uz);
   }
   double* __restrict wx = b.wx.data(); double* __restrict wy = b.wy.data(); double* __restrict wz = b.wz.data();
   double* __restrict qx = b.pwx.data(); double* __restrict qy = b.pwy.data(); double* __restrict qz = b.pwz.data();
@@ -564,6 +625,8 @@ void kick_across_steps(const Model& m, State& s) {
   const double drift = dt * std::sqrt(vmax2);
   s.nl.drift_bound += drift;
   s.nl.near_drift += drift;
+  s.phi_drift += drift;
+  s.phi_path += dt * zpath;
 }
 
 }  // namespace

@@ -55,7 +55,8 @@ void advance(const Model& m, State& s, long long count);
 
 // Stages, exposed for tests and benchmarks.
 void kick_drift(const Model& m, State& s);
-void update_solid_fraction(const Model& m, State& s);
+void update_solid_fraction(const Model& m, State& s);   // when a mask could have flipped
+void compute_solid_fraction(const Model& m, State& s);  // always (the exact update itself)
 void body_forces(const Model& m, State& s);     // weight, drag, viscous torque, plane contacts
 void pair_forces(const Model& m, State& s);     // pebble-pebble contacts
 void bedrock_forces(const Model& m, State& s);  // pebble-roughness contacts

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 
@@ -213,4 +214,34 @@ TEST(Fluid, SolidFractionMomentMethodMatchesTheSliceSweep) {
     for (size_t k = 0; k < sa.phi.size(); ++k) EXPECT_NEAR(sa.phi[k], sb.phi[k], 1e-12) << k;
     EXPECT_EQ(sa.flowing, sb.flowing);
   }
+}
+
+TEST(Fluid, SkippedSolidFractionUpdatesNeverMissAMaskFlip) {
+  // phi is recomputed only when a slice's mask could have flipped (bounds in
+  // step.cpp). A sigma = 4 pile dropped in the flow (0.6 m x 0.6 m, 183
+  // pebbles, dt = 1e-5): after every step the mask must equal the one an exact
+  // update of the same positions gives, while most updates are skipped and
+  // slices do flip.
+  const json in = {{"sediment", {{"sigma", 4.0}}}, {"box", {{"length_x", 0.6}, {"width_y", 0.6}}},
+                   {"flow", {{"shields", 0.083}}}, {"time", {{"dt", 1e-5}}}};
+  const Params p = params_from_resolved(resolve_manifest(in, "test"), "test");
+  const Model m = make_model(p);
+  State s = make_initial_state(p, m.d);
+  prepare_state(m, s);
+  const long long updates0 = s.phi_updates;
+  const int steps = 30000;  // 0.3 s: falling, landing, the bed forming under the flow
+  long long flips = 0;
+  std::vector<std::uint8_t> before = s.flowing;
+  for (int i = 0; i < steps; ++i) {
+    step(m, s);
+    State exact = s;
+    compute_solid_fraction(m, exact);
+    ASSERT_EQ(s.flowing, exact.flowing) << "step " << s.step;
+    for (size_t k = 0; k < before.size(); ++k) flips += before[k] != s.flowing[k];
+    before = s.flowing;
+  }
+  const long long updates = s.phi_updates - updates0;
+  EXPECT_LT(updates, steps / 2) << "updates were not skipped";
+  EXPECT_GT(updates, 10);
+  EXPECT_GT(flips, 5) << "no slice changed state: the check saw nothing";
 }
