@@ -79,7 +79,7 @@ void BM_PairForces(benchmark::State& st) {
     within += std::sqrt(dx * dx + dy * dy + dz * dz) < reach;
   }
   st.counters["list_per_particle"] = double(s.nl.pi.size()) / s.peb.n;
-  st.counters["near_per_particle"] = double(s.nl.near_pairs.size()) / s.peb.n;
+  st.counters["near_per_particle"] = double(s.nl.near_pi.size()) / s.peb.n;
   st.counters["touching_per_particle"] = double(touching) / s.peb.n;
   st.counters["within_reach_per_particle"] = double(within) / s.peb.n;
 }

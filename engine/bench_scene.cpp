@@ -99,7 +99,7 @@ json pair_counts(const Model& m, const State& s) {
     touching += d2 < 4 * r * r;
   }
   const double n = std::max(1, s.peb.n);
-  return {{"list", nl.pi.size() / n}, {"near", nl.near_pairs.size() / n}, {"within_reach", within / n},
+  return {{"list", nl.pi.size() / n}, {"near", nl.near_pi.size() / n}, {"within_reach", within / n},
           {"touching", touching / n}};
 }
 
@@ -120,7 +120,8 @@ double state_bytes(const State& s) {
   const NeighborList& nl = s.nl;
   sum += bytes(nl.pi) + bytes(nl.pj) + bytes(nl.psx) + bytes(nl.psy);
   sum += bytes(nl.bi) + bytes(nl.bk) + bytes(nl.bsx) + bytes(nl.bsy);
-  sum += bytes(nl.near_pairs) + bytes(nl.near_spheres);
+  sum += bytes(nl.near_pi) + bytes(nl.near_pj) + bytes(nl.near_psx) + bytes(nl.near_psy);
+  sum += bytes(nl.near_bi) + bytes(nl.near_bk) + bytes(nl.near_bsx) + bytes(nl.near_bsy);
   const NeighborGrid& g = s.grid;
   sum += bytes(g.bed_start) + bytes(g.bed_index) + bytes(g.cell_start) + bytes(g.cell_index) + bytes(g.cell_of);
   sum += bytes(s.flow.log_speed) + bytes(s.flow.speed);

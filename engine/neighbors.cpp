@@ -159,23 +159,25 @@ void build_near_lists(const Params& p, State& s) {
   const Pebbles& b = s.peb;
   const double reach = 2 * p.radius + s.grid.near_skin, reach2 = reach * reach;
   const bool all = s.grid.near_skin <= 0;  // no near list: every entry, every step
-  // entries q of a list (pebble own[q], partner other[q] at (px, py, pz)[other[q]] + shift) within reach
+  // the entries q of a list (pebble own[q], partner other[q] at (px, py, pz)[other[q]] + shift)
+  // within reach, copied in order
   auto draw = [&](const std::vector<int>& own, const std::vector<int>& other, const std::vector<double>& sx,
                   const std::vector<double>& sy, const std::vector<double>& px, const std::vector<double>& py,
-                  const std::vector<double>& pz, std::vector<int>& out) {
+                  const std::vector<double>& pz, std::vector<int>& out_own, std::vector<int>& out_other,
+                  std::vector<double>& out_sx, std::vector<double>& out_sy) {
     const int count = static_cast<int>(own.size());
-    out.resize(count);
+    out_own.resize(count); out_other.resize(count); out_sx.resize(count); out_sy.resize(count);
     int n = 0;
     for (int q = 0; q < count; ++q) {
       const int i = own[q], j = other[q];
       const double dx = px[j] - b.x[i] + sx[q], dy = py[j] - b.y[i] + sy[q], dz = pz[j] - b.z[i];
-      out[n] = q;
+      out_own[n] = i; out_other[n] = j; out_sx[n] = sx[q]; out_sy[n] = sy[q];
       n += all || dx * dx + dy * dy + dz * dz < reach2;
     }
-    out.resize(n);
+    out_own.resize(n); out_other.resize(n); out_sx.resize(n); out_sy.resize(n);
   };
-  draw(nl.pi, nl.pj, nl.psx, nl.psy, b.x, b.y, b.z, nl.near_pairs);
-  draw(nl.bi, nl.bk, nl.bsx, nl.bsy, s.bed.x, s.bed.y, s.bed.z, nl.near_spheres);
+  draw(nl.pi, nl.pj, nl.psx, nl.psy, b.x, b.y, b.z, nl.near_pi, nl.near_pj, nl.near_psx, nl.near_psy);
+  draw(nl.bi, nl.bk, nl.bsx, nl.bsy, s.bed.x, s.bed.y, s.bed.z, nl.near_bi, nl.near_bk, nl.near_bsx, nl.near_bsy);
   nl.near_drift = 0;
   ++nl.near_builds;
 }

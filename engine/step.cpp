@@ -330,7 +330,8 @@ constexpr int kBatch = 64;
 
 struct ContactBatch {
   int n = 0;
-  int entry[kBatch];                          // index into the pair list
+  int entry[kBatch];                          // pebble i
+  int partner[kBatch];                        // pebble j (pair contacts)
   double dx[kBatch], dy[kBatch], dz[kBatch];  // partner centre - pebble centre, m
   double vx[kBatch], vy[kBatch], vz[kBatch];  // predicted velocity of i relative to the partner, m/s
   double sx[kBatch], sy[kBatch], sz[kBatch];  // w_i + w_partner (w_i for a fixed sphere), rad/s
@@ -371,16 +372,15 @@ struct ContactSums {
   double damping = 0, friction = 0, max_overlap = 0;
 };
 
-void flush_pairs(const ContactLaw& law, double r, const NeighborList& nl, Pebbles& b, ContactBatch& c,
-                 ContactSums& sums) {
+void flush_pairs(const ContactLaw& law, double r, Pebbles& b, ContactBatch& c, ContactSums& sums) {
   for (int t = 0; t < c.n; ++t) {
-    const int q = c.entry[t], i = nl.pi[q], j = nl.pj[q];
+    const int i = c.entry[t], j = c.partner[t];
     c.vx[t] = b.px[i] - b.px[j]; c.vy[t] = b.py[i] - b.py[j]; c.vz[t] = b.pz[i] - b.pz[j];
     c.sx[t] = b.pwx[i] + b.pwx[j]; c.sy[t] = b.pwy[i] + b.pwy[j]; c.sz[t] = b.pwz[i] + b.pwz[j];
   }
   evaluate_batch(law, r, c);
   for (int t = 0; t < c.n; ++t) {
-    const int q = c.entry[t], i = nl.pi[q], j = nl.pj[q];
+    const int i = c.entry[t], j = c.partner[t];
     b.fx[i] += c.fx[t]; b.fy[i] += c.fy[t]; b.fz[i] += c.fz[t];
     b.fx[j] -= c.fx[t]; b.fy[j] -= c.fy[t]; b.fz[j] -= c.fz[t];
     b.tx[i] += c.qx[t]; b.ty[i] += c.qy[t]; b.tz[i] += c.qz[t];
@@ -392,16 +392,15 @@ void flush_pairs(const ContactLaw& law, double r, const NeighborList& nl, Pebble
   c.n = 0;
 }
 
-void flush_spheres(const ContactLaw& law, double r, const NeighborList& nl, Pebbles& b, ContactBatch& c,
-                   ContactSums& sums) {
+void flush_spheres(const ContactLaw& law, double r, Pebbles& b, ContactBatch& c, ContactSums& sums) {
   for (int t = 0; t < c.n; ++t) {
-    const int i = nl.bi[c.entry[t]];  // the sphere is at rest
+    const int i = c.entry[t];  // the sphere is at rest
     c.vx[t] = b.px[i]; c.vy[t] = b.py[i]; c.vz[t] = b.pz[i];
     c.sx[t] = b.pwx[i]; c.sy[t] = b.pwy[i]; c.sz[t] = b.pwz[i];
   }
   evaluate_batch(law, r, c);
   for (int t = 0; t < c.n; ++t) {
-    const int i = nl.bi[c.entry[t]];
+    const int i = c.entry[t];
     b.fx[i] += c.fx[t]; b.fy[i] += c.fy[t]; b.fz[i] += c.fz[t];
     b.tx[i] += c.qx[t]; b.ty[i] += c.qy[t]; b.tz[i] += c.qz[t];
     sums.damping += c.damping[t];
@@ -493,24 +492,26 @@ void pair_forces(const Model& m, State& s) {
   const double r = m.p.radius, em = m.edge_margin, dt = m.p.dt;
   ContactSums sums{0, 0, s.acc.max_overlap};
   ContactBatch c;
-  const int nn = static_cast<int>(nl.near_pairs.size());
-  const int* __restrict near = nl.near_pairs.data();
-  const int* __restrict pi = nl.pi.data();
-  const int* __restrict pj = nl.pj.data();
+  const int nn = static_cast<int>(nl.near_pi.size());
+  const int* __restrict pi = nl.near_pi.data();
+  const int* __restrict pj = nl.near_pj.data();
+  const double* __restrict psx = nl.near_psx.data();
+  const double* __restrict psy = nl.near_psy.data();
   const double* __restrict x = b.x.data();
   const double* __restrict y = b.y.data();
   const double* __restrict z = b.z.data();
   const double* __restrict speed = b.speed.data();
   for (int t = 0; t < nn; ++t) {
-    const int q = near[t], i = pi[q], j = pj[q];
-    const double dx = x[j] - x[i] + nl.psx[q], dy = y[j] - y[i] + nl.psy[q], dz = z[j] - z[i];
+    const int i = pi[t], j = pj[t];
+    const double dx = x[j] - x[i] + psx[t], dy = y[j] - y[i] + psy[t], dz = z[j] - z[i];
     const double reach = 2 * r + contact_margin(em, dt, speed[i] + speed[j]);
-    c.entry[c.n] = q;
+    c.entry[c.n] = i;
+    c.partner[c.n] = j;
     c.dx[c.n] = dx; c.dy[c.n] = dy; c.dz[c.n] = dz;
     c.n += dx * dx + dy * dy + dz * dz < reach * reach;  // keep the slot only when within reach
-    if (c.n == kBatch) flush_pairs(m.pair_law, r, nl, b, c, sums);
+    if (c.n == kBatch) flush_pairs(m.pair_law, r, b, c, sums);
   }
-  flush_pairs(m.pair_law, r, nl, b, c, sums);
+  flush_pairs(m.pair_law, r, b, c, sums);
   s.acc.pair_damping_work += sums.damping * m.p.dt;
   s.acc.pair_friction_work += sums.friction * m.p.dt;
   s.acc.max_overlap = sums.max_overlap;
@@ -523,18 +524,18 @@ void bedrock_forces(const Model& m, State& s) {
   const double r = m.p.radius, em = m.edge_margin, dt = m.p.dt;
   ContactSums sums{0, 0, s.acc.max_overlap};
   ContactBatch c;
-  const int nn = static_cast<int>(nl.near_spheres.size());
+  const int nn = static_cast<int>(nl.near_bi.size());
   for (int t = 0; t < nn; ++t) {
-    const int q = nl.near_spheres[t], i = nl.bi[q], k = nl.bk[q];
-    const double dx = bed.x[k] - b.x[i] + nl.bsx[q], dy = bed.y[k] - b.y[i] + nl.bsy[q],
+    const int i = nl.near_bi[t], k = nl.near_bk[t];
+    const double dx = bed.x[k] - b.x[i] + nl.near_bsx[t], dy = bed.y[k] - b.y[i] + nl.near_bsy[t],
                  dz = bed.z[k] - b.z[i];
     const double reach = 2 * r + contact_margin(em, dt, b.speed[i]);  // the sphere is at rest
-    c.entry[c.n] = q;
+    c.entry[c.n] = i;
     c.dx[c.n] = dx; c.dy[c.n] = dy; c.dz[c.n] = dz;
     c.n += dx * dx + dy * dy + dz * dz < reach * reach;
-    if (c.n == kBatch) flush_spheres(m.sphere_law, r, nl, b, c, sums);
+    if (c.n == kBatch) flush_spheres(m.sphere_law, r, b, c, sums);
   }
-  flush_spheres(m.sphere_law, r, nl, b, c, sums);
+  flush_spheres(m.sphere_law, r, b, c, sums);
   s.acc.bed_damping_work += sums.damping * m.p.dt;
   s.acc.bed_friction_work += sums.friction * m.p.dt;
   s.acc.max_overlap = sums.max_overlap;
@@ -561,7 +562,8 @@ void close_step(const Model& m, State& s, double sum_vx) {
   long long impacts = 0;
   std::uint8_t* __restrict on = b.on_bed.data();
   std::uint8_t* __restrict was = b.was_on_bed.data();
-  for (int i = 0; i < b.n; ++i) {
+  const int n = b.n;  // a local: the byte stores below could otherwise alias b.n
+  for (int i = 0; i < n; ++i) {
     impacts += on[i] & (was[i] ^ 1);
     was[i] = on[i];
   }
