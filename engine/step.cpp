@@ -372,7 +372,7 @@ struct ContactSums {
   double damping = 0, friction = 0, max_overlap = 0;
 };
 
-void flush_pairs(const ContactLaw& law, double r, Pebbles& b, ContactBatch& c, ContactSums& sums) {
+[[gnu::noinline]] void flush_pairs(const ContactLaw& law, double r, Pebbles& b, ContactBatch& c, ContactSums& sums) {
   for (int t = 0; t < c.n; ++t) {
     const int i = c.entry[t], j = c.partner[t];
     c.vx[t] = b.px[i] - b.px[j]; c.vy[t] = b.py[i] - b.py[j]; c.vz[t] = b.pz[i] - b.pz[j];
@@ -392,7 +392,7 @@ void flush_pairs(const ContactLaw& law, double r, Pebbles& b, ContactBatch& c, C
   c.n = 0;
 }
 
-void flush_spheres(const ContactLaw& law, double r, Pebbles& b, ContactBatch& c, ContactSums& sums) {
+[[gnu::noinline]] void flush_spheres(const ContactLaw& law, double r, Pebbles& b, ContactBatch& c, ContactSums& sums) {
   for (int t = 0; t < c.n; ++t) {
     const int i = c.entry[t];  // the sphere is at rest
     c.vx[t] = b.px[i]; c.vy[t] = b.py[i]; c.vz[t] = b.pz[i];
@@ -412,7 +412,7 @@ void flush_spheres(const ContactLaw& law, double r, Pebbles& b, ContactBatch& c,
 }
 
 // Plane contacts of a batch (n = -e_z, delta = R - z in dx): g = v + w x (-R e_z).
-void flush_plane(const ContactLaw& law, double r, Pebbles& b, ContactBatch& c, ContactSums& sums) {
+[[gnu::noinline]] void flush_plane(const ContactLaw& law, double r, Pebbles& b, ContactBatch& c, ContactSums& sums) {
   for (int t = 0; t < c.n; ++t) {
     const int i = c.entry[t];
     c.vx[t] = b.px[i] - r * b.pwy[i]; c.vy[t] = b.py[i] + r * b.pwx[i]; c.vz[t] = b.pz[i];
@@ -473,13 +473,19 @@ void body_forces(const Model& m, State& s) {
   ContactBatch c;
   const double* __restrict z = b.z.data();
   const double* __restrict speed = b.speed.data();
+  int kept = 0;  // a local, as in pair_forces
   for (int i = 0; i < n; ++i) {
     const double delta = r - z[i];
     if (!(delta > -contact_margin(em, dt, speed[i]))) continue;
-    c.entry[c.n] = i;
-    c.dx[c.n] = delta;
-    if (++c.n == kBatch) flush_plane(m.plane_law, r, b, c, sums);
+    c.entry[kept] = i;
+    c.dx[kept] = delta;
+    if (++kept == kBatch) {
+      c.n = kept;
+      flush_plane(m.plane_law, r, b, c, sums);
+      kept = 0;
+    }
   }
+  c.n = kept;
   flush_plane(m.plane_law, r, b, c, sums);
   s.acc.bed_damping_work += sums.damping * m.p.dt;
   s.acc.bed_friction_work += sums.friction * m.p.dt;
@@ -501,16 +507,22 @@ void pair_forces(const Model& m, State& s) {
   const double* __restrict y = b.y.data();
   const double* __restrict z = b.z.data();
   const double* __restrict speed = b.speed.data();
+  int kept = 0;  // a local, not c.n: the flush call would keep c.n in memory, a store-load chain per entry
   for (int t = 0; t < nn; ++t) {
     const int i = pi[t], j = pj[t];
     const double dx = x[j] - x[i] + psx[t], dy = y[j] - y[i] + psy[t], dz = z[j] - z[i];
     const double reach = 2 * r + contact_margin(em, dt, speed[i] + speed[j]);
-    c.entry[c.n] = i;
-    c.partner[c.n] = j;
-    c.dx[c.n] = dx; c.dy[c.n] = dy; c.dz[c.n] = dz;
-    c.n += dx * dx + dy * dy + dz * dz < reach * reach;  // keep the slot only when within reach
-    if (c.n == kBatch) flush_pairs(m.pair_law, r, b, c, sums);
+    c.entry[kept] = i;
+    c.partner[kept] = j;
+    c.dx[kept] = dx; c.dy[kept] = dy; c.dz[kept] = dz;
+    kept += dx * dx + dy * dy + dz * dz < reach * reach;  // keep the slot only when within reach
+    if (kept == kBatch) {
+      c.n = kept;
+      flush_pairs(m.pair_law, r, b, c, sums);
+      kept = 0;
+    }
   }
+  c.n = kept;
   flush_pairs(m.pair_law, r, b, c, sums);
   s.acc.pair_damping_work += sums.damping * m.p.dt;
   s.acc.pair_friction_work += sums.friction * m.p.dt;
@@ -525,16 +537,22 @@ void bedrock_forces(const Model& m, State& s) {
   ContactSums sums{0, 0, s.acc.max_overlap};
   ContactBatch c;
   const int nn = static_cast<int>(nl.near_bi.size());
+  int kept = 0;  // a local, as in pair_forces
   for (int t = 0; t < nn; ++t) {
     const int i = nl.near_bi[t], k = nl.near_bk[t];
     const double dx = bed.x[k] - b.x[i] + nl.near_bsx[t], dy = bed.y[k] - b.y[i] + nl.near_bsy[t],
                  dz = bed.z[k] - b.z[i];
     const double reach = 2 * r + contact_margin(em, dt, b.speed[i]);  // the sphere is at rest
-    c.entry[c.n] = i;
-    c.dx[c.n] = dx; c.dy[c.n] = dy; c.dz[c.n] = dz;
-    c.n += dx * dx + dy * dy + dz * dz < reach * reach;
-    if (c.n == kBatch) flush_spheres(m.sphere_law, r, b, c, sums);
+    c.entry[kept] = i;
+    c.dx[kept] = dx; c.dy[kept] = dy; c.dz[kept] = dz;
+    kept += dx * dx + dy * dy + dz * dz < reach * reach;
+    if (kept == kBatch) {
+      c.n = kept;
+      flush_spheres(m.sphere_law, r, b, c, sums);
+      kept = 0;
+    }
   }
+  c.n = kept;
   flush_spheres(m.sphere_law, r, b, c, sums);
   s.acc.bed_damping_work += sums.damping * m.p.dt;
   s.acc.bed_friction_work += sums.friction * m.p.dt;
