@@ -121,7 +121,7 @@ double state_bytes(const State& s) {
   sum += bytes(nl.pi) + bytes(nl.pj) + bytes(nl.psx) + bytes(nl.psy);
   sum += bytes(nl.bi) + bytes(nl.bk) + bytes(nl.bsx) + bytes(nl.bsy);
   sum += bytes(nl.near_pi) + bytes(nl.near_pj) + bytes(nl.near_psx) + bytes(nl.near_psy);
-  sum += bytes(nl.near_bi) + bytes(nl.near_bk) + bytes(nl.near_bsx) + bytes(nl.near_bsy);
+  sum += bytes(nl.near_bi) + bytes(nl.near_bk) + bytes(nl.near_bsx) + bytes(nl.near_bsy) + bytes(nl.near_plane);
   const NeighborGrid& g = s.grid;
   sum += bytes(g.bed_start) + bytes(g.bed_index) + bytes(g.cell_start) + bytes(g.cell_index) + bytes(g.cell_of);
   sum += bytes(s.flow.log_speed) + bytes(s.flow.speed);

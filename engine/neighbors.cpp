@@ -178,6 +178,15 @@ void build_near_lists(const Params& p, State& s) {
   };
   draw(nl.pi, nl.pj, nl.psx, nl.psy, b.x, b.y, b.z, nl.near_pi, nl.near_pj, nl.near_psx, nl.near_psy);
   draw(nl.bi, nl.bk, nl.bsx, nl.bsy, s.bed.x, s.bed.y, s.bed.z, nl.near_bi, nl.near_bk, nl.near_bsx, nl.near_bsy);
+  // the plane: one body moves, so the pair lists' staleness rule covers it too
+  const double plane_reach = p.radius + s.grid.near_skin;
+  nl.near_plane.resize(b.n);
+  int n = 0;
+  for (int i = 0; i < b.n; ++i) {
+    nl.near_plane[n] = i;
+    n += all || b.z[i] < plane_reach;
+  }
+  nl.near_plane.resize(n);
   nl.near_drift = 0;
   ++nl.near_builds;
 }

@@ -47,6 +47,7 @@ struct NeighborList {
   std::vector<double> near_psx, near_psy;
   std::vector<int> near_bi, near_bk;
   std::vector<double> near_bsx, near_bsy;
+  std::vector<int> near_plane;  // pebbles within R + near skin of the plane z = 0, increasing
   double near_drift = 0;                      // displacement bound since the near build, m
   long long near_builds = 0;
 };

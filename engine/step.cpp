@@ -467,14 +467,17 @@ void body_forces(const Model& m, State& s) {
       on[i] = 0;
     }
   }
-  // plane contacts: a branch-free scan for pebbles within reach, the law over each batch
+  // plane contacts: a scan of the pebbles near the plane, the law over each batch
   const double em = m.edge_margin, dt = m.p.dt;
   ContactSums sums{0, 0, s.acc.max_overlap};
   ContactBatch c;
   const double* __restrict z = b.z.data();
   const double* __restrict speed = b.speed.data();
+  const int* __restrict near = s.nl.near_plane.data();
+  const int nn = static_cast<int>(s.nl.near_plane.size());
   int kept = 0;  // a local, as in pair_forces
-  for (int i = 0; i < n; ++i) {
+  for (int t = 0; t < nn; ++t) {
+    const int i = near[t];
     const double delta = r - z[i];
     if (!(delta > -contact_margin(em, dt, speed[i]))) continue;
     c.entry[kept] = i;
