@@ -62,8 +62,12 @@ void prepare_state(const Model& m, State& s) {
 }
 
 // x(t+dt) = x + dt v + dt^2/2 a; v_half = v + dt/2 a; predicted v = v + dt a.
+// With kEndPrevious, v is still the previous step's half-step velocity and its
+// final kick (v += dt/2 a, the same force) comes first, in the same pass.
 // Raw restrict pointers let the compiler vectorise across the arrays.
-void kick_drift(const Model& m, State& s) {
+namespace {
+template <bool kEndPrevious>
+void kick_drift_pass(const Model& m, State& s) {
   Pebbles& b = s.peb;
   const double dt = m.p.dt, h = 0.5 * dt;
   const double hm = h * m.inv_mass, hi = h * m.inv_inertia;
@@ -79,14 +83,16 @@ void kick_drift(const Model& m, State& s) {
 #pragma omp simd reduction(max : vmax2) reduction(+ : zpath)
   for (int i = 0; i < n; ++i) {
     const double dvx = hm * fx[i], dvy = hm * fy[i], dvz = hm * fz[i];
-    const double ux = vx[i] + dvx, uy = vy[i] + dvy, uz = vz[i] + dvz;
+    const double ex = kEndPrevious ? vx[i] + dvx : vx[i];  // v at the start of this step
+    const double ey = kEndPrevious ? vy[i] + dvy : vy[i];
+    const double ez = kEndPrevious ? vz[i] + dvz : vz[i];
+    const double ux = ex + dvx, uy = ey + dvy, uz = ez + dvz;
     vx[i] = ux; vy[i] = uy; vz[i] = uz;
     x[i] += dt * ux; y[i] += dt * uy; z[i] += dt * uz;
     const double qx = ux + dvx, qy = uy + dvy, qz = uz + dvz;
     px[i] = qx; py[i] = qy; pz[i] = qz;
     speed[i] = std::sqrt(qx * qx + qy * qy + qz * qz);
-    const double v2 = ux * ux + uy * uy + uz * uz;
-    vmax2 = std::max(vmax2, v2);
+    vmax2 = std::max(vmax2, ux * ux + uy * uy + uz * uz);
     zpath += std::fabs(uz);
   }
   double* __restrict wx = b.wx.data(); double* __restrict wy = b.wy.data(); double* __restrict wz = b.wz.data();
@@ -95,7 +101,10 @@ void kick_drift(const Model& m, State& s) {
 #pragma omp simd  // distinct arrays: no dependence between iterations
   for (int i = 0; i < n; ++i) {
     const double dwx = hi * tx[i], dwy = hi * ty[i], dwz = hi * tz[i];
-    const double ux = wx[i] + dwx, uy = wy[i] + dwy, uz = wz[i] + dwz;
+    const double ex = kEndPrevious ? wx[i] + dwx : wx[i];
+    const double ey = kEndPrevious ? wy[i] + dwy : wy[i];
+    const double ez = kEndPrevious ? wz[i] + dwz : wz[i];
+    const double ux = ex + dwx, uy = ey + dwy, uz = ez + dwz;
     wx[i] = ux; wy[i] = uy; wz[i] = uz;
     qx[i] = ux + dwx; qy[i] = uy + dwy; qz[i] = uz + dwz;
   }
@@ -105,6 +114,9 @@ void kick_drift(const Model& m, State& s) {
   s.phi_drift += drift;
   s.phi_path += dt * zpath;
 }
+}  // namespace
+
+void kick_drift(const Model& m, State& s) { kick_drift_pass<false>(m, s); }
 
 // Solid fraction of slices (Sect. 2.3): exact slab-sphere volumes.
 //
@@ -438,6 +450,23 @@ struct ContactSums {
   c.n = 0;
 }
 
+// The scans count kept entries in a local, not in c.n: across the (not
+// inlined) flush call c.n would live in memory, a store-load round trip per
+// list entry. This hands the batch over and starts the next one.
+template <class Flush>
+void hand_over(ContactBatch& c, int& kept, Flush flush) {
+  c.n = kept;
+  flush();
+  kept = 0;
+}
+
+// The window's sums of one kind of contact (the flushes add them per contact).
+void add_sums(double& damping_work, double& friction_work, double dt, const ContactSums& sums, Accumulators& acc) {
+  damping_work += sums.damping * dt;
+  friction_work += sums.friction * dt;
+  acc.max_overlap = sums.max_overlap;
+}
+
 }  // namespace
 
 
@@ -475,24 +504,18 @@ void body_forces(const Model& m, State& s) {
   const double* __restrict speed = b.speed.data();
   const int* __restrict near = s.nl.near_plane.data();
   const int nn = static_cast<int>(s.nl.near_plane.size());
-  int kept = 0;  // a local, as in pair_forces
+  auto flush = [&] { flush_plane(m.plane_law, r, b, c, sums); };
+  int kept = 0;
   for (int t = 0; t < nn; ++t) {
     const int i = near[t];
     const double delta = r - z[i];
     if (!(delta > -contact_margin(em, dt, speed[i]))) continue;
     c.entry[kept] = i;
     c.dx[kept] = delta;
-    if (++kept == kBatch) {
-      c.n = kept;
-      flush_plane(m.plane_law, r, b, c, sums);
-      kept = 0;
-    }
+    if (++kept == kBatch) hand_over(c, kept, flush);
   }
-  c.n = kept;
-  flush_plane(m.plane_law, r, b, c, sums);
-  s.acc.bed_damping_work += sums.damping * m.p.dt;
-  s.acc.bed_friction_work += sums.friction * m.p.dt;
-  s.acc.max_overlap = sums.max_overlap;
+  hand_over(c, kept, flush);
+  add_sums(s.acc.bed_damping_work, s.acc.bed_friction_work, dt, sums, s.acc);
 }
 
 void pair_forces(const Model& m, State& s) {
@@ -510,7 +533,8 @@ void pair_forces(const Model& m, State& s) {
   const double* __restrict y = b.y.data();
   const double* __restrict z = b.z.data();
   const double* __restrict speed = b.speed.data();
-  int kept = 0;  // a local, not c.n: the flush call would keep c.n in memory, a store-load chain per entry
+  auto flush = [&] { flush_pairs(m.pair_law, r, b, c, sums); };
+  int kept = 0;
   for (int t = 0; t < nn; ++t) {
     const int i = pi[t], j = pj[t];
     const double dx = x[j] - x[i] + psx[t], dy = y[j] - y[i] + psy[t], dz = z[j] - z[i];
@@ -519,17 +543,10 @@ void pair_forces(const Model& m, State& s) {
     c.partner[kept] = j;
     c.dx[kept] = dx; c.dy[kept] = dy; c.dz[kept] = dz;
     kept += dx * dx + dy * dy + dz * dz < reach * reach;  // keep the slot only when within reach
-    if (kept == kBatch) {
-      c.n = kept;
-      flush_pairs(m.pair_law, r, b, c, sums);
-      kept = 0;
-    }
+    if (kept == kBatch) hand_over(c, kept, flush);
   }
-  c.n = kept;
-  flush_pairs(m.pair_law, r, b, c, sums);
-  s.acc.pair_damping_work += sums.damping * m.p.dt;
-  s.acc.pair_friction_work += sums.friction * m.p.dt;
-  s.acc.max_overlap = sums.max_overlap;
+  hand_over(c, kept, flush);
+  add_sums(s.acc.pair_damping_work, s.acc.pair_friction_work, dt, sums, s.acc);
 }
 
 void bedrock_forces(const Model& m, State& s) {
@@ -540,7 +557,8 @@ void bedrock_forces(const Model& m, State& s) {
   ContactSums sums{0, 0, s.acc.max_overlap};
   ContactBatch c;
   const int nn = static_cast<int>(nl.near_bi.size());
-  int kept = 0;  // a local, as in pair_forces
+  auto flush = [&] { flush_spheres(m.sphere_law, r, b, c, sums); };
+  int kept = 0;
   for (int t = 0; t < nn; ++t) {
     const int i = nl.near_bi[t], k = nl.near_bk[t];
     const double dx = bed.x[k] - b.x[i] + nl.near_bsx[t], dy = bed.y[k] - b.y[i] + nl.near_bsy[t],
@@ -549,17 +567,10 @@ void bedrock_forces(const Model& m, State& s) {
     c.entry[kept] = i;
     c.dx[kept] = dx; c.dy[kept] = dy; c.dz[kept] = dz;
     kept += dx * dx + dy * dy + dz * dz < reach * reach;
-    if (kept == kBatch) {
-      c.n = kept;
-      flush_spheres(m.sphere_law, r, b, c, sums);
-      kept = 0;
-    }
+    if (kept == kBatch) hand_over(c, kept, flush);
   }
-  c.n = kept;
-  flush_spheres(m.sphere_law, r, b, c, sums);
-  s.acc.bed_damping_work += sums.damping * m.p.dt;
-  s.acc.bed_friction_work += sums.friction * m.p.dt;
-  s.acc.max_overlap = sums.max_overlap;
+  hand_over(c, kept, flush);
+  add_sums(s.acc.bed_damping_work, s.acc.bed_friction_work, dt, sums, s.acc);
 }
 
 namespace {
@@ -610,46 +621,13 @@ void forces(const Model& m, State& s) {
 // over the arrays (the same operations as final_kick then kick_drift: the
 // same bits, with the forces read and v, w written once instead of twice).
 void kick_across_steps(const Model& m, State& s) {
-  Pebbles& b = s.peb;
-  const int n = b.n;
-  const double dt = m.p.dt, h = 0.5 * dt, hm = h * m.inv_mass, hi = h * m.inv_inertia;
-  const double* __restrict fx = b.fx.data(); const double* __restrict fy = b.fy.data(); const double* __restrict fz = b.fz.data();
-  const double* __restrict tx = b.tx.data(); const double* __restrict ty = b.ty.data(); const double* __restrict tz = b.tz.data();
-  double* __restrict vx = b.vx.data(); double* __restrict vy = b.vy.data(); double* __restrict vz = b.vz.data();
+  const Pebbles& b = s.peb;
+  const double hm = 0.5 * m.p.dt * m.inv_mass;
+  const double* __restrict vx = b.vx.data();
+  const double* __restrict fx = b.fx.data();
   // v(t + dt) = v_half + dt/2 a, as final_kick computes it
-  close_step(m, s, momentum_sum(n, [&](int i) { return vx[i] + hm * fx[i]; }));
-  double* __restrict x = b.x.data(); double* __restrict y = b.y.data(); double* __restrict z = b.z.data();
-  double* __restrict px = b.px.data(); double* __restrict py = b.py.data(); double* __restrict pz = b.pz.data();
-  double* __restrict speed = b.speed.data();
-  double vmax2 = 0, zpath = 0;
-#pragma omp simd reduction(max : vmax2) reduction(+ : zpath)
-  for (int i = 0; i < n; ++i) {
-    const double dvx = hm * fx[i], dvy = hm * fy[i], dvz = hm * fz[i];
-    const double ex = vx[i] + dvx, ey = vy[i] + dvy, ez = vz[i] + dvz;  // end of this step
-    const double ux = ex + dvx, uy = ey + dvy, uz = ez + dvz;            // half step of the next
-    vx[i] = ux; vy[i] = uy; vz[i] = uz;
-    x[i] += dt * ux; y[i] += dt * uy; z[i] += dt * uz;
-    const double qx = ux + dvx, qy = uy + dvy, qz = uz + dvz;
-    px[i] = qx; py[i] = qy; pz[i] = qz;
-    speed[i] = std::sqrt(qx * qx + qy * qy + qz * qz);
-    vmax2 = std::max(vmax2, ux * ux + uy * uy + uz * uz);
-    zpath += std::fabs(uz);
-  }
-  double* __restrict wx = b.wx.data(); double* __restrict wy = b.wy.data(); double* __restrict wz = b.wz.data();
-  double* __restrict qx = b.pwx.data(); double* __restrict qy = b.pwy.data(); double* __restrict qz = b.pwz.data();
-#pragma omp simd  // distinct arrays: no dependence between iterations
-  for (int i = 0; i < n; ++i) {
-    const double dwx = hi * tx[i], dwy = hi * ty[i], dwz = hi * tz[i];
-    const double ex = wx[i] + dwx, ey = wy[i] + dwy, ez = wz[i] + dwz;
-    const double ux = ex + dwx, uy = ey + dwy, uz = ez + dwz;
-    wx[i] = ux; wy[i] = uy; wz[i] = uz;
-    qx[i] = ux + dwx; qy[i] = uy + dwy; qz[i] = uz + dwz;
-  }
-  const double drift = dt * std::sqrt(vmax2);
-  s.nl.drift_bound += drift;
-  s.nl.near_drift += drift;
-  s.phi_drift += drift;
-  s.phi_path += dt * zpath;
+  close_step(m, s, momentum_sum(b.n, [&](int i) { return vx[i] + hm * fx[i]; }));
+  kick_drift_pass<true>(m, s);
 }
 
 }  // namespace
