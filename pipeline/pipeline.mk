@@ -2,7 +2,8 @@
 # Included by the top-level Makefile. Each study runs in its own make
 # (pipeline/run_study.mk) so that `make test` never expands a study.
 #
-#   make all                  everything (about 2 hours on 2 cores at FIDELITY=standard)
+#   make all                  everything (about 4 hours one run at a time at FIDELITY=standard,
+#                             2 with make -j2; 53 min measured at FIDELITY=fast)
 #   make all FIDELITY=fast    the same chain with the cheaper preset
 #   make study-NAME           one study's runs and fits
 #   make fig07                one figure (and what it needs)
