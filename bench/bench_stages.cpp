@@ -2,10 +2,10 @@
 // Each reports ns per mobile particle (items_per_second is particles/s).
 #include <benchmark/benchmark.h>
 
-#include <cmath>
 #include <map>
 #include <memory>
 
+#include "bench_scene.hpp"
 #include "manifest.hpp"
 #include "neighbors.hpp"
 #include "observables.hpp"
@@ -68,20 +68,9 @@ void BM_NearLists(benchmark::State& st) {
 }
 void BM_PairForces(benchmark::State& st) {
   run_stage(st, pair_forces);
-  const State& s = settled(st.range(0) / 10.0).s;
-  const double reach = 2 * settled(st.range(0) / 10.0).m.p.radius + settled(st.range(0) / 10.0).m.edge_margin;
-  int touching = 0, within = 0;
-  for (size_t q = 0; q < s.nl.pi.size(); ++q) {
-    const int i = s.nl.pi[q], j = s.nl.pj[q];
-    const double dx = s.peb.x[j] - s.peb.x[i] + s.nl.psx[q], dy = s.peb.y[j] - s.peb.y[i] + s.nl.psy[q],
-                 dz = s.peb.z[j] - s.peb.z[i];
-    touching += std::sqrt(dx * dx + dy * dy + dz * dz) < 2 * settled(st.range(0) / 10.0).m.p.radius;
-    within += std::sqrt(dx * dx + dy * dy + dz * dz) < reach;
-  }
-  st.counters["list_per_particle"] = double(s.nl.pi.size()) / s.peb.n;
-  st.counters["near_per_particle"] = double(s.nl.near_pi.size()) / s.peb.n;
-  st.counters["touching_per_particle"] = double(touching) / s.peb.n;
-  st.counters["within_reach_per_particle"] = double(within) / s.peb.n;
+  const Scene& sc = settled(st.range(0) / 10.0);
+  const nlohmann::json counts = pair_counts(sc.m, sc.s);
+  for (auto it = counts.begin(); it != counts.end(); ++it) st.counters[it.key() + "_per_particle"] = it->get<double>();
 }
 void BM_BedrockForces(benchmark::State& st) { run_stage(st, bedrock_forces); }
 void BM_FluidAndPlane(benchmark::State& st) { run_stage(st, body_forces); }

@@ -83,26 +83,6 @@ State tile_state(const State& s, const Params& p, int tile) {
   return t;
 }
 
-// Pebble-pebble list entries per pebble: in the near list, within reach of the
-// contact law this step (contact_margin), and touching.
-json pair_counts(const Model& m, const State& s) {
-  const NeighborList& nl = s.nl;
-  const double r = m.p.radius;
-  long long within = 0, touching = 0;
-  for (size_t q = 0; q < nl.pi.size(); ++q) {
-    const int i = nl.pi[q], j = nl.pj[q];
-    const double dx = s.peb.x[j] - s.peb.x[i] + nl.psx[q], dy = s.peb.y[j] - s.peb.y[i] + nl.psy[q],
-                 dz = s.peb.z[j] - s.peb.z[i];
-    const double d2 = dx * dx + dy * dy + dz * dz;
-    const double reach = 2 * r + contact_margin(m.edge_margin, m.p.dt, s.peb.speed[i] + s.peb.speed[j]);
-    within += d2 < reach * reach;
-    touching += d2 < 4 * r * r;
-  }
-  const double n = std::max(1, s.peb.n);
-  return {{"list", nl.pi.size() / n}, {"near", nl.near_pi.size() / n}, {"within_reach", within / n},
-          {"touching", touching / n}};
-}
-
 template <class T>
 double bytes(const std::vector<T>& v) {
   return static_cast<double>(v.capacity() * sizeof(T));
@@ -125,11 +105,31 @@ double state_bytes(const State& s) {
   const NeighborGrid& g = s.grid;
   sum += bytes(g.bed_start) + bytes(g.bed_index) + bytes(g.cell_start) + bytes(g.cell_index) + bytes(g.cell_of);
   sum += bytes(s.flow.log_speed) + bytes(s.flow.speed);
-  sum += bytes(s.phi) + bytes(s.phi_fixed) + bytes(s.flowing) + bytes(s.phi_moments) + bytes(s.phi_moment_sums);
+  sum += bytes(s.phi) + bytes(s.phi_fixed) + bytes(s.flowing) + bytes(s.phi_moments);
   return sum;
 }
 
 }  // namespace
+
+// Pebble-pebble list entries per pebble: in the near list, within reach of the
+// contact law this step (contact_margin), and touching.
+json pair_counts(const Model& m, const State& s) {
+  const NeighborList& nl = s.nl;
+  const double r = m.p.radius;
+  long long within = 0, touching = 0;
+  for (size_t q = 0; q < nl.pi.size(); ++q) {
+    const int i = nl.pi[q], j = nl.pj[q];
+    const double dx = s.peb.x[j] - s.peb.x[i] + nl.psx[q], dy = s.peb.y[j] - s.peb.y[i] + nl.psy[q],
+                 dz = s.peb.z[j] - s.peb.z[i];
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    const double reach = 2 * r + contact_margin(m.edge_margin, m.p.dt, s.peb.speed[i] + s.peb.speed[j]);
+    within += d2 < reach * reach;
+    touching += d2 < 4 * r * r;
+  }
+  const double n = std::max(1, s.peb.n);
+  return {{"list", nl.pi.size() / n}, {"near", nl.near_pi.size() / n}, {"within_reach", within / n},
+          {"touching", touching / n}};
+}
 
 json bench_scene(const Params& p, const BenchOptions& opt) {
   const Model m = make_model(p);

@@ -6,6 +6,8 @@
 #include <string>
 
 #include "params.hpp"
+#include "state.hpp"
+#include "step.hpp"
 
 namespace bedload {
 
@@ -23,5 +25,9 @@ struct BenchOptions {
 // larger periodic box (bedrock included), which is then timed: a settled
 // scene of any size for the cost of settling the small one.
 nlohmann::json bench_scene(const Params& p, const BenchOptions& opt);
+
+// Pebble-pebble list entries per pebble: in the Verlet and near lists, within
+// reach of the contact law this step (contact_margin), and touching.
+nlohmann::json pair_counts(const Model& m, const State& s);
 
 }  // namespace bedload

@@ -2,7 +2,6 @@
 #include "run.hpp"
 
 #include <algorithm>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>

@@ -86,9 +86,7 @@ struct State {
                                    // last exact update (the mask is always exact; step.cpp)
   std::vector<double> phi_fixed;   // (slices) roughness-sphere part (static)
   std::vector<std::uint8_t> flowing;  // (slices) 1 where phi < phi_b
-  std::vector<std::int64_t> phi_moments;  // (4 copies x 4 moments x bins) fixed-point scratch of the
-                                          // moment method, zero between updates (step.cpp)
-  std::vector<double> phi_moment_sums;    // (4 moments x bins) the copies joined, m^k (step.cpp)
+  std::vector<std::int64_t> phi_moments;  // (4 moments x bins) fixed-point scratch of the moment method (step.cpp)
   int mask_lo = 0, mask_hi = -1;   // slices that held pebbles at the last update
   double phi_drift = 0;            // m, displacement bound of any pebble since that update
   double phi_path = 0;             // m, sum of the pebbles' vertical paths since that update

@@ -137,17 +137,15 @@ void solid_fraction_by_moments(const Model& m, State& s) {
   const int nb = ns + span;  // bins j = slice + span, so bottoms down to -2r fit
   // The moments are sums of U^k, U = u / h in [0, 1), in fixed point with
   // `bits` fractional bits (int64, room for n pebbles in one bin): integer
-  // sums are exact, so they do not depend on the order pebbles are added in,
-  // and four interleaved copies (pebble i into copy i % 4) break the chains of
-  // dependent adds that one histogram forms when pebbles share a bin.
+  // sums are exact, so they do not depend on the order pebbles are added in.
   // Resolution 2^-bits of a slice: 2e-16 (n < 1024) to 3e-14 (n = 10^5).
   int bits = 62;
-  for (long long n = b.n; n > 0; n >>= 1) --bits;
+  for (long long count = b.n; count > 0; count >>= 1) --bits;
   bits = std::min(bits, 52);
   const double one = std::ldexp(1.0, bits);
-  std::vector<std::int64_t>& hist = s.phi_moments;
-  if (hist.size() != 16 * static_cast<size_t>(nb)) hist.assign(16 * static_cast<size_t>(nb), 0);
-  std::int64_t* __restrict hs = hist.data();  // copy c, moment k, bin j at (4 c + k) nb + j
+  std::vector<std::int64_t>& hist = s.phi_moments;  // moment k of bin j at k nb + j
+  hist.assign(4 * static_cast<size_t>(nb), 0);
+  std::int64_t* __restrict h0 = hist.data();
   int j_lo = nb, j_hi = -1;
   for (int i = 0; i < b.n; ++i) {
     const double q = (b.z[i] - r) * inv_h + span;  // bin coordinate of the bottom
@@ -155,32 +153,16 @@ void solid_fraction_by_moments(const Model& m, State& s) {
     if (!(q >= 0) || !(q < nb)) continue;
     const int j = static_cast<int>(q);
     const double u = q - j;
-    std::int64_t* c = hs + 4 * (i & 3) * static_cast<std::ptrdiff_t>(nb) + j;
-    c[0] += 1;
-    c[nb] += static_cast<std::int64_t>(u * one);
-    c[2 * nb] += static_cast<std::int64_t>(u * u * one);
-    c[3 * nb] += static_cast<std::int64_t>(u * u * u * one);
+    h0[j] += 1;
+    h0[nb + j] += static_cast<std::int64_t>(u * one);
+    h0[2 * nb + j] += static_cast<std::int64_t>(u * u * one);
+    h0[3 * nb + j] += static_cast<std::int64_t>(u * u * u * one);
     j_lo = j < j_lo ? j : j_lo;
     j_hi = j > j_hi ? j : j_hi;
   }
-  // the four copies joined (and zeroed for the next update), back to metres
-  std::vector<double>& mom = s.phi_moment_sums;  // (4 x nb), valid on [j_lo, j_hi]
-  mom.resize(4 * static_cast<size_t>(nb));
+  // moment k of bin j in metres^k
   const double hk[4] = {1.0, h / one, h * h / one, h * h * h / one};
-  for (int k = 0; k < 4; ++k)
-    for (int j = j_lo; j <= j_hi; ++j) {
-      std::int64_t sum = 0;
-      for (int c = 0; c < 4; ++c) {
-        std::int64_t& v = hs[(4 * c + k) * static_cast<std::ptrdiff_t>(nb) + j];
-        sum += v;
-        v = 0;
-      }
-      mom[k * static_cast<size_t>(nb) + j] = static_cast<double>(sum) * hk[k];
-    }
-  const double* m0 = mom.data();
-  const double* m1 = m0 + nb;
-  const double* m2 = m1 + nb;
-  const double* m3 = m2 + nb;
+  auto mom = [&](int k, int j) { return static_cast<double>(h0[k * nb + j]) * hk[k]; };
   std::vector<double>& phi = s.phi;
   if (m.p.feedback_counts_fixed)
     std::copy(s.phi_fixed.begin(), s.phi_fixed.end(), phi.begin());
@@ -205,11 +187,11 @@ void solid_fraction_by_moments(const Model& m, State& s) {
       if (j < j_lo || j > j_hi) continue;
       const double D = d * h;
       // V(D - u) = (3r D^2 - D^3) + (3 D^2 - 6 r D) u + (3r - 3D) u^2 + u^3
-      cum += (3 * r - D) * D * D * m0[j] + (3 * D - 6 * r) * D * m1[j] + 3 * (r - D) * m2[j] + m3[j];
+      cum += (3 * r - D) * D * D * mom(0, j) + (3 * D - 6 * r) * D * mom(1, j) + 3 * (r - D) * mom(2, j) + mom(3, j);
     }
     if (k > k_first) phi[k - 1] += (cum - prev) * scale;
     prev = cum;
-    if (k >= j_lo && k <= j_hi) below_all += m0[k];  // bin k (bottoms below (k + 1 - span) h) is fully below boundary k + 1
+    below_all += mom(0, k);  // bin k (bottoms below (k + 1 - span) h) is fully below boundary k + 1
   }
   s.mask_lo = std::max(0, k_first);
   s.mask_hi = std::min(ns - 1, k_last);
@@ -401,7 +383,6 @@ struct ContactSums {
     sums.friction += c.friction[t];
     sums.max_overlap = std::max(sums.max_overlap, c.delta[t]);
   }
-  c.n = 0;
 }
 
 [[gnu::noinline]] void flush_spheres(const ContactLaw& law, double r, Pebbles& b, ContactBatch& c, ContactSums& sums) {
@@ -420,7 +401,6 @@ struct ContactSums {
     sums.max_overlap = std::max(sums.max_overlap, c.delta[t]);
     b.on_bed[i] |= c.delta[t] > 0;
   }
-  c.n = 0;
 }
 
 // Plane contacts of a batch (n = -e_z, delta = R - z in dx): g = v + w x (-R e_z).
@@ -447,7 +427,6 @@ struct ContactSums {
     sums.max_overlap = std::max(sums.max_overlap, c.dx[t]);
     b.on_bed[i] = c.dx[t] > 0;
   }
-  c.n = 0;
 }
 
 // The scans count kept entries in a local, not in c.n: across the (not
@@ -468,7 +447,6 @@ void add_sums(double& damping_work, double& friction_work, double dt, const Cont
 }
 
 }  // namespace
-
 
 // Immersed weight (Eq. 6), drag (Eqs. 14-15), viscous torque (Eq. 16) and
 // contacts with the plane z = 0 (a sphere of infinite radius and mass).
