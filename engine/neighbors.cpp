@@ -6,6 +6,7 @@
 #include <string>
 
 #include "contact.hpp"
+#include "step.hpp"
 #include "errors.hpp"
 
 namespace bedload {
@@ -157,37 +158,60 @@ void build_neighbors(const Params& p, State& s) {
 void build_near_lists(const Params& p, State& s) {
   NeighborList& nl = s.nl;
   const Pebbles& b = s.peb;
-  const double reach = 2 * p.radius + s.grid.near_skin, reach2 = reach * reach;
   const bool all = s.grid.near_skin <= 0;  // no near list: every entry, every step
-  // the entries q of a list (pebble own[q], partner other[q] at (px, py, pz)[other[q]] + shift)
-  // within reach, copied in order
+  // Allowances: pebble i may travel a_i - (its contact reach, 0.505 dt |v_i|)
+  // before the lists are redrawn; a_i = floor + (horizon + 0.505) dt |v_i|,
+  // at most near skin / 2 but never below this step's reach. A resting pebble's pairs then stay out unless they
+  // (nearly) touch, a moving pebble's lists last about `horizon` steps. The
+  // choice changes when the lists are redrawn, never a result (doc/numerics.md).
+  constexpr double kFloorOverRadius = 1e-4, kHorizonSteps = 20;
+  nl.near_room.resize(b.n);
+  double room_min = 1e300;
+  const double cap = 0.5 * s.grid.near_skin;
+  const double floor = std::min(cap, kFloorOverRadius * p.radius);
+  const double per_speed = (kHorizonSteps + kReachPerSpeed) * p.dt;
+  for (int i = 0; i < b.n; ++i) {
+    const double a = floor + per_speed * b.speed[i];
+    const double capped = a < cap ? a : cap;
+    const double now = kReachPerSpeed * p.dt * b.speed[i];  // at least this step's reach
+    nl.near_room[i] = now > capped ? now : capped;         // an infinite speed keeps every pair
+    room_min = std::min(room_min, nl.near_room[i]);
+  }
+  nl.near_room_min = all ? 0.0 : room_min;
+  // a pair is kept when its bodies' allowances could close the gap to 2R + margin;
+  // the slack covers the rounding of positions and of the travelled paths
+  const double slack = 1e-9;
+  const double reach = 2 * p.radius + kReachFloor * s.grid.margin + slack;
+  const double* room = nl.near_room.data();
+  // the entries q of a list (pebble own[q], partner other[q] at (px, py, pz)[other[q]] + shift,
+  // with allowance other_room(other[q])) within reach, copied in order
   auto draw = [&](const std::vector<int>& own, const std::vector<int>& other, const std::vector<double>& sx,
                   const std::vector<double>& sy, const std::vector<double>& px, const std::vector<double>& py,
-                  const std::vector<double>& pz, std::vector<int>& out_own, std::vector<int>& out_other,
-                  std::vector<double>& out_sx, std::vector<double>& out_sy) {
+                  const std::vector<double>& pz, const double* other_room, std::vector<int>& out_own,
+                  std::vector<int>& out_other, std::vector<double>& out_sx, std::vector<double>& out_sy) {
     const int count = static_cast<int>(own.size());
     out_own.resize(count); out_other.resize(count); out_sx.resize(count); out_sy.resize(count);
     int n = 0;
     for (int q = 0; q < count; ++q) {
       const int i = own[q], j = other[q];
       const double dx = px[j] - b.x[i] + sx[q], dy = py[j] - b.y[i] + sy[q], dz = pz[j] - b.z[i];
+      const double d = reach + room[i] + (other_room ? other_room[j] : 0.0);
       out_own[n] = i; out_other[n] = j; out_sx[n] = sx[q]; out_sy[n] = sy[q];
-      n += all || dx * dx + dy * dy + dz * dz < reach2;
+      n += all || dx * dx + dy * dy + dz * dz < d * d;
     }
     out_own.resize(n); out_other.resize(n); out_sx.resize(n); out_sy.resize(n);
   };
-  draw(nl.pi, nl.pj, nl.psx, nl.psy, b.x, b.y, b.z, nl.near_pi, nl.near_pj, nl.near_psx, nl.near_psy);
-  draw(nl.bi, nl.bk, nl.bsx, nl.bsy, s.bed.x, s.bed.y, s.bed.z, nl.near_bi, nl.near_bk, nl.near_bsx, nl.near_bsy);
-  // the plane: one body moves, so the pair lists' staleness rule covers it too
-  const double plane_reach = p.radius + s.grid.near_skin;
+  draw(nl.pi, nl.pj, nl.psx, nl.psy, b.x, b.y, b.z, room, nl.near_pi, nl.near_pj, nl.near_psx, nl.near_psy);
+  draw(nl.bi, nl.bk, nl.bsx, nl.bsy, s.bed.x, s.bed.y, s.bed.z, nullptr, nl.near_bi, nl.near_bk, nl.near_bsx,
+       nl.near_bsy);
+  const double plane_reach = p.radius + kReachFloor * s.grid.margin + slack;
   nl.near_plane.resize(b.n);
   int n = 0;
   for (int i = 0; i < b.n; ++i) {
     nl.near_plane[n] = i;
-    n += all || b.z[i] < plane_reach;
+    n += all || b.z[i] < plane_reach + room[i];
   }
   nl.near_plane.resize(n);
-  nl.near_drift = 0;
   ++nl.near_builds;
 }
 

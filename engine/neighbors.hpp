@@ -26,10 +26,10 @@ inline bool neighbors_stale(const State& s) {
 }
 
 // The near lists are stale once a pair outside them may have come within
-// 2R + margin: 2 * near_drift >= near_skin - margin. Without a near skin they
-// are the whole lists, valid until the next full build.
+// 2R + margin: once some pebble has travelled farther than its allowance.
+// Without a near skin they are the whole lists, valid until the next full build.
 inline bool near_lists_stale(const State& s) {
-  return s.grid.near_skin > 0 && 2.0 * s.nl.near_drift >= s.grid.near_skin - s.grid.margin;
+  return s.grid.near_skin > 0 && !(s.nl.near_room_min >= 0);
 }
 
 // Rebuilds the near lists from the Verlet lists (no grid, no wrapping).

@@ -47,8 +47,12 @@ struct NeighborList {
   std::vector<double> near_psx, near_psy;
   std::vector<int> near_bi, near_bk;
   std::vector<double> near_bsx, near_bsy;
-  std::vector<int> near_plane;  // pebbles within R + near skin of the plane z = 0, increasing
-  double near_drift = 0;                      // displacement bound since the near build, m
+  std::vector<int> near_plane;  // pebbles within R + 25 dt + a_i of the plane z = 0, increasing
+  // Each pebble i has its own allowance a_i at the near build (neighbors.cpp);
+  // near_room[i] is a_i less the path i has travelled since. The near lists
+  // hold every pair that can come within reach while every room is >= 0.
+  std::vector<double> near_room;  // (pebbles) m
+  double near_room_min = 0;       // m, the smallest near_room (set by the kicks)
   long long near_builds = 0;
 };
 

@@ -47,12 +47,13 @@ void prepare_state(const Model& m, State& s) {
   const double slab = p.box_x * p.box_y * m.d.slice;
   for (double& v : s.phi_fixed) v /= slab;
   s.flow.setup(p.box_z, m.d.slice, m.d.u_star, p.kappa, m.d.z0);
-  build_neighbors(p, s);
-  // forces at t = 0 (velocities are zero; predicted = current)
+  // forces at t = 0 use predicted = current velocities; the near lists size
+  // each pebble's allowance from its speed
   Pebbles& b = s.peb;
   b.px = b.vx; b.py = b.vy; b.pz = b.vz;
   b.pwx = b.wx; b.pwy = b.wy; b.pwz = b.wz;
   for (int i = 0; i < b.n; ++i) b.speed[i] = std::sqrt(b.px[i] * b.px[i] + b.py[i] * b.py[i] + b.pz[i] * b.pz[i]);
+  build_neighbors(p, s);
   compute_solid_fraction(m, s);
   body_forces(m, s);
   pair_forces(m, s);
@@ -71,16 +72,18 @@ void kick_drift_pass(const Model& m, State& s) {
   Pebbles& b = s.peb;
   const double dt = m.p.dt, h = 0.5 * dt;
   const double hm = h * m.inv_mass, hi = h * m.inv_inertia;
+  const double reach_per_speed = kReachPerSpeed * dt;
   const int n = b.n;
   double* __restrict x = b.x.data(); double* __restrict y = b.y.data(); double* __restrict z = b.z.data();
   double* __restrict vx = b.vx.data(); double* __restrict vy = b.vy.data(); double* __restrict vz = b.vz.data();
   double* __restrict px = b.px.data(); double* __restrict py = b.py.data(); double* __restrict pz = b.pz.data();
   const double* __restrict fx = b.fx.data(); const double* __restrict fy = b.fy.data(); const double* __restrict fz = b.fz.data();
   double* __restrict speed = b.speed.data();
-  double vmax2 = 0, zpath = 0;
+  double* __restrict room = s.nl.near_room.data();
+  double vmax2 = 0, zpath = 0, room_min = 1e300;
   // a max does not depend on the order it is taken in: the pragma lets it
   // vectorise; the sum only decides when phi is recomputed, never its value
-#pragma omp simd reduction(max : vmax2) reduction(+ : zpath)
+#pragma omp simd reduction(max : vmax2) reduction(+ : zpath) reduction(min : room_min)
   for (int i = 0; i < n; ++i) {
     const double dvx = hm * fx[i], dvy = hm * fy[i], dvz = hm * fz[i];
     const double ex = kEndPrevious ? vx[i] + dvx : vx[i];  // v at the start of this step
@@ -91,9 +94,14 @@ void kick_drift_pass(const Model& m, State& s) {
     x[i] += dt * ux; y[i] += dt * uy; z[i] += dt * uz;
     const double qx = ux + dvx, qy = uy + dvy, qz = uz + dvz;
     px[i] = qx; py[i] = qy; pz[i] = qz;
-    speed[i] = std::sqrt(qx * qx + qy * qy + qz * qz);
-    vmax2 = std::max(vmax2, ux * ux + uy * uy + uz * uz);
+    const double sp = std::sqrt(qx * qx + qy * qy + qz * qz);
+    speed[i] = sp;
+    const double u2 = ux * ux + uy * uy + uz * uz;
+    vmax2 = std::max(vmax2, u2);
     zpath += std::fabs(uz);
+    const double left = room[i] - dt * std::sqrt(u2);  // less the path travelled this step
+    room[i] = left;
+    room_min = std::min(room_min, left - reach_per_speed * sp);  // and the contact reach of its speed
   }
   double* __restrict wx = b.wx.data(); double* __restrict wy = b.wy.data(); double* __restrict wz = b.wz.data();
   double* __restrict qx = b.pwx.data(); double* __restrict qy = b.pwy.data(); double* __restrict qz = b.pwz.data();
@@ -110,7 +118,7 @@ void kick_drift_pass(const Model& m, State& s) {
   }
   const double drift = dt * std::sqrt(vmax2);
   s.nl.drift_bound += drift;
-  s.nl.near_drift += drift;
+  s.nl.near_room_min = room_min;
   s.phi_drift += drift;
   s.phi_path += dt * zpath;
 }

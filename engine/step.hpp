@@ -37,8 +37,10 @@ Model make_model(const Params& p);
 // exact zeros: leaving them out changes no result. The 1 % and the floor
 // cover rounding; the fixed edge_margin (25 m/s of approach) stays the upper
 // bound, the one the Verlet skin is sized for. A non-finite speed gives it.
+constexpr double kReachPerSpeed = 0.505;  // margin per unit speed, in steps
+constexpr double kReachFloor = 1e-6;      // floor, in edge margins
 inline double contact_margin(double edge_margin, double dt, double speed_sum) {
-  const double moving = 0.505 * dt * speed_sum + 1e-6 * edge_margin;
+  const double moving = kReachPerSpeed * dt * speed_sum + kReachFloor * edge_margin;
   return moving < edge_margin ? moving : edge_margin;
 }
 
