@@ -14,6 +14,7 @@ PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev hdf5-tools nlohmann-json3-d
             libgsl-dev gnuplot-nox libgtest-dev
 BENCH_PACKAGES := libbenchmark-dev
 BENCH_STEPS ?= 20000
+BENCH_PASSES ?= 5
 OUT ?= out
 
 .PHONY: all test build deps bench deps-bench clean regen-determinism regen-baselines keys-table help
@@ -70,7 +71,7 @@ bench: deps-bench
 	@mkdir -p $(OUT)/bench
 	$(BENCH_BUILD)/bench/bench_stages --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
 	  --benchmark_out=$(OUT)/bench/stages.json --benchmark_out_format=json $(BENCH_FLAGS)
-	bench/run_bench.sh $(BENCH_BUILD) $(OUT)/bench $(BENCH_STEPS)
+	bench/run_bench.sh $(BENCH_BUILD) $(OUT)/bench $(BENCH_STEPS) $(BENCH_PASSES)
 	bench/run_scaling.sh $(BENCH_BUILD) $(OUT)/bench
 	@command -v gnuplot > /dev/null && gnuplot -e 'out="$(OUT)"' figures/bench_scaling.gp && echo "figure: $(OUT)/figures/bench_scaling.png" || true
 
