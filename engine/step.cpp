@@ -381,16 +381,22 @@ struct ContactSums {
     c.sx[t] = b.pwx[i] + b.pwx[j]; c.sy[t] = b.pwy[i] + b.pwy[j]; c.sz[t] = b.pwz[i] + b.pwz[j];
   }
   evaluate_batch(law, r, c);
+  // the sums in locals: in `sums` (which the pebble arrays might alias, for
+  // all the compiler knows) each add would be a store and a load
+  double damping = sums.damping, friction = sums.friction, max_overlap = sums.max_overlap;
+  double* __restrict fx = b.fx.data(); double* __restrict fy = b.fy.data(); double* __restrict fz = b.fz.data();
+  double* __restrict tx = b.tx.data(); double* __restrict ty = b.ty.data(); double* __restrict tz = b.tz.data();
   for (int t = 0; t < c.n; ++t) {
     const int i = c.entry[t], j = c.partner[t];
-    b.fx[i] += c.fx[t]; b.fy[i] += c.fy[t]; b.fz[i] += c.fz[t];
-    b.fx[j] -= c.fx[t]; b.fy[j] -= c.fy[t]; b.fz[j] -= c.fz[t];
-    b.tx[i] += c.qx[t]; b.ty[i] += c.qy[t]; b.tz[i] += c.qz[t];
-    b.tx[j] += c.qx[t]; b.ty[j] += c.qy[t]; b.tz[j] += c.qz[t];
-    sums.damping += c.damping[t];
-    sums.friction += c.friction[t];
-    sums.max_overlap = std::max(sums.max_overlap, c.delta[t]);
+    fx[i] += c.fx[t]; fy[i] += c.fy[t]; fz[i] += c.fz[t];
+    fx[j] -= c.fx[t]; fy[j] -= c.fy[t]; fz[j] -= c.fz[t];
+    tx[i] += c.qx[t]; ty[i] += c.qy[t]; tz[i] += c.qz[t];
+    tx[j] += c.qx[t]; ty[j] += c.qy[t]; tz[j] += c.qz[t];
+    damping += c.damping[t];
+    friction += c.friction[t];
+    max_overlap = std::max(max_overlap, c.delta[t]);
   }
+  sums = {damping, friction, max_overlap};
 }
 
 [[gnu::noinline]] void flush_spheres(const ContactLaw& law, double r, Pebbles& b, ContactBatch& c, ContactSums& sums) {
@@ -400,15 +406,17 @@ struct ContactSums {
     c.sx[t] = b.pwx[i]; c.sy[t] = b.pwy[i]; c.sz[t] = b.pwz[i];
   }
   evaluate_batch(law, r, c);
+  double damping = sums.damping, friction = sums.friction, max_overlap = sums.max_overlap;  // as in flush_pairs
   for (int t = 0; t < c.n; ++t) {
     const int i = c.entry[t];
     b.fx[i] += c.fx[t]; b.fy[i] += c.fy[t]; b.fz[i] += c.fz[t];
     b.tx[i] += c.qx[t]; b.ty[i] += c.qy[t]; b.tz[i] += c.qz[t];
-    sums.damping += c.damping[t];
-    sums.friction += c.friction[t];
-    sums.max_overlap = std::max(sums.max_overlap, c.delta[t]);
+    damping += c.damping[t];
+    friction += c.friction[t];
+    max_overlap = std::max(max_overlap, c.delta[t]);
     b.on_bed[i] |= c.delta[t] > 0;
   }
+  sums = {damping, friction, max_overlap};
 }
 
 // Plane contacts of a batch (n = -e_z, delta = R - z in dx): g = v + w x (-R e_z).
@@ -424,17 +432,19 @@ struct ContactSums {
     c.damping[t] = cf.damping_power;
     c.friction[t] = cf.friction_power;
   }
+  double damping = sums.damping, friction = sums.friction, max_overlap = sums.max_overlap;  // as in flush_pairs
   for (int t = 0; t < n; ++t) {
     const int i = c.entry[t];
     b.fx[i] += c.fx[t]; b.fy[i] += c.fy[t]; b.fz[i] += c.fz[t];
     // torque R n x T with n = -e_z, T = tangential part (x, y of the force)
     b.tx[i] += r * c.fy[t];
     b.ty[i] -= r * c.fx[t];
-    sums.damping += c.damping[t];
-    sums.friction += c.friction[t];
-    sums.max_overlap = std::max(sums.max_overlap, c.dx[t]);
+    damping += c.damping[t];
+    friction += c.friction[t];
+    max_overlap = std::max(max_overlap, c.dx[t]);
     b.on_bed[i] = c.dx[t] > 0;
   }
+  sums = {damping, friction, max_overlap};
 }
 
 // The scans count kept entries in a local, not in c.n: across the (not
