@@ -93,7 +93,7 @@ double state_bytes(const State& s) {
   const Pebbles& b = s.peb;
   double sum = 0;
   for (const auto* v : {&b.x, &b.y, &b.z, &b.vx, &b.vy, &b.vz, &b.px, &b.py, &b.pz, &b.wx, &b.wy, &b.wz, &b.pwx,
-                        &b.pwy, &b.pwz, &b.fx, &b.fy, &b.fz, &b.tx, &b.ty, &b.tz})
+                        &b.pwy, &b.pwz, &b.fx, &b.fy, &b.fz, &b.tx, &b.ty, &b.tz, &b.speed})
     sum += bytes(*v);
   sum += bytes(b.on_bed) + bytes(b.was_on_bed);
   sum += bytes(s.bed.x) + bytes(s.bed.y) + bytes(s.bed.z);
@@ -102,10 +102,11 @@ double state_bytes(const State& s) {
   sum += bytes(nl.bi) + bytes(nl.bk) + bytes(nl.bsx) + bytes(nl.bsy);
   sum += bytes(nl.near_pi) + bytes(nl.near_pj) + bytes(nl.near_psx) + bytes(nl.near_psy);
   sum += bytes(nl.near_bi) + bytes(nl.near_bk) + bytes(nl.near_bsx) + bytes(nl.near_bsy) + bytes(nl.near_plane);
+  sum += bytes(nl.near_room);
   const NeighborGrid& g = s.grid;
   sum += bytes(g.bed_start) + bytes(g.bed_index) + bytes(g.cell_start) + bytes(g.cell_index) + bytes(g.cell_of);
   sum += bytes(s.flow.log_speed) + bytes(s.flow.speed);
-  sum += bytes(s.phi) + bytes(s.phi_fixed) + bytes(s.flowing) + bytes(s.phi_moments);
+  sum += bytes(s.phi) + bytes(s.phi_fixed) + bytes(s.flowing) + bytes(s.phi_moments) + bytes(s.phi_reach_count);
   return sum;
 }
 

@@ -55,7 +55,7 @@ const std::vector<KeySpec>& manifest_keys() {
       {"time.target_rel_error", KeyType::Number, "0.02", 1e-4, 1, "-", "relative standard error of Q_s and Phi_E at which an adaptive run stops", nullptr},
       {"time.force_dt", KeyType::Boolean, "false", 0, 0, "-", "accept a dt beyond the stability bound", nullptr},
       {"neighbors.skin_over_radius", KeyType::Number, "0.1", 0.001, 2, "-", "Verlet-list skin / R", nullptr},
-      {"neighbors.near_skin_over_radius", KeyType::Number, "0.01", 0, 2, "-", "skin of the near list drawn from the Verlet list every few steps / R (0 or not above 25 dt: scan the whole list every step; results are the same)", nullptr},
+      {"neighbors.near_skin_over_radius", KeyType::Number, "0.01", 0, 2, "-", "near lists drawn from the Verlet list: twice the largest allowance a pebble may travel before they are redrawn / R (each pebble's own allowance follows its speed; 0 or not above 25 dt: scan the whole list every step; results are the same)", nullptr},
       {"output.window", KeyType::Number, "0.1", 1e-5, 1e6, "s", "q_s window delta t, Eq. 17 (paper 100 ms)", nullptr},
       {"output.sample_interval", KeyType::Number, "0.01", 1e-6, 1e6, "s", "cover, profile and health sampling", nullptr},
       {"output.snapshot_interval", KeyType::Number, "1.0", 0, 1e6, "s", "particle snapshots (0: final state only)", nullptr},

@@ -40,9 +40,9 @@ struct NeighborList {
   std::vector<double> bsx, bsy;       // image shift added to r_k - r_i, m
   double drift_bound = 0;             // upper bound of any displacement since the build, m
   long long builds = 0;
-  // Near lists: copies of the entries of the lists above within 2R + near
-  // skin at their own (cheap, frequent) build, in list order; the per-step
-  // contact scans read only these, front to back.
+  // Near lists: copies of the entries of the lists above within 2R + a_i + a_j
+  // (each pebble's allowance, neighbors.cpp) at their own (cheap, frequent)
+  // build, in list order; the per-step contact scans read only these, front to back.
   std::vector<int> near_pi, near_pj;
   std::vector<double> near_psx, near_psy;
   std::vector<int> near_bi, near_bk;
