@@ -6,7 +6,6 @@
 #include <string>
 
 #include "contact.hpp"
-#include "step.hpp"
 #include "errors.hpp"
 
 namespace bedload {
@@ -161,9 +160,10 @@ void build_near_lists(const Params& p, State& s) {
   const bool all = s.grid.near_skin <= 0;  // no near list: every entry, every step
   // Allowances: pebble i may travel a_i - (its contact reach, 0.505 dt |v_i|)
   // before the lists are redrawn; a_i = floor + (horizon + 0.505) dt |v_i|,
-  // at most near skin / 2 but never below this step's reach. A resting pebble's pairs then stay out unless they
-  // (nearly) touch, a moving pebble's lists last about `horizon` steps. The
-  // choice changes when the lists are redrawn, never a result (doc/numerics.md).
+  // at most near skin / 2 but never below this step's reach. A resting
+  // pebble's pairs then stay out unless they (nearly) touch, a moving pebble's
+  // lists last about `horizon` steps. The choice changes when the lists are
+  // redrawn, never a result (doc/numerics.md).
   constexpr double kFloorOverRadius = 1e-4, kHorizonSteps = 20;
   nl.near_room.resize(b.n);
   double room_min = 1e300;
@@ -177,7 +177,7 @@ void build_near_lists(const Params& p, State& s) {
     nl.near_room[i] = now > capped ? now : capped;         // an infinite speed keeps every pair
     room_min = std::min(room_min, nl.near_room[i]);
   }
-  nl.near_room_min = all ? 0.0 : room_min;
+  nl.near_room_min = room_min;  // unused without a near skin (near_lists_stale)
   // a pair is kept when its bodies' allowances could close the gap to 2R + margin;
   // the slack covers the rounding of positions and of the travelled paths
   const double slack = 1e-9;

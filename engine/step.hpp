@@ -29,21 +29,6 @@ struct Model {
 
 Model make_model(const Params& p);
 
-// How far below touching (delta > -margin) a contact can carry force this
-// step, for the sum of the two bodies' predicted speeds (one speed against a
-// roughness sphere or the plane). The edge weight (contact.hpp) is zero unless
-// delta > -|delta_dot| dt / 2, and |delta_dot| <= that sum (the spin part of
-// the contact-point velocity is normal to n), so bodies farther apart add
-// exact zeros: leaving them out changes no result. The 1 % and the floor
-// cover rounding; the fixed edge_margin (25 m/s of approach) stays the upper
-// bound, the one the Verlet skin is sized for. A non-finite speed gives it.
-constexpr double kReachPerSpeed = 0.505;  // margin per unit speed, in steps
-constexpr double kReachFloor = 1e-6;      // floor, in edge margins
-inline double contact_margin(double edge_margin, double dt, double speed_sum) {
-  const double moving = kReachPerSpeed * dt * speed_sum + kReachFloor * edge_margin;
-  return moving < edge_margin ? moving : edge_margin;
-}
-
 // Builds neighbour structures, the static solid fraction and the initial forces.
 void prepare_state(const Model& m, State& s);
 
