@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#ifdef __AVX512F__
+#include <immintrin.h>
+#endif
 
 #include "neighbors.hpp"
 
@@ -457,6 +460,21 @@ void hand_over(ContactBatch& c, int& kept, Flush flush) {
   kept = 0;
 }
 
+#ifdef __AVX512F__
+// a[k[0]], ..., a[k[7]] as one vector. Loaded one by one: Zen 4/5 run these
+// eight loads faster than the AVX-512 gather instruction (measured: a scan
+// with gathers was 30 % slower than the scalar one, this one is faster).
+inline __m512d load8(const double* a, const int* k) {
+  const __m128d p0 = _mm_loadh_pd(_mm_load_sd(a + k[0]), a + k[1]);
+  const __m128d p1 = _mm_loadh_pd(_mm_load_sd(a + k[2]), a + k[3]);
+  const __m128d p2 = _mm_loadh_pd(_mm_load_sd(a + k[4]), a + k[5]);
+  const __m128d p3 = _mm_loadh_pd(_mm_load_sd(a + k[6]), a + k[7]);
+  const __m256d lo = _mm256_insertf128_pd(_mm256_zextpd128_pd256(p0), p1, 1);
+  const __m256d hi = _mm256_insertf128_pd(_mm256_zextpd128_pd256(p2), p3, 1);
+  return _mm512_maskz_insertf64x4(0xFF, _mm512_castpd256_pd512(lo), hi, 1);  // maskz: GCC 12 warns on the plain form
+}
+#endif
+
 // The window's sums of one kind of contact (the flushes add them per contact).
 void add_sums(double& damping_work, double& friction_work, double dt, const ContactSums& sums, Accumulators& acc) {
   damping_work += sums.damping * dt;
@@ -531,7 +549,42 @@ void pair_forces(const Model& m, State& s) {
   const double* __restrict speed = b.speed.data();
   auto flush = [&] { flush_pairs(m.pair_law, r, b, c, sums); };
   int kept = 0;
-  for (int t = 0; t < nn; ++t) {
+  int t = 0;
+#ifdef __AVX512F__
+  // eight entries at a time, lane by lane the scalar loop's arithmetic (no
+  // fused multiply-adds: the same bits); the kept entries are compressed to
+  // the front of each vector, so the batch holds them in list order
+  {
+    const __m512d two_r = _mm512_set1_pd(2 * r), per_speed = _mm512_set1_pd(kReachPerSpeed * dt),
+                  floor = _mm512_set1_pd(kReachFloor * em), cap = _mm512_set1_pd(em);
+    for (; t + 8 <= nn; t += 8) {
+      const int* ti = pi + t;
+      const int* tj = pj + t;
+      const __m512d dx = _mm512_add_pd(_mm512_sub_pd(load8(x, tj), load8(x, ti)), _mm512_loadu_pd(psx + t));
+      const __m512d dy = _mm512_add_pd(_mm512_sub_pd(load8(y, tj), load8(y, ti)), _mm512_loadu_pd(psy + t));
+      const __m512d dz = _mm512_sub_pd(load8(z, tj), load8(z, ti));
+      const __m512d speed_sum = _mm512_add_pd(load8(speed, ti), load8(speed, tj));
+      const __m512d moving = _mm512_add_pd(_mm512_mul_pd(per_speed, speed_sum), floor);  // contact_margin
+      const __m512d margin = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(moving, cap, _CMP_LT_OQ), cap, moving);
+      const __m512d reach = _mm512_add_pd(two_r, margin);
+      const __m512d d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+      const __mmask8 in = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(reach, reach), _CMP_LT_OQ);
+      // full-width stores at `kept`: the batch has room, as it is handed over
+      // once fewer than 8 slots are left
+      const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ti));
+      const __m256i vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(tj));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(c.entry + kept), _mm256_maskz_compress_epi32(in, vi));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(c.partner + kept), _mm256_maskz_compress_epi32(in, vj));
+      _mm512_storeu_pd(c.dx + kept, _mm512_maskz_compress_pd(in, dx));
+      _mm512_storeu_pd(c.dy + kept, _mm512_maskz_compress_pd(in, dy));
+      _mm512_storeu_pd(c.dz + kept, _mm512_maskz_compress_pd(in, dz));
+      kept += __builtin_popcount(in);
+      if (kept > kBatch - 8) hand_over(c, kept, flush);
+    }
+  }
+#endif
+  // the rest (all of it without AVX-512)
+  for (; t < nn; ++t) {
     const int i = pi[t], j = pj[t];
     const double dx = x[j] - x[i] + psx[t], dy = y[j] - y[i] + psy[t], dz = z[j] - z[i];
     const double reach = 2 * r + contact_margin(em, dt, speed[i] + speed[j]);
