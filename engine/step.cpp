@@ -333,12 +333,13 @@ void update_solid_fraction(const Model& m, State& s) {
 namespace {
 
 constexpr int kBatch = 64;
+constexpr int kSlack = 8;  // room for a vector scan's last store past a full batch
 
 struct ContactBatch {
   int n = 0;
-  int entry[kBatch];                          // pebble i
-  int partner[kBatch];                        // pebble j (pair contacts)
-  double dx[kBatch], dy[kBatch], dz[kBatch];  // partner centre - pebble centre, m
+  int entry[kBatch + kSlack];                 // pebble i
+  int partner[kBatch + kSlack];               // pebble j (pair contacts)
+  double dx[kBatch + kSlack], dy[kBatch + kSlack], dz[kBatch + kSlack];  // partner centre - pebble centre, m
   double vx[kBatch], vy[kBatch], vz[kBatch];  // predicted velocity of i relative to the partner, m/s
   double sx[kBatch], sy[kBatch], sz[kBatch];  // w_i + w_partner (w_i for a fixed sphere), rad/s
   // results
@@ -459,6 +460,21 @@ void hand_over(ContactBatch& c, int& kept, Flush flush) {
   c.n = kept;
   flush();
   kept = 0;
+}
+
+// A vector scan may overfill the batch by up to kSlack - 1 entries: the
+// first kBatch are handed over (whole vectors in the law), the rest start the
+// next batch, in order.
+template <class Flush>
+void hand_over_full(ContactBatch& c, int& kept, Flush flush) {
+  c.n = kBatch;
+  flush();
+  const int extra = kept - kBatch;
+  for (int e = 0; e < extra; ++e) {
+    c.entry[e] = c.entry[kBatch + e]; c.partner[e] = c.partner[kBatch + e];
+    c.dx[e] = c.dx[kBatch + e]; c.dy[e] = c.dy[kBatch + e]; c.dz[e] = c.dz[kBatch + e];
+  }
+  kept = extra;
 }
 
 #ifdef __AVX512F__
@@ -619,8 +635,7 @@ void pair_forces(const Model& m, State& s) {
       const __m512d reach = _mm512_add_pd(two_r, margin);
       const __m512d d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
       const __mmask8 in = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(reach, reach), _CMP_LT_OQ);
-      // full-width stores at `kept`: the batch has room, as it is handed over
-      // once fewer than 8 slots are left
+      // full-width stores at `kept` < kBatch: the slack takes the overhang
       const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ti));
       const __m256i vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(tj));
       _mm256_storeu_si256(reinterpret_cast<__m256i*>(c.entry + kept), _mm256_maskz_compress_epi32(in, vi));
@@ -629,7 +644,7 @@ void pair_forces(const Model& m, State& s) {
       _mm512_storeu_pd(c.dy + kept, _mm512_maskz_compress_pd(in, dy));
       _mm512_storeu_pd(c.dz + kept, _mm512_maskz_compress_pd(in, dz));
       kept += __builtin_popcount(in);
-      if (kept > kBatch - 8) hand_over(c, kept, flush);
+      if (kept >= kBatch) hand_over_full(c, kept, flush);
     }
   }
 #endif
