@@ -144,6 +144,53 @@ TEST(Fluid, BranchFreeLookupEqualsPlainInterpolationBitForBit) {
   }
 }
 
+TEST(Fluid, VectorisedLoadsEqualTheScalarFormulaBitForBit) {
+  // With AVX-512, body_forces computes the fluid loads eight pebbles at a time
+  // by hand (step.cpp); each lane must give the bits of the scalar formula
+  // below, also for z <= 0, at table nodes, above the table, for NaN, and in
+  // the tail (203 pebbles), with the flow masked in places (feedback).
+  const Params p = vacuum_params({{"fluid.density", 1000.0}, {"fluid.viscosity", 1e-3}, {"gravity", 9.81},
+                                  {"flow.shields", 0.083}});
+  const Model m = model_of(p);
+  std::vector<Body> bodies;
+  unsigned long long seed = 12345;
+  auto uniform = [&](double lo, double hi) {  // a fixed LCG: the same numbers everywhere
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(seed >> 11) * 0x1p-53;
+  };
+  std::vector<double> zs = {-0.3, -0.0, 0.0, 1e-300, 1e300, std::numeric_limits<double>::infinity(), std::nan(""),
+                            p.box_z, 2 * p.box_z};
+  State probe = custom_state(m, {});
+  const double dz = 1.0 / probe.flow.inv_dz;
+  for (int k = 0; k < 90; ++k) zs.push_back(k * 7 * dz);  // table nodes
+  while (zs.size() < 203) zs.push_back(uniform(-0.01, 0.5));
+  for (size_t i = 0; i < zs.size(); ++i)
+    bodies.push_back({uniform(0, p.box_x), uniform(0, p.box_y), 1.0, uniform(-2, 2), uniform(-2, 2), uniform(-2, 2),
+                      uniform(-50, 50), uniform(-50, 50), uniform(-50, 50)});
+  State s = custom_state(m, bodies);
+  for (size_t i = 0; i < zs.size(); ++i) s.peb.z[i] = zs[i];
+  s.nl.near_plane.clear();  // fluid loads alone
+  const int slices = static_cast<int>(s.flow.nodes / (FlowProfile::kNodes + 1));
+  auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0 || (std::isnan(a) && std::isnan(b)); };
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1)
+      for (int k = 1; k < slices; k += 4) s.flow.set_slice(k, false);
+    body_forces(m, s);
+    const Pebbles& b = s.peb;
+    for (int i = 0; i < b.n; ++i) {
+      const double ux = s.flow.at(b.z[i]) - b.px[i], uy = -b.py[i], uz = -b.pz[i];
+      const double c = drag_factor(m.drag, ux, uy, uz);
+      const double want[6] = {c * ux, c * uy, c * uz - m.d.weight, -m.rot_drag * b.pwx[i], -m.rot_drag * b.pwy[i],
+                              -m.rot_drag * b.pwz[i]};
+      const double got[6] = {b.fx[i], b.fy[i], b.fz[i], b.tx[i], b.ty[i], b.tz[i]};
+      for (int k = 0; k < 6; ++k)
+        ASSERT_TRUE(same(got[k], want[k])) << "pebble " << i << " z = " << b.z[i] << " component " << k << " pass "
+                                           << pass << ": " << got[k] << " vs " << want[k];
+      ASSERT_EQ(b.on_bed[i], 0);
+    }
+  }
+}
+
 TEST(Fluid, ShieldsAndShearVelocityRoundTrip) {
   for (double th : {0.0, 0.012, 0.047, 0.083, 0.11}) {
     const double us = u_star_of(th, 1000, 2500, 9.8, 0.05);
