@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#ifdef __AVX512F__
+// Two loops are also written with AVX-512 intrinsics (doc/numerics.md, "The
+// hot loops"); without these extensions only their plain forms are built.
+#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512DQ__)
+#define BEDLOAD_AVX512 1
 #include <immintrin.h>
 #endif
 
@@ -477,10 +480,11 @@ void hand_over_full(ContactBatch& c, int& kept, Flush flush) {
   kept = extra;
 }
 
-#ifdef __AVX512F__
-// a[k[0]], ..., a[k[7]] as one vector. Loaded one by one: Zen 4/5 run these
-// eight loads faster than the AVX-512 gather instruction (measured: a scan
-// with gathers was 30 % slower than the scalar one, this one is faster).
+#ifdef BEDLOAD_AVX512
+// a[k[0]], ..., a[k[7]] as one vector. Loaded one by one: the Zen 5 we
+// measure on runs these eight loads faster than the AVX-512 gather
+// instruction (a scan with gathers was 30 % slower than the scalar one, this
+// one is faster).
 inline __m512d load8(const double* a, const int* k) {
   const __m128d p0 = _mm_loadh_pd(_mm_load_sd(a + k[0]), a + k[1]);
   const __m128d p1 = _mm_loadh_pd(_mm_load_sd(a + k[2]), a + k[3]);
@@ -519,9 +523,9 @@ void body_forces(const Model& m, State& s) {
     double* __restrict tx = b.tx.data(); double* __restrict ty = b.ty.data(); double* __restrict tz = b.tz.data();
     std::uint8_t* __restrict on = b.on_bed.data();
     int i0 = 0;
-#ifdef __AVX512F__
+#ifdef BEDLOAD_AVX512
     // by hand, for the table lookup: the compiler's version gathers, which on
-    // Zen 4/5 costs more than the whole rest of the loop (see load8)
+    // this Zen 5 is slow (see load8); lane by lane the plain loop's arithmetic
     {
       const __m512d zero = _mm512_setzero_pd(), inv_dz = _mm512_set1_pd(flow.inv_dz),
                     s_limit = _mm512_set1_pd(flow.s_limit), stokes = _mm512_set1_pd(drag.stokes),
@@ -616,7 +620,7 @@ void pair_forces(const Model& m, State& s) {
   auto flush = [&] { flush_pairs(m.pair_law, r, b, c, sums); };
   int kept = 0;
   int t = 0;
-#ifdef __AVX512F__
+#ifdef BEDLOAD_AVX512
   // eight entries at a time, lane by lane the scalar loop's arithmetic (no
   // fused multiply-adds: the same bits); the kept entries are compressed to
   // the front of each vector, so the batch holds them in list order
