@@ -96,6 +96,12 @@ struct State {
   double phi_path = 0;             // m, sum of the pebbles' vertical paths since that update
   double phi_valid_drift = 0;      // m, no mask can flip while phi_drift stays below (0: update now)
   double phi_valid_path = 0;       // m, ... or while phi_path does (step.cpp)
+  // The slices with the smallest margins, [band_lo, band_hi] in z widened by R
+  // and the pad: phi_path counts only the rest's bound, phi_band_path the
+  // vertical paths of pebbles inside the band (step.cpp, set_mask_validity).
+  double phi_band_lo = 1, phi_band_hi = 0;  // m (empty band: lo > hi)
+  double phi_band_path = 0;        // m, vertical paths of pebbles in the band since that update
+  double phi_valid_band_path = 0;  // m
   long long phi_updates = 0;       // exact updates so far
   std::vector<int> phi_reach_count;  // (slices + 1) scratch: pebbles within reach of each slab
   long long step = 0;

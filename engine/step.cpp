@@ -87,10 +87,11 @@ void kick_drift_pass(const Model& m, State& s) {
   const double* __restrict fx = b.fx.data(); const double* __restrict fy = b.fy.data(); const double* __restrict fz = b.fz.data();
   double* __restrict speed = b.speed.data();
   double* __restrict room = s.nl.near_room.data();
-  double vmax2 = 0, zpath = 0, room_min = 1e300;
+  const double band_lo = s.phi_band_lo, band_hi = s.phi_band_hi;
+  double vmax2 = 0, zpath = 0, zband = 0, room_min = 1e300;
   // a max does not depend on the order it is taken in: the pragma lets it
-  // vectorise; the sum only decides when phi is recomputed, never its value
-#pragma omp simd reduction(max : vmax2) reduction(+ : zpath) reduction(min : room_min)
+  // vectorise; the sums only decide when phi is recomputed, never its value
+#pragma omp simd reduction(max : vmax2) reduction(+ : zpath, zband) reduction(min : room_min)
   for (int i = 0; i < n; ++i) {
     const double dvx = hm * fx[i], dvy = hm * fy[i], dvz = hm * fz[i];
     const double ex = kEndPrevious ? vx[i] + dvx : vx[i];  // v at the start of this step
@@ -106,6 +107,8 @@ void kick_drift_pass(const Model& m, State& s) {
     const double u2 = ux * ux + uy * uy + uz * uz;
     vmax2 = std::max(vmax2, u2);
     zpath += std::fabs(uz);
+    const double zn = z[i];
+    zband += zn > band_lo && zn < band_hi ? std::fabs(uz) : 0.0;  // at the new height (set_mask_validity)
     const double left = room[i] - dt * std::sqrt(u2);  // less the path travelled this step
     room[i] = left;
     room_min = std::min(room_min, left - reach_per_speed * sp);  // and the contact reach of its speed
@@ -128,6 +131,7 @@ void kick_drift_pass(const Model& m, State& s) {
   s.nl.near_room_min = room_min;
   s.phi_drift += drift;
   s.phi_path += dt * zpath;
+  s.phi_band_path += dt * zband;
 }
 }  // namespace
 
@@ -265,8 +269,9 @@ void set_mask_validity(const Model& m, State& s) {
   const Pebbles& b = s.peb;
   const double r = m.p.radius, h = m.d.slice, pad = h;
   const int ns = static_cast<int>(s.phi.size());
-  s.phi_drift = s.phi_path = 0;
-  s.phi_valid_drift = s.phi_valid_path = 0;  // update every step unless set below
+  s.phi_drift = s.phi_path = s.phi_band_path = 0;
+  s.phi_valid_drift = s.phi_valid_path = s.phi_valid_band_path = 0;  // update every step unless set below
+  s.phi_band_lo = 1, s.phi_band_hi = 0;  // no band
   std::vector<int>& count = s.phi_reach_count;  // difference array, then counts
   count.assign(ns + 1, 0);
   for (int i = 0; i < b.n; ++i) {
@@ -284,14 +289,36 @@ void set_mask_validity(const Model& m, State& s) {
   int n_k = 0;
   for (int k = 0; k < ns; ++k) {
     n_k += count[k];
+    count[k] = n_k;  // counts from here on
     if (n_k == 0) continue;
     const double margin = std::fabs(s.phi[k] - m.p.phi_b) - slack;
     if (!(margin > 0)) return;
     drift = std::min(drift, margin / (n_k * c));
     margin_min = std::min(margin_min, margin);
   }
+  // The path bound in two parts: the band (the hull of the slices whose
+  // margin is below kBandFactor times the smallest) is bounded by the paths of
+  // the pebbles inside it, the other slices within reach by everyone's paths.
+  // A pebble changes a slab's volume only while it overlaps the slab, and
+  // while no pebble has moved more than the pad it cannot enter the band
+  // widened by R + pad unseen, so the kicks count |dz| of the pebbles whose
+  // new height lies inside that widened band.
+  constexpr double kBandFactor = 2;
+  int band_first = ns, band_last = -1;
+  for (int k = 0; k < ns; ++k)
+    if (count[k] > 0 && std::fabs(s.phi[k] - m.p.phi_b) - slack < kBandFactor * margin_min) {
+      band_first = std::min(band_first, k);
+      band_last = k;
+    }
+  double rest_min = 1e300;
+  for (int k = 0; k < ns; ++k)
+    if (count[k] > 0 && (k < band_first || k > band_last))
+      rest_min = std::min(rest_min, std::fabs(s.phi[k] - m.p.phi_b) - slack);
+  s.phi_band_lo = band_first * h - r - pad;
+  s.phi_band_hi = (band_last + 1) * h + r + pad;
   s.phi_valid_drift = drift;
-  s.phi_valid_path = margin_min / c;
+  s.phi_valid_path = rest_min / c;
+  s.phi_valid_band_path = margin_min / c;
 }
 
 }  // namespace
@@ -322,7 +349,9 @@ void compute_solid_fraction(const Model& m, State& s) {
 void update_solid_fraction(const Model& m, State& s) {
   // no mask can have flipped (set_mask_validity)
   const double pad = m.d.slice;
-  if (s.phi_drift < s.phi_valid_drift || (s.phi_drift <= pad && s.phi_path < s.phi_valid_path)) return;
+  if (s.phi_drift < s.phi_valid_drift ||
+      (s.phi_drift <= pad && s.phi_path < s.phi_valid_path && s.phi_band_path < s.phi_valid_band_path))
+    return;
   compute_solid_fraction(m, s);
 }
 
