@@ -95,10 +95,11 @@ struct State {
   double phi_drift = 0;            // m, displacement bound of any pebble since that update
   double phi_path = 0;             // m, sum of the pebbles' vertical paths since that update
   double phi_valid_drift = 0;      // m, no mask can flip while phi_drift stays below (0: update now)
-  double phi_valid_path = 0;       // m, ... or while phi_path does (step.cpp)
-  // The slices with the smallest margins, [band_lo, band_hi] in z widened by R
-  // and the pad: phi_path counts only the rest's bound, phi_band_path the
-  // vertical paths of pebbles inside the band (step.cpp, set_mask_validity).
+  double phi_valid_path = 0;       // m, ... or while phi_path does, for the slices outside the band
+  // The band: the slices with the smallest margins, as heights [band_lo,
+  // band_hi] widened by R and the pad. Its slices are bounded by
+  // phi_band_path (the vertical paths of the pebbles inside it), the other
+  // slices by phi_path (everyone's) (step.cpp, set_mask_validity).
   double phi_band_lo = 1, phi_band_hi = 0;  // m (empty band: lo > hi)
   double phi_band_path = 0;        // m, vertical paths of pebbles in the band since that update
   double phi_valid_band_path = 0;  // m
