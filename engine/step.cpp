@@ -285,13 +285,14 @@ void set_mask_validity(const Model& m, State& s) {
   }
   const double c = 3.14159265358979323846 * r * r / (m.p.box_x * m.p.box_y * h);
   const double slack = 1e-9;
+  auto margin_of = [&](int k) { return std::fabs(s.phi[k] - m.p.phi_b) - slack; };
   double drift = pad, margin_min = 1e300;
   int n_k = 0;
   for (int k = 0; k < ns; ++k) {
     n_k += count[k];
     count[k] = n_k;  // counts from here on
     if (n_k == 0) continue;
-    const double margin = std::fabs(s.phi[k] - m.p.phi_b) - slack;
+    const double margin = margin_of(k);
     if (!(margin > 0)) return;
     drift = std::min(drift, margin / (n_k * c));
     margin_min = std::min(margin_min, margin);
@@ -306,14 +307,14 @@ void set_mask_validity(const Model& m, State& s) {
   constexpr double kBandFactor = 2;
   int band_first = ns, band_last = -1;
   for (int k = 0; k < ns; ++k)
-    if (count[k] > 0 && std::fabs(s.phi[k] - m.p.phi_b) - slack < kBandFactor * margin_min) {
+    if (count[k] > 0 && margin_of(k) < kBandFactor * margin_min) {
       band_first = std::min(band_first, k);
       band_last = k;
     }
   double rest_min = 1e300;
   for (int k = 0; k < ns; ++k)
     if (count[k] > 0 && (k < band_first || k > band_last))
-      rest_min = std::min(rest_min, std::fabs(s.phi[k] - m.p.phi_b) - slack);
+      rest_min = std::min(rest_min, margin_of(k));
   s.phi_band_lo = band_first * h - r - pad;
   s.phi_band_hi = (band_last + 1) * h + r + pad;
   s.phi_valid_drift = drift;
