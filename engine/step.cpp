@@ -29,6 +29,7 @@ Model make_model(const Params& p) {
   m.sphere_law = {p.stiffness, m.d.pebble_sphere.gamma, p.friction, p.tangential_damping, edge};
   m.plane_law = {p.stiffness, m.d.pebble_plane.gamma, p.friction, p.tangential_damping, edge};
   m.edge_margin = p.edge_correction ? edge_margin(p.dt) : 0.0;
+  m.approach = {kReachPerSpeed * edge, kReachFloor * m.edge_margin};
   const double span = 2.0 / p.slice_over_radius;  // slices per diameter
   m.slices_per_diameter =
       std::fabs(span - std::round(span)) < 1e-9 && p.solid_fraction_moments ? static_cast<int>(std::round(span)) : 0;
@@ -408,16 +409,105 @@ void evaluate_batch(const ContactLaw& law, double r, ContactBatch& c) {
   }
 }
 
+#ifdef BEDLOAD_AVX512
+// a[k[0]], ..., a[k[7]] as one vector. Loaded one by one: the Zen 5 we
+// measure on runs these eight loads faster than the AVX-512 gather
+// instruction (a scan with gathers was 30 % slower than the scalar one, this
+// one is faster).
+inline __m512d load8(const double* a, const int* k) {
+  const __m128d p0 = _mm_loadh_pd(_mm_load_sd(a + k[0]), a + k[1]);
+  const __m128d p1 = _mm_loadh_pd(_mm_load_sd(a + k[2]), a + k[3]);
+  const __m128d p2 = _mm_loadh_pd(_mm_load_sd(a + k[4]), a + k[5]);
+  const __m128d p3 = _mm_loadh_pd(_mm_load_sd(a + k[6]), a + k[7]);
+  const __m256d lo = _mm256_insertf128_pd(_mm256_zextpd128_pd256(p0), p1, 1);
+  const __m256d hi = _mm256_insertf128_pd(_mm256_zextpd128_pd256(p2), p3, 1);
+  return _mm512_maskz_insertf64x4(0xFF, _mm512_castpd256_pd512(lo), hi, 1);  // maskz: GCC 12 warns on the plain form
+}
+#endif
+
 struct ContactSums {
   double damping = 0, friction = 0, max_overlap = 0;
 };
 
-[[gnu::noinline]] void flush_pairs(const ContactLaw& law, double r, Pebbles& b, ContactBatch& c, ContactSums& sums) {
-  for (int t = 0; t < c.n; ++t) {
-    const int i = c.entry[t], j = c.partner[t];
-    c.vx[t] = b.px[i] - b.px[j]; c.vy[t] = b.py[i] - b.py[j]; c.vz[t] = b.pz[i] - b.pz[j];
-    c.sx[t] = b.pwx[i] + b.pwx[j]; c.sy[t] = b.pwy[i] + b.pwy[j]; c.sz[t] = b.pwz[i] + b.pwz[j];
+// The approach filter (Model::approach): the edge weight is zero unless
+// delta > -|delta_dot| dt / 2, and delta_dot = v . n exactly up to rounding
+// (the spin part of g is normal to n), so a contact with
+// delta <= -(approach.per_speed |v . n| + approach.floor) adds exact zeros
+// and is dropped before the law; about half of those the scan keeps at
+// sigma = 4. Without the division: (|d| - 2R)|d| >= per_speed |v . d| + floor |d|.
+// This fills the batch's velocities (predicted v_i - v_j, or v_i against a
+// roughness sphere at rest) and spins and compresses it to the contacts kept.
+template <bool kPair>
+void gather_approaching(const ApproachFilter& approach, double r, const Pebbles& b, ContactBatch& c) {
+  const double* __restrict px = b.px.data(); const double* __restrict py = b.py.data(); const double* __restrict pz = b.pz.data();
+  const double* __restrict qx = b.pwx.data(); const double* __restrict qy = b.pwy.data(); const double* __restrict qz = b.pwz.data();
+  const double two_r = 2 * r, per_speed = approach.per_speed, floor = approach.floor;
+  const int n = c.n;
+  int kept = 0, t = 0;
+#ifdef BEDLOAD_AVX512
+  // lane by lane the loop below; kept <= t, so the compressed stores land on
+  // entries already loaded
+  {
+    const __m512d two_r8 = _mm512_set1_pd(two_r), per_speed8 = _mm512_set1_pd(per_speed),
+                  floor8 = _mm512_set1_pd(floor), sign = _mm512_set1_pd(-0.0);
+    for (; t + 8 <= n; t += 8) {
+      const int* ti = c.entry + t;
+      const int* tj = c.partner + t;
+      const __m512d dx = _mm512_loadu_pd(c.dx + t), dy = _mm512_loadu_pd(c.dy + t), dz = _mm512_loadu_pd(c.dz + t);
+      __m512d vx = load8(px, ti), vy = load8(py, ti), vz = load8(pz, ti);
+      if constexpr (kPair) {
+        vx = _mm512_sub_pd(vx, load8(px, tj)); vy = _mm512_sub_pd(vy, load8(py, tj)); vz = _mm512_sub_pd(vz, load8(pz, tj));
+      }
+      const __m512d d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+      const __m512d dist = _mm512_maskz_sqrt_pd(0xFF, d2);
+      const __m512d vd = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(vx, dx), _mm512_mul_pd(vy, dy)), _mm512_mul_pd(vz, dz));
+      const __m512d gap = _mm512_mul_pd(_mm512_sub_pd(dist, two_r8), dist);
+      const __m512d bound = _mm512_add_pd(_mm512_mul_pd(per_speed8, _mm512_andnot_pd(sign, vd)), _mm512_mul_pd(floor8, dist));
+      const __mmask8 in = _mm512_cmp_pd_mask(gap, bound, _CMP_NGE_UQ);  // NaN: kept
+      __m512d sx = load8(qx, ti), sy = load8(qy, ti), sz = load8(qz, ti);
+      if constexpr (kPair) {
+        sx = _mm512_add_pd(sx, load8(qx, tj)); sy = _mm512_add_pd(sy, load8(qy, tj)); sz = _mm512_add_pd(sz, load8(qz, tj));
+        const __m256i vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(tj));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(c.partner + kept), _mm256_maskz_compress_epi32(in, vj));
+      }
+      const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ti));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(c.entry + kept), _mm256_maskz_compress_epi32(in, vi));
+      _mm512_storeu_pd(c.dx + kept, _mm512_maskz_compress_pd(in, dx));
+      _mm512_storeu_pd(c.dy + kept, _mm512_maskz_compress_pd(in, dy));
+      _mm512_storeu_pd(c.dz + kept, _mm512_maskz_compress_pd(in, dz));
+      _mm512_storeu_pd(c.vx + kept, _mm512_maskz_compress_pd(in, vx));
+      _mm512_storeu_pd(c.vy + kept, _mm512_maskz_compress_pd(in, vy));
+      _mm512_storeu_pd(c.vz + kept, _mm512_maskz_compress_pd(in, vz));
+      _mm512_storeu_pd(c.sx + kept, _mm512_maskz_compress_pd(in, sx));
+      _mm512_storeu_pd(c.sy + kept, _mm512_maskz_compress_pd(in, sy));
+      _mm512_storeu_pd(c.sz + kept, _mm512_maskz_compress_pd(in, sz));
+      kept += __builtin_popcount(in);
+    }
   }
+#endif
+  // the rest (all of it without AVX-512)
+  for (; t < n; ++t) {
+    const int i = c.entry[t], j = kPair ? c.partner[t] : 0;
+    const double dx = c.dx[t], dy = c.dy[t], dz = c.dz[t];
+    const double vx = kPair ? px[i] - px[j] : px[i], vy = kPair ? py[i] - py[j] : py[i], vz = kPair ? pz[i] - pz[j] : pz[i];
+    const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double vd = vx * dx + vy * dy + vz * dz;
+    const double gap = (dist - two_r) * dist;
+    const double bound = per_speed * std::fabs(vd) + floor * dist;
+    c.entry[kept] = i;
+    if (kPair) c.partner[kept] = j;
+    c.dx[kept] = dx; c.dy[kept] = dy; c.dz[kept] = dz;
+    c.vx[kept] = vx; c.vy[kept] = vy; c.vz[kept] = vz;
+    c.sx[kept] = kPair ? qx[i] + qx[j] : qx[i]; c.sy[kept] = kPair ? qy[i] + qy[j] : qy[i];
+    c.sz[kept] = kPair ? qz[i] + qz[j] : qz[i];
+    kept += !(gap >= bound);  // NaN: kept
+  }
+  c.n = kept;
+}
+
+[[gnu::noinline]] void flush_pairs(const ContactLaw& law, const ApproachFilter& approach, double r, Pebbles& b,
+                                   ContactBatch& c, ContactSums& sums) {
+  gather_approaching<true>(approach, r, b, c);
   evaluate_batch(law, r, c);
   // the sums in locals: in `sums` (which the pebble arrays might alias, for
   // all the compiler knows) each add would be a store and a load
@@ -437,12 +527,9 @@ struct ContactSums {
   sums = {damping, friction, max_overlap};
 }
 
-[[gnu::noinline]] void flush_spheres(const ContactLaw& law, double r, Pebbles& b, ContactBatch& c, ContactSums& sums) {
-  for (int t = 0; t < c.n; ++t) {
-    const int i = c.entry[t];  // the sphere is at rest
-    c.vx[t] = b.px[i]; c.vy[t] = b.py[i]; c.vz[t] = b.pz[i];
-    c.sx[t] = b.pwx[i]; c.sy[t] = b.pwy[i]; c.sz[t] = b.pwz[i];
-  }
+[[gnu::noinline]] void flush_spheres(const ContactLaw& law, const ApproachFilter& approach, double r, Pebbles& b,
+                                     ContactBatch& c, ContactSums& sums) {
+  gather_approaching<false>(approach, r, b, c);  // the sphere is at rest
   evaluate_batch(law, r, c);
   double damping = sums.damping, friction = sums.friction, max_overlap = sums.max_overlap;  // as in flush_pairs
   for (int t = 0; t < c.n; ++t) {
@@ -510,21 +597,6 @@ void hand_over_full(ContactBatch& c, int& kept, Flush flush) {
   kept = extra;
 }
 
-#ifdef BEDLOAD_AVX512
-// a[k[0]], ..., a[k[7]] as one vector. Loaded one by one: the Zen 5 we
-// measure on runs these eight loads faster than the AVX-512 gather
-// instruction (a scan with gathers was 30 % slower than the scalar one, this
-// one is faster).
-inline __m512d load8(const double* a, const int* k) {
-  const __m128d p0 = _mm_loadh_pd(_mm_load_sd(a + k[0]), a + k[1]);
-  const __m128d p1 = _mm_loadh_pd(_mm_load_sd(a + k[2]), a + k[3]);
-  const __m128d p2 = _mm_loadh_pd(_mm_load_sd(a + k[4]), a + k[5]);
-  const __m128d p3 = _mm_loadh_pd(_mm_load_sd(a + k[6]), a + k[7]);
-  const __m256d lo = _mm256_insertf128_pd(_mm256_zextpd128_pd256(p0), p1, 1);
-  const __m256d hi = _mm256_insertf128_pd(_mm256_zextpd128_pd256(p2), p3, 1);
-  return _mm512_maskz_insertf64x4(0xFF, _mm512_castpd256_pd512(lo), hi, 1);  // maskz: GCC 12 warns on the plain form
-}
-#endif
 
 // The window's sums of one kind of contact (the flushes add them per contact).
 void add_sums(double& damping_work, double& friction_work, double dt, const ContactSums& sums, Accumulators& acc) {
@@ -647,7 +719,7 @@ void pair_forces(const Model& m, State& s) {
   const double* __restrict y = b.y.data();
   const double* __restrict z = b.z.data();
   const double* __restrict speed = b.speed.data();
-  auto flush = [&] { flush_pairs(m.pair_law, r, b, c, sums); };
+  auto flush = [&] { flush_pairs(m.pair_law, m.approach, r, b, c, sums); };
   int kept = 0;
   int t = 0;
 #ifdef BEDLOAD_AVX512
@@ -705,7 +777,7 @@ void bedrock_forces(const Model& m, State& s) {
   ContactSums sums{0, 0, s.acc.max_overlap};
   ContactBatch c;
   const int nn = static_cast<int>(nl.near_bi.size());
-  auto flush = [&] { flush_spheres(m.sphere_law, r, b, c, sums); };
+  auto flush = [&] { flush_spheres(m.sphere_law, m.approach, r, b, c, sums); };
   int kept = 0;
   for (int t = 0; t < nn; ++t) {
     const int i = nl.near_bi[t], k = nl.near_bk[t];

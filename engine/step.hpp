@@ -14,6 +14,15 @@
 
 namespace bedload {
 
+// Contacts whose overlap is at most -(per_speed |v . n| + floor) carry no force
+// this step (contact.hpp, step.cpp: gather_approaching) and are not evaluated.
+// Both zero without the edge correction (delta <= 0). Tests set per_speed to
+// infinity to evaluate every contact the scans keep.
+struct ApproachFilter {
+  double per_speed = 0;  // s: 0.505 edge dt, half a step of normal approach and 1 % for rounding
+  double floor = 0;      // m: the reach floor, 1e-6 edge margins
+};
+
 // Constant after setup: parameters, derived quantities and the laws in the
 // form the kernels take them.
 struct Model {
@@ -24,6 +33,7 @@ struct Model {
   double rot_drag = 0;      // 8 pi eta_w R^3, N m s (Eq. 16)
   double inv_mass = 0, inv_inertia = 0;
   double edge_margin = 0;   // m, contacts are evaluated down to delta > -edge_margin
+  ApproachFilter approach;  // and only those whose normal approach can reach the edge weight
   int slices_per_diameter = 0;  // 2R / slice when whole (moment method), else 0
 };
 

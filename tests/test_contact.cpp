@@ -216,17 +216,21 @@ std::string first_difference(const State& a, const State& b) {
   if (std::memcmp(&a.acc, &b.acc, sizeof a.acc) != 0) return "accumulators";
   return "";
 }
+// The scans' speed-bounded reach and the approach filter before the law
+// against every contact within the fixed 25 dt evaluated.
 std::string margin_changes_bits(const Model& m, const State& s) {
   State unbounded = s;
   for (double& v : unbounded.peb.speed) v = std::numeric_limits<double>::infinity();  // margin = the fixed 25 dt
-  return first_difference(forces_of(m, s), forces_of(m, unbounded));
+  Model unfiltered = m;
+  unfiltered.approach.per_speed = std::numeric_limits<double>::infinity();  // keeps every contact
+  return first_difference(forces_of(m, s), forces_of(unfiltered, unbounded));
 }
 }  // namespace
 
 TEST(Contact, SpeedBoundedMarginLeavesOutOnlyExactZeros) {
-  // Pairs farther apart than (|v_i| + |v_j|) dt / 2 cannot carry an
-  // edge-weighted force, so the per-pair margin (contact_margin) must give the
-  // same forces as the fixed 25 dt margin. A sigma = 4 pile dropped in the flow at dt = 1e-5 (fast
+  // Pairs farther apart than (|v_i| + |v_j|) dt / 2, or than |(v_i - v_j) . n| dt / 2,
+  // cannot carry an edge-weighted force, so the per-pair margin (contact_margin)
+  // and the approach filter must give the same forces as the fixed 25 dt margin. A sigma = 4 pile dropped in the flow at dt = 1e-5 (fast
   // approaches, many pairs within 25 dt but beyond their bound), checked every 500 steps.
   const nlohmann::json in = {{"sediment", {{"sigma", 4.0}}}, {"box", {{"length_x", 0.6}, {"width_y", 0.6}}},
                              {"flow", {{"shields", 0.083}}}, {"time", {{"dt", 1e-5}}}};
@@ -234,7 +238,7 @@ TEST(Contact, SpeedBoundedMarginLeavesOutOnlyExactZeros) {
   const Model m = make_model(p);
   State s = make_initial_state(p, m.d);
   prepare_state(m, s);
-  long long in_band = 0, in_contact = 0;
+  long long in_band = 0, in_contact = 0, dropped = 0;
   for (int k = 0; k < 100; ++k) {  // 0.5 s: falling, landing, a flowing pile
     for (int i = 0; i < 500; ++i) step(m, s);
     ASSERT_EQ(margin_changes_bits(m, s), "") << "step " << s.step;
@@ -243,11 +247,17 @@ TEST(Contact, SpeedBoundedMarginLeavesOutOnlyExactZeros) {
       const double dx = s.peb.x[j] - s.peb.x[i] + s.nl.psx[q], dy = s.peb.y[j] - s.peb.y[i] + s.nl.psy[q],
                    dz = s.peb.z[j] - s.peb.z[i];
       const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - 2 * p.radius;
-      in_band += gap > contact_margin(m.edge_margin, p.dt, s.peb.speed[i] + s.peb.speed[j]) && gap < m.edge_margin;
+      const double reach = contact_margin(m.edge_margin, p.dt, s.peb.speed[i] + s.peb.speed[j]);
+      in_band += gap > reach && gap < m.edge_margin;
       in_contact += gap < 0;
+      // within the scan's reach but dropped by the approach filter
+      const double vn = ((s.peb.px[i] - s.peb.px[j]) * dx + (s.peb.py[i] - s.peb.py[j]) * dy +
+                         (s.peb.pz[i] - s.peb.pz[j]) * dz) / (gap + 2 * p.radius);
+      dropped += gap < reach && gap > 1.01 * (m.approach.per_speed * std::fabs(vn) + m.approach.floor);
     }
   }
   EXPECT_GT(in_band, 100) << "the scene never put pairs in the band the check is about";
+  EXPECT_GT(dropped, 100) << "... nor pairs that only the approach filter leaves out";
   EXPECT_GT(in_contact, 100);
 }
 
