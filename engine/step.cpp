@@ -366,7 +366,9 @@ void update_solid_fraction(const Model& m, State& s) {
 // single loop over the list gives.
 namespace {
 
-constexpr int kBatch = 64;
+// 128 scanned entries: the approach filter passes about half of them to the
+// law (sigma = 4: 2.5 % faster than 64, 192 and 256 no faster; equal at sigma <= 1)
+constexpr int kBatch = 128;
 constexpr int kSlack = 8;  // room for a vector scan's last store past a full batch
 
 struct ContactBatch {
