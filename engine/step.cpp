@@ -466,9 +466,7 @@ void gather_approaching(const ApproachFilter& approach, double r, const Pebbles&
       const __m512d gap = _mm512_mul_pd(_mm512_sub_pd(dist, two_r8), dist);
       const __m512d bound = _mm512_add_pd(_mm512_mul_pd(per_speed8, _mm512_andnot_pd(sign, vd)), _mm512_mul_pd(floor8, dist));
       const __mmask8 in = _mm512_cmp_pd_mask(gap, bound, _CMP_NGE_UQ);  // NaN: kept
-      __m512d sx = load8(qx, ti), sy = load8(qy, ti), sz = load8(qz, ti);
       if constexpr (kPair) {
-        sx = _mm512_add_pd(sx, load8(qx, tj)); sy = _mm512_add_pd(sy, load8(qy, tj)); sz = _mm512_add_pd(sz, load8(qz, tj));
         const __m256i vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(tj));
         _mm256_storeu_si256(reinterpret_cast<__m256i*>(c.partner + kept), _mm256_maskz_compress_epi32(in, vj));
       }
@@ -480,9 +478,6 @@ void gather_approaching(const ApproachFilter& approach, double r, const Pebbles&
       _mm512_storeu_pd(c.vx + kept, _mm512_maskz_compress_pd(in, vx));
       _mm512_storeu_pd(c.vy + kept, _mm512_maskz_compress_pd(in, vy));
       _mm512_storeu_pd(c.vz + kept, _mm512_maskz_compress_pd(in, vz));
-      _mm512_storeu_pd(c.sx + kept, _mm512_maskz_compress_pd(in, sx));
-      _mm512_storeu_pd(c.sy + kept, _mm512_maskz_compress_pd(in, sy));
-      _mm512_storeu_pd(c.sz + kept, _mm512_maskz_compress_pd(in, sz));
       kept += __builtin_popcount(in);
     }
   }
@@ -500,9 +495,25 @@ void gather_approaching(const ApproachFilter& approach, double r, const Pebbles&
     if (kPair) c.partner[kept] = j;
     c.dx[kept] = dx; c.dy[kept] = dy; c.dz[kept] = dz;
     c.vx[kept] = vx; c.vy[kept] = vy; c.vz[kept] = vz;
-    c.sx[kept] = kPair ? qx[i] + qx[j] : qx[i]; c.sy[kept] = kPair ? qy[i] + qy[j] : qy[i];
-    c.sz[kept] = kPair ? qz[i] + qz[j] : qz[i];
     kept += !(gap >= bound);  // NaN: kept
+  }
+  // the spins of the kept contacts only
+  int u = 0;
+#ifdef BEDLOAD_AVX512
+  for (; u + 8 <= kept; u += 8) {
+    const int* ti = c.entry + u;
+    const int* tj = c.partner + u;
+    __m512d sx = load8(qx, ti), sy = load8(qy, ti), sz = load8(qz, ti);
+    if constexpr (kPair) {
+      sx = _mm512_add_pd(sx, load8(qx, tj)); sy = _mm512_add_pd(sy, load8(qy, tj)); sz = _mm512_add_pd(sz, load8(qz, tj));
+    }
+    _mm512_storeu_pd(c.sx + u, sx); _mm512_storeu_pd(c.sy + u, sy); _mm512_storeu_pd(c.sz + u, sz);
+  }
+#endif
+  for (; u < kept; ++u) {
+    const int i = c.entry[u], j = kPair ? c.partner[u] : 0;
+    c.sx[u] = kPair ? qx[i] + qx[j] : qx[i]; c.sy[u] = kPair ? qy[i] + qy[j] : qy[i];
+    c.sz[u] = kPair ? qz[i] + qz[j] : qz[i];
   }
   c.n = kept;
 }
