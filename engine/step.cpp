@@ -700,7 +700,8 @@ void body_forces(const Model& m, State& s) {
   ContactSums sums{0, 0, s.acc.max_overlap};
   ContactBatch c;
   const double* __restrict z = b.z.data();
-  const double* __restrict speed = b.speed.data();
+  const double* __restrict pz = b.pz.data();
+  const ApproachFilter approach = m.approach;
   const int* __restrict near = s.nl.near_plane.data();
   const int nn = static_cast<int>(s.nl.near_plane.size());
   auto flush = [&] { flush_plane(m.plane_law, r, b, c, sums); };
@@ -708,7 +709,10 @@ void body_forces(const Model& m, State& s) {
   for (int t = 0; t < nn; ++t) {
     const int i = near[t];
     const double delta = r - z[i];
-    if (!(delta > -contact_margin(em, dt, speed[i]))) continue;
+    // the approach filter at the scan: the approach speed is |v_z| exactly
+    // (n = -e_z, the spin part of g is horizontal); at most the edge margin
+    const double moving = approach.per_speed * std::fabs(pz[i]) + approach.floor;
+    if (!(delta > -(moving < em ? moving : em))) continue;
     c.entry[kept] = i;
     c.dx[kept] = delta;
     if (++kept == kBatch) hand_over(c, kept, flush);
