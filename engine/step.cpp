@@ -736,6 +736,7 @@ void pair_forces(const Model& m, State& s) {
   const double* __restrict y = b.y.data();
   const double* __restrict z = b.z.data();
   const double* __restrict speed = b.speed.data();
+  const int n_pebbles = b.n;
   auto flush = [&] { flush_pairs(m.pair_law, m.approach, r, b, c, sums); };
   int kept = 0;
   int t = 0;
@@ -749,17 +750,30 @@ void pair_forces(const Model& m, State& s) {
     for (; t + 8 <= nn; t += 8) {
       const int* ti = pi + t;
       const int* tj = pj + t;
-      const __m512d dx = _mm512_add_pd(_mm512_sub_pd(load8(x, tj), load8(x, ti)), _mm512_loadu_pd(psx + t));
-      const __m512d dy = _mm512_add_pd(_mm512_sub_pd(load8(y, tj), load8(y, ti)), _mm512_loadu_pd(psy + t));
-      const __m512d dz = _mm512_sub_pd(load8(z, tj), load8(z, ti));
-      const __m512d speed_sum = _mm512_add_pd(load8(speed, ti), load8(speed, tj));
+      const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ti));
+      // the list is in increasing i: when the eight i lie within 16 pebbles,
+      // two contiguous loads and a permute fetch them (most groups at sigma = 4)
+      __m512d xi, yi, zi, si;
+      const int i0 = ti[0];
+      if (ti[7] - i0 < 16 && i0 + 16 <= n_pebbles) {
+        const __m512i lane = _mm512_maskz_cvtepi32_epi64(0xFF, _mm256_sub_epi32(vi, _mm256_set1_epi32(i0)));
+        xi = _mm512_permutex2var_pd(_mm512_loadu_pd(x + i0), lane, _mm512_loadu_pd(x + i0 + 8));
+        yi = _mm512_permutex2var_pd(_mm512_loadu_pd(y + i0), lane, _mm512_loadu_pd(y + i0 + 8));
+        zi = _mm512_permutex2var_pd(_mm512_loadu_pd(z + i0), lane, _mm512_loadu_pd(z + i0 + 8));
+        si = _mm512_permutex2var_pd(_mm512_loadu_pd(speed + i0), lane, _mm512_loadu_pd(speed + i0 + 8));
+      } else {
+        xi = load8(x, ti); yi = load8(y, ti); zi = load8(z, ti); si = load8(speed, ti);
+      }
+      const __m512d dx = _mm512_add_pd(_mm512_sub_pd(load8(x, tj), xi), _mm512_loadu_pd(psx + t));
+      const __m512d dy = _mm512_add_pd(_mm512_sub_pd(load8(y, tj), yi), _mm512_loadu_pd(psy + t));
+      const __m512d dz = _mm512_sub_pd(load8(z, tj), zi);
+      const __m512d speed_sum = _mm512_add_pd(si, load8(speed, tj));
       const __m512d moving = _mm512_add_pd(_mm512_mul_pd(per_speed, speed_sum), floor);  // contact_margin
       const __m512d margin = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(moving, cap, _CMP_LT_OQ), cap, moving);
       const __m512d reach = _mm512_add_pd(two_r, margin);
       const __m512d d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
       const __mmask8 in = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(reach, reach), _CMP_LT_OQ);
       // full-width stores at `kept` < kBatch: the slack takes the overhang
-      const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ti));
       const __m256i vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(tj));
       _mm256_storeu_si256(reinterpret_cast<__m256i*>(c.entry + kept), _mm256_maskz_compress_epi32(in, vi));
       _mm256_storeu_si256(reinterpret_cast<__m256i*>(c.partner + kept), _mm256_maskz_compress_epi32(in, vj));
