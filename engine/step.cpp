@@ -425,6 +425,31 @@ inline __m512d load8(const double* a, const int* k) {
   const __m256d hi = _mm256_insertf128_pd(_mm256_zextpd128_pd256(p2), p3, 1);
   return _mm512_maskz_insertf64x4(0xFF, _mm512_castpd256_pd512(lo), hi, 1);  // maskz: GCC 12 warns on the plain form
 }
+// a[k[0]], ..., a[k[7]] for each array a, the k in increasing order (a list's
+// own pebbles i): when the eight lie within kWindow (16 or 32) elements, as
+// kWindow / 8 contiguous loads and permutes (the same values); otherwise as load8.
+template <int kWindow, int kArrays>
+inline void load8_increasing(const double* const (&a)[kArrays], const int* k, int n, __m512d (&out)[kArrays]) {
+  static_assert(kWindow == 16 || kWindow == 32);
+  const int k0 = k[0];
+  if (k[7] - k0 < kWindow && k0 + kWindow <= n) {
+    const __m256i vk = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(k));
+    const __m512i lane = _mm512_maskz_cvtepi32_epi64(0xFF, _mm256_sub_epi32(vk, _mm256_set1_epi32(k0)));
+    if constexpr (kWindow == 16) {
+      for (int q = 0; q < kArrays; ++q)
+        out[q] = _mm512_permutex2var_pd(_mm512_loadu_pd(a[q] + k0), lane, _mm512_loadu_pd(a[q] + k0 + 8));
+    } else {
+      const __mmask8 upper = _mm512_test_epi64_mask(lane, _mm512_set1_epi64(16));
+      for (int q = 0; q < kArrays; ++q) {
+        const __m512d lo = _mm512_permutex2var_pd(_mm512_loadu_pd(a[q] + k0), lane, _mm512_loadu_pd(a[q] + k0 + 8));
+        const __m512d hi = _mm512_permutex2var_pd(_mm512_loadu_pd(a[q] + k0 + 16), lane, _mm512_loadu_pd(a[q] + k0 + 24));
+        out[q] = _mm512_mask_blend_pd(upper, lo, hi);
+      }
+    }
+  } else {
+    for (int q = 0; q < kArrays; ++q) out[q] = load8(a[q], k);
+  }
+}
 #endif
 
 struct ContactSums {
@@ -445,6 +470,11 @@ void gather_approaching(const ApproachFilter& approach, double r, const Pebbles&
   const double* __restrict qx = b.pwx.data(); const double* __restrict qy = b.pwy.data(); const double* __restrict qz = b.pwz.data();
   const double two_r = 2 * r, per_speed = approach.per_speed, floor = approach.floor;
   const int n = c.n;
+#ifdef BEDLOAD_AVX512
+  const double* const velocity[3] = {px, py, pz};
+  const double* const spin[3] = {qx, qy, qz};
+  const int n_pebbles = b.n;
+#endif
   int kept = 0, t = 0;
 #ifdef BEDLOAD_AVX512
   // lane by lane the loop below; kept <= t, so the compressed stores land on
@@ -456,7 +486,9 @@ void gather_approaching(const ApproachFilter& approach, double r, const Pebbles&
       const int* ti = c.entry + t;
       const int* tj = c.partner + t;
       const __m512d dx = _mm512_loadu_pd(c.dx + t), dy = _mm512_loadu_pd(c.dy + t), dz = _mm512_loadu_pd(c.dz + t);
-      __m512d vx = load8(px, ti), vy = load8(py, ti), vz = load8(pz, ti);
+      __m512d own[3];
+      load8_increasing<32>(velocity, ti, n_pebbles, own);
+      __m512d vx = own[0], vy = own[1], vz = own[2];
       if constexpr (kPair) {
         vx = _mm512_sub_pd(vx, load8(px, tj)); vy = _mm512_sub_pd(vy, load8(py, tj)); vz = _mm512_sub_pd(vz, load8(pz, tj));
       }
@@ -503,7 +535,9 @@ void gather_approaching(const ApproachFilter& approach, double r, const Pebbles&
   for (; u + 8 <= kept; u += 8) {
     const int* ti = c.entry + u;
     const int* tj = c.partner + u;
-    __m512d sx = load8(qx, ti), sy = load8(qy, ti), sz = load8(qz, ti);
+    __m512d own[3];
+    load8_increasing<32>(spin, ti, n_pebbles, own);
+    __m512d sx = own[0], sy = own[1], sz = own[2];
     if constexpr (kPair) {
       sx = _mm512_add_pd(sx, load8(qx, tj)); sy = _mm512_add_pd(sy, load8(qy, tj)); sz = _mm512_add_pd(sz, load8(qz, tj));
     }
@@ -736,7 +770,6 @@ void pair_forces(const Model& m, State& s) {
   const double* __restrict y = b.y.data();
   const double* __restrict z = b.z.data();
   const double* __restrict speed = b.speed.data();
-  const int n_pebbles = b.n;
   auto flush = [&] { flush_pairs(m.pair_law, m.approach, r, b, c, sums); };
   int kept = 0;
   int t = 0;
@@ -745,29 +778,20 @@ void pair_forces(const Model& m, State& s) {
   // fused multiply-adds: the same bits); the kept entries are compressed to
   // the front of each vector, so the batch holds them in list order
   {
+    const double* const position_speed[4] = {x, y, z, speed};
+    const int n_pebbles = b.n;
     const __m512d two_r = _mm512_set1_pd(2 * r), per_speed = _mm512_set1_pd(kReachPerSpeed * dt),
                   floor = _mm512_set1_pd(kReachFloor * em), cap = _mm512_set1_pd(em);
     for (; t + 8 <= nn; t += 8) {
       const int* ti = pi + t;
       const int* tj = pj + t;
       const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ti));
-      // the list is in increasing i: when the eight i lie within 16 pebbles,
-      // two contiguous loads and a permute fetch them (most groups at sigma = 4)
-      __m512d xi, yi, zi, si;
-      const int i0 = ti[0];
-      if (ti[7] - i0 < 16 && i0 + 16 <= n_pebbles) {
-        const __m512i lane = _mm512_maskz_cvtepi32_epi64(0xFF, _mm256_sub_epi32(vi, _mm256_set1_epi32(i0)));
-        xi = _mm512_permutex2var_pd(_mm512_loadu_pd(x + i0), lane, _mm512_loadu_pd(x + i0 + 8));
-        yi = _mm512_permutex2var_pd(_mm512_loadu_pd(y + i0), lane, _mm512_loadu_pd(y + i0 + 8));
-        zi = _mm512_permutex2var_pd(_mm512_loadu_pd(z + i0), lane, _mm512_loadu_pd(z + i0 + 8));
-        si = _mm512_permutex2var_pd(_mm512_loadu_pd(speed + i0), lane, _mm512_loadu_pd(speed + i0 + 8));
-      } else {
-        xi = load8(x, ti); yi = load8(y, ti); zi = load8(z, ti); si = load8(speed, ti);
-      }
-      const __m512d dx = _mm512_add_pd(_mm512_sub_pd(load8(x, tj), xi), _mm512_loadu_pd(psx + t));
-      const __m512d dy = _mm512_add_pd(_mm512_sub_pd(load8(y, tj), yi), _mm512_loadu_pd(psy + t));
-      const __m512d dz = _mm512_sub_pd(load8(z, tj), zi);
-      const __m512d speed_sum = _mm512_add_pd(si, load8(speed, tj));
+      __m512d own[4];  // x, y, z, speed of the i (most groups of eight lie within 16 pebbles at sigma = 4)
+      load8_increasing<16>(position_speed, ti, n_pebbles, own);
+      const __m512d dx = _mm512_add_pd(_mm512_sub_pd(load8(x, tj), own[0]), _mm512_loadu_pd(psx + t));
+      const __m512d dy = _mm512_add_pd(_mm512_sub_pd(load8(y, tj), own[1]), _mm512_loadu_pd(psy + t));
+      const __m512d dz = _mm512_sub_pd(load8(z, tj), own[2]);
+      const __m512d speed_sum = _mm512_add_pd(own[3], load8(speed, tj));
       const __m512d moving = _mm512_add_pd(_mm512_mul_pd(per_speed, speed_sum), floor);  // contact_margin
       const __m512d margin = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(moving, cap, _CMP_LT_OQ), cap, moving);
       const __m512d reach = _mm512_add_pd(two_r, margin);
