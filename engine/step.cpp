@@ -386,8 +386,10 @@ struct ContactBatch {
 
 // Eqs. 8-10 for two spheres of radius r, contact point halfway: n = d/|d|,
 // g = v + r s x n.
+// The batch is padded to whole vectors (gather_approaching): no scalar tail.
 void evaluate_batch(const ContactLaw& law, double r, ContactBatch& c) {
-  const int n = c.n;
+  const int n = (c.n + 7) & ~7;
+  if (n % 8 != 0) __builtin_unreachable();
   for (int t = 0; t < n; ++t) {
     const double dist = std::sqrt(c.dx[t] * c.dx[t] + c.dy[t] * c.dy[t] + c.dz[t] * c.dz[t]);
     const double inv = 1.0 / dist;
@@ -550,6 +552,13 @@ void gather_approaching(const ApproachFilter& approach, double r, const Pebbles&
     c.sz[u] = kPair ? qz[i] + qz[j] : qz[i];
   }
   c.n = kept;
+  // padding to whole vectors for the law: two spheres just touching, at rest
+  // (finite results, never added to a pebble)
+  for (u = kept; u < ((kept + 7) & ~7); ++u) {
+    c.dx[u] = two_r; c.dy[u] = 0; c.dz[u] = 0;
+    c.vx[u] = 0; c.vy[u] = 0; c.vz[u] = 0;
+    c.sx[u] = 0; c.sy[u] = 0; c.sz[u] = 0;
+  }
 }
 
 [[gnu::noinline]] void flush_pairs(const ContactLaw& law, const ApproachFilter& approach, double r, Pebbles& b,
