@@ -7,6 +7,7 @@
 
 #include "contact.hpp"
 #include "errors.hpp"
+#include "simd.hpp"
 
 namespace bedload {
 
@@ -191,8 +192,36 @@ void build_near_lists(const Params& p, State& s) {
                   std::vector<int>& out_other, std::vector<double>& out_sx, std::vector<double>& out_sy) {
     const int count = static_cast<int>(own.size());
     out_own.resize(count); out_other.resize(count); out_sx.resize(count); out_sy.resize(count);
-    int n = 0;
-    for (int q = 0; q < count; ++q) {
+    int n = 0, q = 0;
+#ifdef BEDLOAD_AVX512
+    // eight entries at a time, lane by lane the loop below, the kept ones
+    // compressed to the front of the output in order
+    if (!all) {
+      const double* const mine_of[4] = {b.x.data(), b.y.data(), b.z.data(), room};
+      const __m512d reach8 = _mm512_set1_pd(reach);
+      for (; q + 8 <= count; q += 8) {
+        const int* ti = own.data() + q;
+        const int* tj = other.data() + q;
+        __m512d mine[4];  // x, y, z, room of the own pebbles
+        load8_increasing<16>(mine_of, ti, b.n, mine);
+        const __m512d dx = _mm512_add_pd(_mm512_sub_pd(load8(px.data(), tj), mine[0]), _mm512_loadu_pd(sx.data() + q));
+        const __m512d dy = _mm512_add_pd(_mm512_sub_pd(load8(py.data(), tj), mine[1]), _mm512_loadu_pd(sy.data() + q));
+        const __m512d dz = _mm512_sub_pd(load8(pz.data(), tj), mine[2]);
+        const __m512d theirs = other_room ? load8(other_room, tj) : _mm512_setzero_pd();
+        const __m512d d = _mm512_add_pd(_mm512_add_pd(reach8, mine[3]), theirs);
+        const __m512d d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+        const __mmask8 in = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(d, d), _CMP_LT_OQ);
+        const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ti));
+        const __m256i vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(tj));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(out_own.data() + n), _mm256_maskz_compress_epi32(in, vi));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(out_other.data() + n), _mm256_maskz_compress_epi32(in, vj));
+        _mm512_storeu_pd(out_sx.data() + n, _mm512_maskz_compress_pd(in, _mm512_loadu_pd(sx.data() + q)));
+        _mm512_storeu_pd(out_sy.data() + n, _mm512_maskz_compress_pd(in, _mm512_loadu_pd(sy.data() + q)));
+        n += __builtin_popcount(in);
+      }
+    }
+#endif
+    for (; q < count; ++q) {
       const int i = own[q], j = other[q];
       const double dx = px[j] - b.x[i] + sx[q], dy = py[j] - b.y[i] + sy[q], dz = pz[j] - b.z[i];
       const double d = reach + room[i] + (other_room ? other_room[j] : 0.0);
