@@ -49,6 +49,8 @@ inline double edge_margin(double dt) { return 25.0 * dt; }
 // exact zeros: leaving them out changes no result. The 1 % and the floor
 // cover rounding; the fixed edge_margin (25 m/s of approach) stays the upper
 // bound, the one the Verlet skin is sized for. A non-finite speed gives it.
+// The batches then apply the same bound with the normal approach |v . n| in
+// place of the sum of speeds (step.cpp, gather_approaching; step.hpp, ApproachFilter).
 constexpr double kReachPerSpeed = 0.505;  // margin per unit speed, in steps
 constexpr double kReachFloor = 1e-6;      // floor, in edge margins
 inline double contact_margin(double edge_margin, double dt, double speed_sum) {
