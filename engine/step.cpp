@@ -361,7 +361,7 @@ void update_solid_fraction(const Model& m, State& s) {
 // single loop over the list gives.
 namespace {
 
-// 128 scanned entries: the approach filter passes about half of them to the
+// 128 scanned entries: the approach filter passes about 70 % of them to the
 // law (sigma = 4: 2.5 % faster than 64, 192 and 256 no faster; equal at sigma <= 1)
 constexpr int kBatch = 128;
 constexpr int kSlack = 8;  // room for a vector scan's last store past a full batch
@@ -417,8 +417,8 @@ struct ContactSums {
 // delta > -|delta_dot| dt / 2, and delta_dot = v . n exactly up to rounding
 // (the spin part of g is normal to n), so a contact with
 // delta <= -(approach.per_speed |v . n| + approach.floor) adds exact zeros
-// and is dropped before the law; about half of those the scan keeps at
-// sigma = 4. Without the division: (|d| - 2R)|d| >= per_speed |v . d| + floor |d|.
+// and is dropped before the law: 30 % of the pairs the scan keeps at
+// sigma = 4 (9 % of the bedrock contacts). Without the division: (|d| - 2R)|d| >= per_speed |v . d| + floor |d|.
 // This fills the batch's velocities (predicted v_i - v_j, or v_i against a
 // roughness sphere at rest) and spins and compresses it to the contacts kept.
 template <bool kPair>
