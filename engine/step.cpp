@@ -408,7 +408,6 @@ void evaluate_batch(const ContactLaw& law, double r, ContactBatch& c) {
   }
 }
 
-
 struct ContactSums {
   double damping = 0, friction = 0, max_overlap = 0;
 };
@@ -418,7 +417,8 @@ struct ContactSums {
 // (the spin part of g is normal to n), so a contact with
 // delta <= -(approach.per_speed |v . n| + approach.floor) adds exact zeros
 // and is dropped before the law: 30 % of the pairs the scan keeps at
-// sigma = 4 (9 % of the bedrock contacts). Without the division: (|d| - 2R)|d| >= per_speed |v . d| + floor |d|.
+// sigma = 4 (9 % of the bedrock contacts). Without the division, dropped when
+// (|d| - 2R)|d| >= per_speed |v . d| + floor |d|.
 // This fills the batch's velocities (predicted v_i - v_j, or v_i against a
 // roughness sphere at rest) and spins and compresses it to the contacts kept.
 template <bool kPair>
