@@ -50,12 +50,27 @@ inline double edge_margin(double dt) { return 25.0 * dt; }
 // cover rounding; the fixed edge_margin (25 m/s of approach) stays the upper
 // bound, the one the Verlet skin is sized for. A non-finite speed gives it.
 // The batches then apply the same bound with the normal approach |v . n| in
-// place of the sum of speeds (step.cpp, gather_approaching; step.hpp, ApproachFilter).
+// place of the sum of speeds (ApproachFilter below).
 constexpr double kReachPerSpeed = 0.505;  // margin per unit speed, in steps
 constexpr double kReachFloor = 1e-6;      // floor, in edge margins
+
+// The margin as per_speed * speed + floor, at most cap. Model::approach holds
+// it for the normal approach speed: contacts whose overlap is at most
+// -margin(|v . n|) carry no force this step and are not evaluated
+// (step.cpp, gather_approaching). Both zero without the edge correction
+// (delta <= 0). Tests set per_speed to infinity to evaluate every contact the
+// scans keep.
+struct ApproachFilter {
+  double per_speed = 0;  // s: 0.505 edge dt, half a step of normal approach and 1 % for rounding
+  double floor = 0;      // m: the reach floor, 1e-6 edge margins
+  double margin(double speed, double cap) const {
+    const double moving = per_speed * speed + floor;
+    return moving < cap ? moving : cap;
+  }
+};
+
 inline double contact_margin(double edge_margin, double dt, double speed_sum) {
-  const double moving = kReachPerSpeed * dt * speed_sum + kReachFloor * edge_margin;
-  return moving < edge_margin ? moving : edge_margin;
+  return ApproachFilter{kReachPerSpeed * dt, kReachFloor * edge_margin}.margin(speed_sum, edge_margin);
 }
 
 // Written with selects instead of branches so that a batch of contacts

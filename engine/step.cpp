@@ -427,13 +427,11 @@ void gather_approaching(const ApproachFilter& approach, double r, const Pebbles&
   const double* __restrict qx = b.pwx.data(); const double* __restrict qy = b.pwy.data(); const double* __restrict qz = b.pwz.data();
   const double two_r = 2 * r, per_speed = approach.per_speed, floor = approach.floor;
   const int n = c.n;
+  int kept = 0, t = 0;
 #ifdef BEDLOAD_AVX512
   const double* const velocity[3] = {px, py, pz};
   const double* const spin[3] = {qx, qy, qz};
   const int n_pebbles = b.n;
-#endif
-  int kept = 0, t = 0;
-#ifdef BEDLOAD_AVX512
   // lane by lane the loop below; kept <= t, so the compressed stores land on
   // entries already loaded
   {
@@ -709,8 +707,7 @@ void body_forces(const Model& m, State& s) {
     const double delta = r - z[i];
     // the approach filter at the scan: the approach speed is |v_z| exactly
     // (n = -e_z, the spin part of g is horizontal); at most the edge margin
-    const double moving = approach.per_speed * std::fabs(pz[i]) + approach.floor;
-    if (!(delta > -(moving < em ? moving : em))) continue;
+    if (!(delta > -approach.margin(std::fabs(pz[i]), em))) continue;
     c.entry[kept] = i;
     c.dx[kept] = delta;
     if (++kept == kBatch) hand_over(c, kept, flush);

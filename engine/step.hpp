@@ -14,15 +14,6 @@
 
 namespace bedload {
 
-// Contacts whose overlap is at most -(per_speed |v . n| + floor) carry no force
-// this step (contact.hpp, step.cpp: gather_approaching) and are not evaluated.
-// Both zero without the edge correction (delta <= 0). Tests set per_speed to
-// infinity to evaluate every contact the scans keep.
-struct ApproachFilter {
-  double per_speed = 0;  // s: 0.505 edge dt, half a step of normal approach and 1 % for rounding
-  double floor = 0;      // m: the reach floor, 1e-6 edge margins
-};
-
 // Constant after setup: parameters, derived quantities and the laws in the
 // form the kernels take them.
 struct Model {
