@@ -4,7 +4,25 @@
 
 namespace bedload {
 
-void FlowProfile::setup(double height, double slice, double u_star, double kappa, double z0) {
+void FlowProfile::set_origin(double zd, const std::vector<std::uint8_t>& flowing) {
+  origin = zd;
+  const double dz = slice / kNodes;
+  const long slices = nodes / (kNodes + 1);
+  for (long k = 0; k < slices; ++k) {
+    const bool on = k < static_cast<long>(flowing.size()) ? flowing[k] != 0 : true;
+    for (int j = 0; j <= kNodes; ++j) {
+      const long a = k * (kNodes + 1) + j;
+      log_speed[a] = log_profile(k * slice + j * dz - zd, u_star, kappa, z0);
+      speed[a] = on ? log_speed[a] : 0.0;
+    }
+  }
+  log_speed[nodes] = log_speed[nodes + 1] = log_speed[nodes - 1];
+  speed[nodes] = speed[nodes + 1] = speed[nodes - 1];
+}
+
+void FlowProfile::setup(double height, double slice_, double u_star_, double kappa_, double z0_) {
+  u_star = u_star_; kappa = kappa_; z0 = z0_; slice = slice_; origin = 0;
+  const double slice = slice_, u_star = u_star_, kappa = kappa_, z0 = z0_;
   const double dz = slice / kNodes;
   inv_dz = 1.0 / dz;
   const int slices = static_cast<int>(std::ceil(height / slice)) + 1;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace bedload {
@@ -61,7 +62,12 @@ struct FlowProfile {
   std::vector<double> speed;      // same, with the feedback mask applied, m/s
   double s_limit = 0;             // table coordinate z / dz from which V_f is the last node's
 
+  double origin = 0;               // m, where the log law's z starts (Params::log_origin)
+  double u_star = 0, kappa = 0, z0 = 0, slice = 0;
+
   void setup(double height, double slice, double u_star, double kappa, double z0);
+  // moves the log law's origin to z = zd and reapplies the mask (flowing[k]: slice k on)
+  void set_origin(double zd, const std::vector<std::uint8_t>& flowing);
   // speed[] of slice k = log_speed[] if on, else 0 (the mask flickers near
   // phi_b: only the slices that change are touched)
   void set_slice(int k, bool on) {

@@ -29,7 +29,7 @@ std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop = true; }
 
 const char* kUsage = R"(bedload - DEM of pebbles carried by a turbulent flow over rough bedrock
-(Aubert, Langlois & Allemand 2016, restated in shared/paper/MODEL.md)
+(Aubert, Langlois & Allemand 2016, doi:10.5194/esurf-4-327-2016; the model as implemented: doc/model.md)
 
 usage:
   bedload run MANIFEST.json [--out FILE.h5] [--summary FILE.json] [--set key=value ...] [--quiet]

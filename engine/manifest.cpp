@@ -18,14 +18,14 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
-// Defaults follow ../shared/paper/MODEL.md (the paper restated); "MODEL" below.
+// Defaults follow doc/model.md (the paper's model as this engine implements it); "MODEL" below names its sections.
 const std::vector<KeySpec>& manifest_keys() {
   static const std::vector<KeySpec> keys = {
-      {"box.length_x", KeyType::Number, "2.0", 0.3, 1000, "m", "box length along the flow (periodic); MODEL Scene", nullptr},
-      {"box.width_y", KeyType::Number, "1.0", 0.3, 1000, "m", "box width (periodic); MODEL Scene", nullptr},
+      {"box.length_x", KeyType::Number, "2.0", 0.3, 1000, "m", "box length along the flow (periodic); doc/model.md Scene", nullptr},
+      {"box.width_y", KeyType::Number, "1.0", 0.3, 1000, "m", "box width (periodic); doc/model.md Scene", nullptr},
       {"box.height_z", KeyType::Number, "2.0", 0.2, 1000, "m", "box height (no lid: pebbles above it are reported)", nullptr},
-      {"pebble.radius", KeyType::Number, "0.05", 1e-4, 1.0, "m", "R, pebbles and roughness spheres; MODEL Scene", nullptr},
-      {"pebble.density", KeyType::Number, "2500", 1, 30000, "kg/m^3", "rho_s; MODEL Scene", nullptr},
+      {"pebble.radius", KeyType::Number, "0.05", 1e-4, 1.0, "m", "R, pebbles and roughness spheres; doc/model.md Scene", nullptr},
+      {"pebble.density", KeyType::Number, "2500", 1, 30000, "kg/m^3", "rho_s; doc/model.md Scene", nullptr},
       {"sediment.sigma", KeyType::Number, "0.6", 0, 10, "-", "sediment supply sigma = N pi R^2/(WL), Eq. 5", nullptr},
       {"sediment.count", KeyType::Integer, "-1", -1, 1e7, "-", "N directly (-1: from sediment.sigma; give one of the two)", nullptr},
       {"bedrock.chi", KeyType::Number, "0.36", 0, 0.54, "-", "roughness density chi = N_b pi R^2/(WL), Eq. 4 (RSA below jamming)", nullptr},
@@ -37,12 +37,14 @@ const std::vector<KeySpec>& manifest_keys() {
       {"flow.kappa", KeyType::Number, "0.41", 0.01, 1, "-", "von Karman constant, Eq. 11", nullptr},
       {"flow.z0_over_radius", KeyType::Number, "0.0666666666666666667", 1e-6, 1, "-", "z0/R (paper z0 = R/15), Eq. 11", nullptr},
       {"flow.feedback", KeyType::Boolean, "true", 0, 0, "-", "V_f = 0 in slices where phi >= phi_b (Sect. 2.3)", nullptr},
-      {"flow.feedback_counts_fixed", KeyType::Boolean, "false", 0, 0, "-", "roughness spheres count in phi (MODEL: mobile only)", nullptr},
+      {"flow.feedback_counts_fixed", KeyType::Boolean, "false", 0, 0, "-", "roughness spheres count in phi (doc/model.md: mobile only)", nullptr},
+      {"flow.log_origin", KeyType::Choice, "\"bedrock\"", 0, 0, "-", "origin of the Eq. 11 log law: bedrock (z from the plane z = 0, the paper's text) or bed_surface (from the top of the highest slice with phi >= phi_b, less flow.log_origin_depth; beyond the text, doc/model.md)", "bedrock|bed_surface"},
+      {"flow.log_origin_depth", KeyType::Number, "0", 0, 10, "R", "bed_surface: the origin lies this far (in R) below the top of the dense region", nullptr},
       {"flow.phi_b", KeyType::Number, "0.5", 0, 1, "-", "solid-fraction threshold phi_b", nullptr},
       {"flow.solid_fraction_moments", KeyType::Boolean, "true", 0, 0, "-", "exact O(N) moment method for phi when 2R/slice is whole (else slice sweep); same numbers to rounding", nullptr},
       {"flow.slice_over_radius", KeyType::Number, "0.285714285714285714", 0.01, 10, "-", "slice height / R (paper R/3.5)", nullptr},
       {"contact.stiffness", KeyType::Number, "2e8", 1e2, 1e12, "N/m", "k, Eq. 8", nullptr},
-      {"contact.damping_mode", KeyType::Choice, "\"bedrock_restitution\"", 0, 0, "-", "how Gamma is set (MODEL Contacts)", "bedrock_restitution|per_pair_restitution|literal"},
+      {"contact.damping_mode", KeyType::Choice, "\"bedrock_restitution\"", 0, 0, "-", "how Gamma is set (doc/model.md Contacts)", "bedrock_restitution|per_pair_restitution|literal"},
       {"contact.restitution", KeyType::Number, "0.3", 0.001, 0.999, "-", "e for the restitution modes, Eq. 9", nullptr},
       {"contact.damping", KeyType::Number, "2e4", 0, 1e9, "kg/s", "Gamma for damping_mode literal (paper's printed value)", nullptr},
       {"contact.friction", KeyType::Number, "0.6", 0, 10, "-", "mu, Coulomb cap of Eq. 10", nullptr},
@@ -60,6 +62,9 @@ const std::vector<KeySpec>& manifest_keys() {
       {"output.sample_interval", KeyType::Number, "0.01", 1e-6, 1e6, "s", "cover, profile and health sampling", nullptr},
       {"output.snapshot_interval", KeyType::Number, "1.0", 0, 1e6, "s", "particle snapshots (0: final state only)", nullptr},
       {"output.cover_threshold", KeyType::Number, "0.1", 0, 1, "-", "static if speed < this x the largest speed, Eq. 18", nullptr},
+      {"output.cover_speed_floor", KeyType::Number, "0.01", 0, 100, "m/s", "static also needs speed < this floor at least: a pebble slower than the floor is static whatever the largest speed (a bed at rest reads C = sigma; 0: the paper's relative rule alone), Eq. 18", nullptr},
+      {"output.impact_energy", KeyType::Choice, "\"all_contacts\"", 0, 0, "-", "Eq. 19-20 reading: all_contacts (damping work of every pebble-bedrock contact) or mobile_impacts (only contacts a pebble began while mobile by the Eq. 18 rule, over their first output.impact_duration)", "all_contacts|mobile_impacts"},
+      {"output.impact_duration", KeyType::Number, "0", 0, 1e6, "T_coll", "mobile_impacts: count each contact's first this many bedrock collision times (0: the whole contact)", nullptr},
       {"output.progress", KeyType::Boolean, "true", 0, 0, "-", "progress lines on stderr for runs longer than a few seconds", nullptr},
       {"fidelity", KeyType::Choice, "\"custom\"", 0, 0, "-", "preset of time.dt, time.duration, time.transient (keys given explicitly win); see README, Fidelity presets", "custom|paper|standard|fast"},
       {"seed", KeyType::Integer, "1", 0, 9.007199254740992e15, "-", "random seed (roughness placement)", nullptr},
@@ -235,6 +240,8 @@ Params params_from_resolved(const json& r, const std::string& origin) {
   p.feedback = flag("flow.feedback");
   p.feedback_counts_fixed = flag("flow.feedback_counts_fixed");
   p.phi_b = num("flow.phi_b");
+  p.log_origin = r.at("flow.log_origin").get<std::string>() == "bed_surface" ? LogOrigin::BedSurface : LogOrigin::Bedrock;
+  p.log_origin_depth = num("flow.log_origin_depth");
   p.slice_over_radius = num("flow.slice_over_radius");
   p.solid_fraction_moments = flag("flow.solid_fraction_moments");
   p.stiffness = num("contact.stiffness");
@@ -259,6 +266,10 @@ Params params_from_resolved(const json& r, const std::string& origin) {
   p.sample_interval = num("output.sample_interval");
   p.snapshot_interval = num("output.snapshot_interval");
   p.cover_threshold = num("output.cover_threshold");
+  p.cover_speed_floor = num("output.cover_speed_floor");
+  p.impact_energy = r.at("output.impact_energy").get<std::string>() == "mobile_impacts" ? ImpactEnergy::MobileImpacts
+                                                                                       : ImpactEnergy::AllContacts;
+  p.impact_duration = num("output.impact_duration");
   p.progress = flag("output.progress");
   p.seed = r.at("seed").get<std::uint64_t>();
   (void)origin;

@@ -52,7 +52,8 @@ double static_cover(const Model& m, const State& s, Recorder& r, double* max_spe
   for (int i = 0; i < b.n; ++i)
     vmax2 = std::max(vmax2, b.vx[i] * b.vx[i] + b.vy[i] * b.vy[i] + b.vz[i] * b.vz[i]);
   if (max_speed) *max_speed = std::sqrt(vmax2);
-  const double thr2 = m.p.cover_threshold * m.p.cover_threshold * vmax2;
+  const double limit = static_speed_limit(m.p, std::sqrt(vmax2));
+  const double thr2 = limit * limit;
   std::fill(r.covered.begin(), r.covered.end(), 0);
   const double lx = m.p.box_x, ly = m.p.box_y;
   long n = 0;

@@ -43,6 +43,10 @@ double shields_of(double u_star, double rho_w, double rho_s, double g, double ra
   return rho_w * u_star * u_star / (2.0 * (rho_s - rho_w) * g * radius);
 }
 
+const char* impact_energy_name(ImpactEnergy e) {
+  return e == ImpactEnergy::MobileImpacts ? "mobile_impacts" : "all_contacts";
+}
+
 const char* damping_mode_name(DampingMode m) {
   switch (m) {
     case DampingMode::BedrockRestitution: return "bedrock_restitution";

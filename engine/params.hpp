@@ -15,6 +15,18 @@ enum class DampingMode {
   Literal              // the paper's printed Gamma (contact.damping), whatever e it gives
 };
 
+// Where the log law of Eq. 11 starts.
+enum class LogOrigin {
+  Bedrock,    // z measured from the plane z = 0 (the paper's text)
+  BedSurface  // z measured from the top of the dense region, less a depth (beyond the text)
+};
+
+// What Eqs. 19-20 count as the energy of impacts on the bedrock.
+enum class ImpactEnergy {
+  AllContacts,   // damping work of every pebble-bedrock contact, all the time it lasts
+  MobileImpacts  // only contacts begun by a mobile pebble (Eq. 18 rule), over their first impact_duration
+};
+
 struct Params {
   // box (periodic in x and y)
   double box_x = 0, box_y = 0, box_z = 0;  // m
@@ -41,6 +53,8 @@ struct Params {
   bool feedback = true;            // V_f = 0 in slices where phi >= phi_b
   bool feedback_counts_fixed = false;  // roughness spheres count in phi
   double phi_b = 0;                // solid-fraction threshold
+  LogOrigin log_origin = LogOrigin::Bedrock;
+  double log_origin_depth = 0;     // R units, below the top of the dense region
   double slice_over_radius = 0;    // slice height / R
   bool solid_fraction_moments = true;  // exact moment method when 2R / slice is whole (step.cpp)
 
@@ -68,6 +82,9 @@ struct Params {
   double sample_interval = 0;  // cover / profiles / health sampling, s
   double snapshot_interval = 0;  // particle snapshots, s (0: final state only)
   double cover_threshold = 0;  // speed fraction for "static" (Eq. 18)
+  double cover_speed_floor = 0;  // m/s: slower than this is static whatever the largest speed
+  ImpactEnergy impact_energy = ImpactEnergy::AllContacts;
+  double impact_duration = 0;  // bedrock T_coll units; 0: the whole contact
   bool progress = true;        // progress lines on stderr
 
   std::uint64_t seed = 1;
@@ -113,5 +130,12 @@ double shields_of(double u_star, double rho_w, double rho_s, double g, double ra
 double stable_dt_bound(const Params& p, const Derived& d);
 
 const char* damping_mode_name(DampingMode m);
+const char* impact_energy_name(ImpactEnergy e);
+
+// Eq. 18's static rule: slower than threshold x the largest speed, or than the floor.
+inline double static_speed_limit(const Params& p, double max_speed) {
+  const double relative = p.cover_threshold * max_speed;
+  return relative > p.cover_speed_floor ? relative : p.cover_speed_floor;
+}
 
 }  // namespace bedload

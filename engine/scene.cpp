@@ -24,6 +24,9 @@ void Pebbles::resize(int count) {
   speed.assign(count, std::numeric_limits<double>::infinity());  // no bound until a step sets it
   on_bed.assign(count, 0);
   was_on_bed.assign(count, 0);
+  bed_weight.assign(count, 1.0);
+  bed_since.assign(count, 0);
+  bed_counts.assign(count, 1);
 }
 
 namespace {

@@ -22,6 +22,12 @@ struct Pebbles {
   std::vector<double> tx, ty, tz;      // (n) N m, total torque
   std::vector<std::uint8_t> on_bed;    // (n) touching the bedrock this step (impact counting)
   std::vector<std::uint8_t> was_on_bed;  // (n) ... and the step before
+  // Eq. 19 reading (Params::impact_energy): the weight (1 or 0) of this
+  // pebble's bedrock damping work in Phi_E this step, and its current bedrock
+  // contact's first step and weight
+  std::vector<double> bed_weight;          // (n)
+  std::vector<long long> bed_since;        // (n) step the current bedrock contact began
+  std::vector<std::uint8_t> bed_counts;    // (n) that contact counts (began while mobile)
 
   void resize(int count);
 };

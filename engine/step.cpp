@@ -62,6 +62,17 @@ void prepare_state(const Model& m, State& s) {
   pair_forces(m, s);
   bedrock_forces(m, s);
   b.was_on_bed = b.on_bed;
+  if (p.impact_energy == ImpactEnergy::MobileImpacts) {
+    // contacts present at the start count only if their pebble is mobile now
+    double vmax = 0;
+    for (int i = 0; i < b.n; ++i) vmax = std::max(vmax, b.speed[i]);
+    const double limit = static_speed_limit(p, vmax);
+    for (int i = 0; i < b.n; ++i) {
+      b.bed_weight[i] = b.speed[i] >= limit ? 1.0 : 0.0;
+      b.bed_counts[i] = b.bed_weight[i] > 0;
+      b.bed_since[i] = 0;
+    }
+  }
   s.acc = Accumulators{};
 }
 
@@ -339,6 +350,14 @@ void compute_solid_fraction(const Model& m, State& s) {
       s.flow.set_slice(k, f);
     }
   }
+  if (m.p.log_origin == LogOrigin::BedSurface) {
+    // the top of the highest slice that does not flow, less the depth
+    int top = -1;
+    for (int k = ns - 1; k >= 0; --k)
+      if (!s.flowing[k]) { top = k; break; }
+    const double zd = std::max(0.0, (top + 1) * m.d.slice - m.p.log_origin_depth * m.p.radius);
+    if (top < 0 ? s.flow.origin != 0.0 : zd != s.flow.origin) s.flow.set_origin(top < 0 ? 0.0 : zd, s.flowing);
+  }
   set_mask_validity(m, s);
   ++s.phi_updates;
 }
@@ -545,7 +564,7 @@ void gather_approaching(const ApproachFilter& approach, double r, const Pebbles&
     const int i = c.entry[t];
     b.fx[i] += c.fx[t]; b.fy[i] += c.fy[t]; b.fz[i] += c.fz[t];
     b.tx[i] += c.qx[t]; b.ty[i] += c.qy[t]; b.tz[i] += c.qz[t];
-    damping += c.damping[t];
+    damping += c.damping[t] * b.bed_weight[i];  // 1 unless the Eq. 19 reading drops it
     friction += c.friction[t];
     max_overlap = std::max(max_overlap, c.delta[t]);
     b.on_bed[i] |= c.delta[t] > 0;
@@ -573,7 +592,7 @@ void gather_approaching(const ApproachFilter& approach, double r, const Pebbles&
     // torque R n x T with n = -e_z, T = tangential part (x, y of the force)
     b.tx[i] += r * c.fy[t];
     b.ty[i] -= r * c.fx[t];
-    damping += c.damping[t];
+    damping += c.damping[t] * b.bed_weight[i];  // as in flush_spheres
     friction += c.friction[t];
     max_overlap = std::max(max_overlap, c.dx[t]);
     b.on_bed[i] = c.dx[t] > 0;
@@ -824,9 +843,42 @@ double momentum_sum(int n, VxOf vx_of) {
   return ((part[0] + part[1]) + (part[2] + part[3])) + ((part[4] + part[5]) + (part[6] + part[7]));
 }
 
+// Eq. 19 read as impacts of mobile pebbles (ImpactEnergy::MobileImpacts):
+// the weight of each pebble's bedrock damping work for the next step. A
+// contact that began this step keeps the weight its pebble had at the step
+// before (mobile or not by the Eq. 18 rule as it approached); it counts for
+// impact_duration bedrock collision times, or as long as it lasts. A pebble
+// off the bedrock gets the weight its mobility has now. Called before the
+// contact flags are rolled over (on = this step, was = the step before).
+void weigh_bed_contacts(const Model& m, State& s) {
+  Pebbles& b = s.peb;
+  const int n = b.n;
+  double vmax = 0;
+  for (int i = 0; i < n; ++i) vmax = std::max(vmax, b.speed[i]);
+  const double limit = static_speed_limit(m.p, vmax);
+  // the steps of impact_duration collision times, plus the step in which the contact ends
+  const long long span =
+      m.p.impact_duration > 0
+          ? static_cast<long long>(std::ceil(m.p.impact_duration * m.d.pebble_plane.duration / m.p.dt)) + 1
+          : -1;
+  for (int i = 0; i < n; ++i) {
+    if (b.on_bed[i]) {
+      if (!b.was_on_bed[i]) {
+        b.bed_since[i] = s.step;
+        b.bed_counts[i] = b.bed_weight[i] > 0;
+      }
+      const bool live = span < 0 || s.step + 1 - b.bed_since[i] < span;
+      b.bed_weight[i] = b.bed_counts[i] && live ? 1.0 : 0.0;
+    } else {
+      b.bed_weight[i] = b.speed[i] >= limit ? 1.0 : 0.0;
+    }
+  }
+}
+
 // The step's sums that need v(t + dt) and the contact flags; then the clock.
 void close_step(const Model& m, State& s, double sum_vx) {
   Pebbles& b = s.peb;
+  if (m.p.impact_energy == ImpactEnergy::MobileImpacts) weigh_bed_contacts(m, s);  // before the roll-over
   long long impacts = 0;
   std::uint8_t* __restrict on = b.on_bed.data();
   std::uint8_t* __restrict was = b.was_on_bed.data();

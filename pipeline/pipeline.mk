@@ -93,3 +93,4 @@ speed-error: $(addprefix study-,$(SPEED_STUDIES))
 	$(GNUPLOT) -e "out='$(OUT)'" figures/speed_error.gp
 	@echo "wrote $(OUT)/speed/ and $(OUT)/figures/speed_error.png"
 .PHONY: speed-error
+include pipeline/calibration.mk

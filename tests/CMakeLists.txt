@@ -15,6 +15,7 @@ bedload_test(test_friction_periodic physics test_friction_periodic.cpp)
 bedload_test(test_scene_run physics test_scene_run.cpp)
 bedload_test(test_neighbors physics test_neighbors.cpp)
 bedload_test(test_simd unit test_simd.cpp)
+bedload_test(test_readings physics test_readings.cpp)
 
 add_executable(test_fits test_fits.cpp)
 target_link_libraries(test_fits PRIVATE bedload_analysis bedload_engine GTest::gtest GTest::gtest_main)

@@ -1,0 +1,88 @@
+// bedload-score: readings of the model scored against the paper's findings.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "score.hpp"
+
+using nlohmann::json;
+
+int main(int argc, char** argv) {
+  std::vector<std::string> a(argv + 1, argv + argc);
+  if (a.empty() || a[0] == "--help") {
+    std::cout << "usage: bedload-score --findings FINDINGS.json [--md SCORE.md] [--dat DIR] NAME=RUNS_DIR ...\n"
+                 "Scores each reading's calibration runs (NAME=directory of *.summary.json) against the\n"
+                 "findings; prints the table (Markdown), writes it to --md, and with --dat writes\n"
+                 "DIR/NAME.dat (Theta sigma Q_s err Phi_E err C err) for figures/calibration.gp.\n"
+                 "Exit 0, or 2 on bad input.\n";
+    return a.empty() ? 2 : 0;
+  }
+  try {
+    std::string findings_path, md, dat;
+    std::vector<std::pair<std::string, std::string>> readings;
+    for (size_t i = 0; i < a.size(); ++i) {
+      auto next = [&]() -> std::string {
+        if (i + 1 >= a.size()) throw std::invalid_argument(a[i] + " needs a value");
+        return a[++i];
+      };
+      if (a[i] == "--findings") findings_path = next();
+      else if (a[i] == "--md") md = next();
+      else if (a[i] == "--dat") dat = next();
+      else {
+        const auto eq = a[i].find('=');
+        if (eq == std::string::npos || eq == 0) throw std::invalid_argument("expected NAME=RUNS_DIR, got '" + a[i] + "'");
+        readings.emplace_back(a[i].substr(0, eq), a[i].substr(eq + 1));
+      }
+    }
+    if (findings_path.empty()) throw std::invalid_argument("--findings is required");
+    if (readings.empty()) throw std::invalid_argument("no NAME=RUNS_DIR given");
+    std::ifstream fin(findings_path);
+    if (!fin) throw std::invalid_argument(findings_path + ": cannot open");
+    const json findings = json::parse(fin);
+    std::vector<analysis::ReadingScore> scores;
+    for (const auto& [name, dir] : readings) {
+      const analysis::Table t = analysis::read_summaries({dir});
+      for (const auto& s : t.skipped) std::cerr << "bedload-score: " << name << ": skipped " << s << "\n";
+      scores.push_back(analysis::summarise(name, analysis::score_reading(findings, t)));
+      if (!dat.empty()) {
+        std::filesystem::create_directories(dat);
+        std::vector<analysis::Run> runs = t.runs;
+        std::sort(runs.begin(), runs.end(), [](const auto& x, const auto& y) {
+          return x.theta != y.theta ? x.theta < y.theta : x.sigma_nominal < y.sigma_nominal;
+        });
+        std::ofstream o(dat + "/" + name + ".dat");
+        o << "# " << name << ": Theta sigma Q_s Q_s_err Phi_E Phi_E_err C C_err Q_s/Q_s(sigma 1) Phi_E/Phi_E(sigma 0.6)"
+             " (one block per Theta; NaN where the reference scene is missing)\n";
+        auto at = [&](double theta, double sigma) -> const analysis::Run* {
+          for (const auto& r : runs)
+            if (r.theta == theta && std::fabs(r.sigma_nominal - sigma) < 1e-9) return &r;
+          return nullptr;
+        };
+        double last = -1;
+        for (const auto& r : runs) {
+          if (last >= 0 && r.theta != last) o << "\n\n";
+          last = r.theta;
+          o << r.theta << " " << r.sigma_nominal << " " << r.q_s << " " << r.q_s_err << " " << r.phi_e << " "
+            << r.phi_e_err << " " << r.cover << " " << r.cover_err;
+          const analysis::Run* q1 = at(r.theta, 1.0);
+          const analysis::Run* p06 = at(r.theta, 0.6);
+          o << " " << (q1 && q1->q_s > 0 ? std::to_string(r.q_s / q1->q_s) : "NaN");
+          o << " " << (p06 && p06->phi_e > 0 ? std::to_string(r.phi_e / p06->phi_e) : "NaN") << "\n";
+        }
+      }
+    }
+    const std::string table = analysis::score_markdown(scores, findings);
+    std::cout << table;
+    if (!md.empty()) {
+      std::ofstream o(md);
+      o << "# Calibration: readings of the model against the paper's findings\n\n" << table;
+      if (!o) throw std::runtime_error("cannot write " + md);
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "bedload-score: error: " << e.what() << "\n";
+    return 2;
+  }
+}
