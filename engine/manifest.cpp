@@ -38,6 +38,7 @@ const std::vector<KeySpec>& manifest_keys() {
       {"flow.z0_over_radius", KeyType::Number, "0.0666666666666666667", 1e-6, 1, "-", "z0/R (paper z0 = R/15), Eq. 11", nullptr},
       {"flow.feedback", KeyType::Boolean, "true", 0, 0, "-", "V_f = 0 in slices where phi >= phi_b (Sect. 2.3)", nullptr},
       {"flow.feedback_counts_fixed", KeyType::Boolean, "false", 0, 0, "-", "roughness spheres count in phi (doc/model.md: mobile only)", nullptr},
+      {"flow.solid_fraction_shape", KeyType::Choice, "\"exact_caps\"", 0, 0, "-", "how a pebble's volume enters the slices' phi: exact_caps (the sphere's volume inside each slice) or column (spread evenly over its height 2R); Sect. 2.3 says 'average solid fraction in slices'", "exact_caps|column"},
       {"flow.log_origin", KeyType::Choice, "\"bedrock\"", 0, 0, "-", "origin of the Eq. 11 log law: bedrock (z from the plane z = 0, the paper's text) or bed_surface (from the top of the highest slice with phi >= phi_b, less flow.log_origin_depth; beyond the text, doc/model.md)", "bedrock|bed_surface"},
       {"flow.log_origin_depth", KeyType::Number, "0", 0, 10, "R", "bed_surface: the origin lies this far (in R) below the top of the dense region", nullptr},
       {"flow.phi_b", KeyType::Number, "0.5", 0, 1, "-", "solid-fraction threshold phi_b", nullptr},
@@ -240,6 +241,7 @@ Params params_from_resolved(const json& r, const std::string& origin) {
   p.feedback = flag("flow.feedback");
   p.feedback_counts_fixed = flag("flow.feedback_counts_fixed");
   p.phi_b = num("flow.phi_b");
+  p.phi_shape = r.at("flow.solid_fraction_shape").get<std::string>() == "column" ? PhiShape::Column : PhiShape::ExactCaps;
   p.log_origin = r.at("flow.log_origin").get<std::string>() == "bed_surface" ? LogOrigin::BedSurface : LogOrigin::Bedrock;
   p.log_origin_depth = num("flow.log_origin_depth");
   p.slice_over_radius = num("flow.slice_over_radius");

@@ -15,6 +15,12 @@ enum class DampingMode {
   Literal              // the paper's printed Gamma (contact.damping), whatever e it gives
 };
 
+// How a pebble's volume is shared among the slices of Sect. 2.3.
+enum class PhiShape {
+  ExactCaps,  // the exact volume of the sphere inside each slice
+  Column      // its volume spread evenly over its height 2R
+};
+
 // Where the log law of Eq. 11 starts.
 enum class LogOrigin {
   Bedrock,    // z measured from the plane z = 0 (the paper's text)
@@ -53,6 +59,7 @@ struct Params {
   bool feedback = true;            // V_f = 0 in slices where phi >= phi_b
   bool feedback_counts_fixed = false;  // roughness spheres count in phi
   double phi_b = 0;                // solid-fraction threshold
+  PhiShape phi_shape = PhiShape::ExactCaps;
   LogOrigin log_origin = LogOrigin::Bedrock;
   double log_origin_depth = 0;     // R units, below the top of the dense region
   double slice_over_radius = 0;    // slice height / R

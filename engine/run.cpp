@@ -76,6 +76,7 @@ json derived_json(const Params& p, const Derived& d) {
           {"roughness_centre_z_m", d.z_roughness},
           {"damping_mode", damping_mode_name(p.damping_mode)},
           {"impact_energy", impact_energy_name(p.impact_energy)},
+          {"solid_fraction_shape", p.phi_shape == PhiShape::Column ? "column" : "exact_caps"},
           {"log_origin", p.log_origin == LogOrigin::BedSurface ? "bed_surface" : "bedrock"},
           {"pebble_pebble", contact(d.pebble_pebble)},
           {"pebble_sphere", contact(d.pebble_sphere)},

@@ -45,7 +45,9 @@ void advance(const Model& m, State& s, long long count);
 void kick_drift(const Model& m, State& s);
 void update_solid_fraction(const Model& m, State& s);   // when a mask could have flipped
 void compute_solid_fraction(const Model& m, State& s);  // always (the exact update itself)
-void body_forces(const Model& m, State& s);     // weight, drag, viscous torque, plane contacts
+void forces(const Model& m, State& s);          // neighbours, solid fraction and every force at the new positions
+void body_forces(const Model& m, State& s);     // weight, drag, viscous torque, then plane_forces
+void plane_forces(const Model& m, State& s);    // pebble-plane contacts
 void pair_forces(const Model& m, State& s);     // pebble-pebble contacts
 void bedrock_forces(const Model& m, State& s);  // pebble-roughness contacts
 void final_kick(const Model& m, State& s);      // also accumulates the step's momentum, advances the clock

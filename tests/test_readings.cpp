@@ -119,3 +119,31 @@ TEST(Fluid, LogOriginFollowsTheTopOfTheDenseRegion) {
     EXPECT_NEAR(s.flow.at(expected + 0.05), log_profile(0.05, m.d.u_star, p.kappa, m.d.z0), 1e-4);
   }
 }
+
+TEST(Fluid, ColumnSolidFractionSpreadsEachPebbleOverItsHeight) {
+  // a flat square monolayer at z = R: with exact caps the middle slice reads
+  // about sigma (the equator's area fraction); as columns every slice the
+  // layer spans reads (2/3) sigma, and both hold the layer's whole volume
+  std::vector<Body> layer;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 10; ++j) layer.push_back({0.05 + 0.1 * i, 0.05 + 0.1 * j, 0.0500001});
+  const double sigma = 200 * M_PI * 0.05 * 0.05 / 2.0;
+  double total[2] = {0, 0}, peak[2] = {0, 0};
+  int idx = 0;
+  for (const char* shape : {"exact_caps", "column"}) {
+    Params p = vacuum_params({{"flow.feedback", true}, {"flow.solid_fraction_shape", shape}, {"flow.shields", 0.05},
+                              {"fluid.density", 1000.0}, {"gravity", 9.8}});
+    const Model m = model_of(p);
+    State s = custom_state(m, layer);
+    for (double v : s.phi) {
+      total[idx] += v * 2.0 * 1.0 * m.d.slice;
+      peak[idx] = std::max(peak[idx], v);
+    }
+    ++idx;
+  }
+  const double volume = 200 * 4.0 / 3.0 * M_PI * 0.05 * 0.05 * 0.05;
+  EXPECT_NEAR(total[0], volume, 1e-9 * volume);
+  EXPECT_NEAR(total[1], volume, 1e-9 * volume);
+  EXPECT_NEAR(peak[0], sigma, 0.01 * sigma);              // 1 - (h/R)^2 averaged over the middle slice: 0.993
+  EXPECT_NEAR(peak[1], 2.0 / 3.0 * sigma, 1e-9 * sigma);  // every slice the column fills
+}
