@@ -4,6 +4,10 @@
 
 BUILD    ?= build
 JOBS     ?= $(shell nproc 2>/dev/null || echo 2)
+# every core by default: independent runs go in parallel unless -j was given
+ifeq ($(filter -j% j%,$(MAKEFLAGS)),)
+MAKEFLAGS += -j$(JOBS)
+endif
 BEDLOAD  := $(BUILD)/engine/bedload
 FIT      := $(BUILD)/analysis/bedload-fit
 CHECK    := $(BUILD)/analysis/bedload-check
@@ -76,8 +80,8 @@ bench: deps-bench
 	@command -v gnuplot > /dev/null && gnuplot -e 'out="$(OUT)"' figures/bench_scaling.gp && echo "figure: $(OUT)/figures/bench_scaling.png" || true
 
 keys-table: build
-	@python3 -c 'import re,subprocess,sys; t=open("README.md").read(); k=subprocess.check_output(["$(BEDLOAD)","keys","--markdown"]).decode(); a="<!-- keys:begin -->\n"; b="<!-- keys:end -->"; i=t.index(a)+len(a); j=t.index(b); open("README.md","w").write(t[:i]+k+t[j:])'
-	@echo "README.md key table regenerated"
+	@python3 -c 'import re,subprocess,sys; t=open("doc/manifest.md").read(); k=subprocess.check_output(["$(BEDLOAD)","keys","--markdown"]).decode(); a="<!-- keys:begin -->\n"; b="<!-- keys:end -->"; i=t.index(a)+len(a); j=t.index(b); open("doc/manifest.md","w").write(t[:i]+k+t[j:])'
+	@echo "doc/manifest.md key table regenerated"
 
 clean:
 	rm -rf $(BUILD) out

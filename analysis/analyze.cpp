@@ -2,6 +2,8 @@
 // sigma (for laws in Theta) and by Theta (for laws in sigma).
 #include "analyze.hpp"
 
+#include <map>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -76,6 +78,15 @@ Output analyze(const Table& t, const Options& opt) {
   json inputs = json::array();
   for (const auto& r : t.runs) inputs.push_back({{"file", r.file}, {"fnv1a64", r.hash}});
   doc["inputs"] = inputs;
+  {
+    std::map<std::string, int> readings, engines;
+    for (const auto& r : t.runs) {
+      ++readings[r.reading.empty() ? "(not recorded)" : r.reading];
+      ++engines[r.engine.empty() ? "(not recorded)" : r.engine];
+    }
+    doc["readings"] = readings;  // reading -> number of runs
+    doc["engines"] = engines;    // engine version -> number of runs
+  }
   doc["skipped_inputs"] = t.skipped;
   doc["fits"] = json::array();
   doc["families"] = json::array();

@@ -46,6 +46,17 @@ int main(int argc, char** argv) {
     if (!bin) throw std::invalid_argument(bands_path + ": cannot open");
     const json bands = json::parse(bin, nullptr, true, true);
     const auto rows = analysis::check_bands(bands, fits);
+    // which readings of the model and which engines made the runs behind the fits
+    std::string used;
+    for (const auto& [study, f] : fits) {
+      for (const char* what : {"readings", "engines"}) {
+        if (!f.contains(what)) continue;
+        used += std::string("\n\n") + (what[0] == 'r' ? "Model reading" : "Engine") + " of the `" + study + "` runs:";
+        for (auto it = f.at(what).begin(); it != f.at(what).end(); ++it)
+          used += "\n- " + it.key() + " (" + std::to_string(it.value().get<int>()) + " runs)";
+      }
+    }
+    preamble += used;
     std::ofstream(report) << analysis::report_markdown(rows, title, preamble + (bands.contains("source") ? "\n\nBands: " + bands["source"].get<std::string>() : ""));
     int bad = 0;
     for (const auto& r : rows) {

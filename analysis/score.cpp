@@ -167,6 +167,16 @@ ReadingScore summarise(const std::string& name, std::vector<ScoreRow> rows) {
   return s;
 }
 
+double median_abs_score(const ReadingScore& r) {
+  std::vector<double> a;
+  for (const auto& row : r.rows)
+    if (row.verdict != "missing") a.push_back(std::fabs(row.score));
+  if (a.empty()) return NAN;
+  std::sort(a.begin(), a.end());
+  const size_t n = a.size();
+  return n % 2 ? a[n / 2] : 0.5 * (a[n / 2 - 1] + a[n / 2]);
+}
+
 namespace {
 std::string num(double v) {
   char b[32];
@@ -207,6 +217,8 @@ std::string score_markdown(const std::vector<ReadingScore>& readings, const json
   o << "| **in band / out / undetermined / missing** | | |";
   for (const auto& r : readings)
     o << " " << r.in_band << " / " << r.out << " / " << r.undetermined << " / " << r.missing << " |";
+  o << "\n| **median abs(score)** | | |";
+  for (const auto& r : readings) o << " " << num(median_abs_score(r)) << " |";
   o << "\n";
   return o.str();
 }

@@ -35,6 +35,8 @@ struct ReadingScore {
   int in_band = 0, out = 0, undetermined = 0, missing = 0;
 };
 ReadingScore summarise(const std::string& name, std::vector<ScoreRow> rows);
+// The median of |score| over the findings that could be computed (a tie-break between readings).
+double median_abs_score(const ReadingScore& r);
 
 // One table: findings down, readings across (value, score), and a total line.
 std::string score_markdown(const std::vector<ReadingScore>& readings, const nlohmann::json& findings);

@@ -52,6 +52,11 @@ Run run_from_summary(const json& j, const std::string& file) {
   r.rho_w = number(p, "fluid.density", file);
   r.radius = number(p, "pebble.radius", file);
   r.sigma = number(j.at("derived"), "sigma_actual", file);
+  if (j.at("derived").contains("reading")) r.reading = j.at("derived").at("reading").get<std::string>();
+  if (j.contains("provenance")) {
+    const json& pv = j.at("provenance");
+    r.engine = pv.value("version", std::string("?")) + " (" + pv.value("git_describe", std::string("?")) + ")";
+  }
   mean_of(j, "Q_s", file, r.q_s, r.q_s_err);
   mean_of(j, "Phi_E", file, r.phi_e, r.phi_e_err);
   mean_of(j, "cover", file, r.cover, r.cover_err);

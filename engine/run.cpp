@@ -57,6 +57,24 @@ void check_finite(const State& s) {
   }
 }
 
+// The reading of the paper's model a run used, in one line (doc/model.md).
+std::string reading_text(const Params& p) {
+  char b[512];
+  std::snprintf(b, sizeof b,
+                "damping %s (e %.3g); friction mu %.3g, G %.4g kg/s; phi %s, phi_b %.3g, slices R/%.3g; "
+                "log law from %s%s; Phi_E %s%s; cover: < %.3g x fastest or < %.3g m/s",
+                damping_mode_name(p.damping_mode), p.restitution, p.friction, p.tangential_damping,
+                p.phi_shape == PhiShape::Column ? "column" : "exact_caps", p.phi_b, 1.0 / p.slice_over_radius,
+                p.log_origin == LogOrigin::BedSurface ? "bed_surface" : "bedrock",
+                p.log_origin == LogOrigin::BedSurface ? (" - " + std::to_string(p.log_origin_depth) + " R").c_str() : "",
+                impact_energy_name(p.impact_energy),
+                p.impact_energy == ImpactEnergy::MobileImpacts
+                    ? (p.impact_duration > 0 ? (" over " + std::to_string(p.impact_duration) + " T_coll").c_str() : " (whole contacts)")
+                    : "",
+                p.cover_threshold, p.cover_speed_floor);
+  return b;
+}
+
 json derived_json(const Params& p, const Derived& d) {
   auto contact = [&](const ContactType& c) {
     return json{{"mass_eff_kg", c.mass_eff}, {"gamma_kg_per_s", c.gamma},
@@ -78,6 +96,7 @@ json derived_json(const Params& p, const Derived& d) {
           {"impact_energy", impact_energy_name(p.impact_energy)},
           {"solid_fraction_shape", p.phi_shape == PhiShape::Column ? "column" : "exact_caps"},
           {"log_origin", p.log_origin == LogOrigin::BedSurface ? "bed_surface" : "bedrock"},
+          {"reading", reading_text(p)},
           {"pebble_pebble", contact(d.pebble_pebble)},
           {"pebble_sphere", contact(d.pebble_sphere)},
           {"pebble_plane", contact(d.pebble_plane)},

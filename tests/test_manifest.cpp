@@ -91,9 +91,9 @@ TEST(Manifest, OverrideWinsAndIsValidated) {
   EXPECT_THROW(resolve_manifest(bad, "m"), ManifestError);
 }
 
-TEST(Manifest, ReadmeKeyTableMatchesTheCode) {
-  std::ifstream in(BEDLOAD_SOURCE_DIR "/README.md");
-  ASSERT_TRUE(in) << "README.md not found";
+TEST(Manifest, DocKeyTableMatchesTheCode) {
+  std::ifstream in(BEDLOAD_SOURCE_DIR "/doc/manifest.md");
+  ASSERT_TRUE(in) << "doc/manifest.md not found";
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string text = ss.str();
@@ -101,5 +101,5 @@ TEST(Manifest, ReadmeKeyTableMatchesTheCode) {
   ASSERT_NE(a, std::string::npos);
   ASSERT_NE(b, std::string::npos);
   const std::string table = text.substr(a + 20, b - a - 20);
-  EXPECT_EQ(table, keys_markdown()) << "regenerate with: build/engine/bedload keys --markdown";
+  EXPECT_EQ(table, keys_markdown()) << "regenerate with: make keys-table";
 }
