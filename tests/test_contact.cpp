@@ -89,11 +89,21 @@ TEST(Contact, PebblePairImpactMatchesEq9InEveryDampingMode) {
   }
 }
 
-TEST(Contact, DefaultModeGivesPaperRestitutionAtBedrock) {
+TEST(Contact, DefaultModeGivesEveryContactTheCalibratedRestitution) {
+  // the default (doc/model.md, chosen by the calibration score): e = 0.1 for every contact type
   const Derived d = derive(vacuum_params());
+  for (const ContactType* c : {&d.pebble_plane, &d.pebble_sphere, &d.pebble_pebble})
+    EXPECT_NEAR(c->restitution, 0.1, 1e-12);
+  // Eq. 9 inverted: Gamma = 2 sqrt(m* k) zeta, zeta = -ln e / sqrt(pi^2 + ln^2 e)
+  const double zeta = -std::log(0.1) / std::sqrt(M_PI * M_PI + std::log(0.1) * std::log(0.1));
+  EXPECT_NEAR(d.pebble_plane.gamma, 2 * std::sqrt(1.309 * 2e8) * zeta, 0.01 * d.pebble_plane.gamma);
+}
+
+TEST(Contact, BedrockRestitutionModeGivesThePapersEAtBedrock) {
+  const Derived d = derive(vacuum_params({{"contact.damping_mode", "bedrock_restitution"}, {"contact.restitution", 0.3}}));
   EXPECT_NEAR(d.pebble_plane.restitution, 0.3, 1e-12);
-  EXPECT_NEAR(d.pebble_plane.gamma, 1.158e4, 5.0);        // MODEL.md
-  EXPECT_NEAR(d.pebble_plane.duration, 2.72e-4, 0.01e-4);  // MODEL.md
+  EXPECT_NEAR(d.pebble_plane.gamma, 1.158e4, 5.0);        // doc/model.md
+  EXPECT_NEAR(d.pebble_plane.duration, 2.72e-4, 0.01e-4);  // doc/model.md
   EXPECT_NEAR(d.pebble_pebble.restitution, 0.16, 0.005);
 }
 
