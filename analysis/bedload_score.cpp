@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
           return x.theta != y.theta ? x.theta < y.theta : x.sigma_nominal < y.sigma_nominal;
         });
         std::ofstream o(dat + "/" + name + ".dat");
-        o << "# " << name << ": Theta sigma Q_s Q_s_err Phi_E Phi_E_err C C_err Q_s/Q_s(sigma 1) Phi_E/Phi_E(sigma 0.6)"
+        o << "# " << name << ": Theta sigma Q_s Q_s_err Phi_E Phi_E_err C C_err Q_s/Q_s(sigma 1) Phi_E/max Phi_E(sigma 0.3, 0.6)"
              " (one block per Theta; NaN where the reference scene is missing)\n";
         auto at = [&](double theta, double sigma) -> const analysis::Run* {
           for (const auto& r : runs)
@@ -68,8 +68,10 @@ int main(int argc, char** argv) {
             << r.phi_e_err << " " << r.cover << " " << r.cover_err;
           const analysis::Run* q1 = at(r.theta, 1.0);
           const analysis::Run* p06 = at(r.theta, 0.6);
+          const analysis::Run* p03 = at(r.theta, 0.3);
+          const double peak = std::max(p06 ? p06->phi_e : 0.0, p03 ? p03->phi_e : 0.0);
           o << " " << (q1 && q1->q_s > 0 ? std::to_string(r.q_s / q1->q_s) : "NaN");
-          o << " " << (p06 && p06->phi_e > 0 ? std::to_string(r.phi_e / p06->phi_e) : "NaN") << "\n";
+          o << " " << (peak > 0 ? std::to_string(r.phi_e / peak) : "NaN") << "\n";
         }
       }
     }
