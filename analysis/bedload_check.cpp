@@ -12,7 +12,8 @@ int main(int argc, char** argv) {
   if (a.empty() || a[0] == "--help") {
     std::cout << "usage: bedload-check --bands BANDS.json --report REPORT.md [--title T] [--strict]\n"
                  "                     STUDY=FITS.json ...\n"
-                 "Compares fitted values with the bands; writes the report. Exit 0, or 1 with\n"
+                 "Compares fitted values with the bands; writes the report. A value whose standard\n"
+                 "error is wider than its band is 'undetermined', counted apart. Exit 0, or 1 with\n"
                  "--strict when an item fails or is missing; 2 on bad input.\n";
     return a.empty() ? 2 : 0;
   }
@@ -58,13 +59,14 @@ int main(int argc, char** argv) {
     }
     preamble += used;
     std::ofstream(report) << analysis::report_markdown(rows, title, preamble + (bands.contains("source") ? "\n\nBands: " + bands["source"].get<std::string>() : ""));
-    int bad = 0;
+    int bad = 0, passed = 0;
     for (const auto& r : rows) {
       std::cerr << "bedload-check: " << r.verdict << " " << r.id << " = " << r.value << " +- " << r.stderr_
                 << (r.band_text.empty() ? "" : " band " + r.band_text) << (r.detail.empty() ? "" : " (" + r.detail + ")") << "\n";
-      bad += r.verdict != "pass";
+      bad += r.verdict == "FAIL" || r.verdict == "missing";
+      passed += r.verdict == "pass";
     }
-    std::cerr << "bedload-check: " << rows.size() - bad << "/" << rows.size() << " pass -> " << report << "\n";
+    std::cerr << "bedload-check: " << passed << "/" << rows.size() << " pass, " << bad << " fail or missing -> " << report << "\n";
     return strict && bad ? 1 : 0;
   } catch (const std::exception& e) {
     std::cerr << "bedload-check: error: " << e.what() << "\n";

@@ -12,7 +12,7 @@ using nlohmann::json;
 int main(int argc, char** argv) {
   std::vector<std::string> a(argv + 1, argv + argc);
   if (a.empty() || a[0] == "--help") {
-    std::cout << "usage: bedload-score --findings FINDINGS.json [--md SCORE.md] [--dat DIR] NAME=RUNS_DIR ...\n"
+    std::cout << "usage: bedload-score --findings FINDINGS.json [--md SCORE.md] [--title T] [--dat DIR] NAME=DIR[,DIR...] ...\n"
                  "Scores each reading's calibration runs (NAME=directory of *.summary.json) against the\n"
                  "findings; prints the table (Markdown), writes it to --md, and with --dat writes\n"
                  "DIR/NAME.dat (Theta sigma Q_s err Phi_E err C err) for figures/calibration.gp.\n"
@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
     return a.empty() ? 2 : 0;
   }
   try {
-    std::string findings_path, md, dat;
+    std::string findings_path, md, dat, title = "Calibration: readings of the model against the paper's findings";
     std::vector<std::pair<std::string, std::string>> readings;
     for (size_t i = 0; i < a.size(); ++i) {
       auto next = [&]() -> std::string {
@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
       if (a[i] == "--findings") findings_path = next();
       else if (a[i] == "--md") md = next();
       else if (a[i] == "--dat") dat = next();
+      else if (a[i] == "--title") title = next();
       else {
         const auto eq = a[i].find('=');
         if (eq == std::string::npos || eq == 0) throw std::invalid_argument("expected NAME=RUNS_DIR, got '" + a[i] + "'");
@@ -43,7 +44,13 @@ int main(int argc, char** argv) {
     const json findings = json::parse(fin);
     std::vector<analysis::ReadingScore> scores;
     for (const auto& [name, dir] : readings) {
-      const analysis::Table t = analysis::read_summaries({dir});
+      std::vector<std::string> dirs;  // NAME=DIR1,DIR2: one reading's runs from several folders
+      for (size_t a0 = 0, c; a0 <= dir.size(); a0 = c + 1) {
+        c = dir.find(',', a0);
+        if (c == std::string::npos) c = dir.size();
+        if (c > a0) dirs.push_back(dir.substr(a0, c - a0));
+      }
+      const analysis::Table t = analysis::read_summaries(dirs);
       for (const auto& s : t.skipped) std::cerr << "bedload-score: " << name << ": skipped " << s << "\n";
       scores.push_back(analysis::summarise(name, analysis::score_reading(findings, t)));
       if (!dat.empty()) {
@@ -79,7 +86,7 @@ int main(int argc, char** argv) {
     std::cout << table;
     if (!md.empty()) {
       std::ofstream o(md);
-      o << "# Calibration: readings of the model against the paper's findings\n\n" << table;
+      o << "# " << title << "\n\n" << table;
       if (!o) throw std::runtime_error("cannot write " + md);
     }
     return 0;

@@ -76,11 +76,20 @@ std::vector<CheckRow> check_bands(const json& bands, const std::map<std::string,
       const double lo = item["band"][0], hi = item["band"][1];
       r.band_text = "[" + g(lo) + ", " + g(hi) + "]";
       r.verdict = (r.value >= lo && r.value <= hi) ? "pass" : "FAIL";
+      // a value whose error is wider than the band says nothing either way
+      if (r.stderr_ > 0.5 * (hi - lo)) {
+        r.verdict = "undetermined";
+        r.detail = "standard error " + g(r.stderr_) + " wider than the band's half-width " + g(0.5 * (hi - lo));
+      }
     } else {
       const double pe = item.at("paper_error");
       const double tol = 3 * std::sqrt(pe * pe + r.stderr_ * r.stderr_);
       r.band_text = g(r.paper) + " ± " + g(tol) + " (3σ combined)";
       r.verdict = std::fabs(r.value - r.paper) <= tol ? "pass" : "FAIL";
+      if (r.stderr_ > 3 * pe) {
+        r.verdict = "undetermined";
+        r.detail = "standard error " + g(r.stderr_) + " more than 3 x the paper's error " + g(pe);
+      }
     }
     if (item.contains("band_why")) r.detail += (r.detail.empty() ? "" : "; ") + item["band_why"].get<std::string>();
     rows.push_back(r);
@@ -90,11 +99,14 @@ std::vector<CheckRow> check_bands(const json& bands, const std::map<std::string,
 
 std::string report_markdown(const std::vector<CheckRow>& rows, const std::string& title,
                             const std::string& preamble) {
-  int pass = 0, fail = 0, missing = 0;
-  for (const auto& r : rows) (r.verdict == "pass" ? pass : r.verdict == "FAIL" ? fail : missing)++;
+  int pass = 0, fail = 0, undetermined = 0, missing = 0;
+  for (const auto& r : rows)
+    (r.verdict == "pass" ? pass : r.verdict == "FAIL" ? fail : r.verdict == "undetermined" ? undetermined : missing)++;
   std::ostringstream s;
   s << "# " << title << "\n\n" << preamble << "\n\n";
-  s << "**" << pass << " pass, " << fail << " fail, " << missing << " missing** (of " << rows.size() << ")\n\n";
+  s << "**" << pass << " pass, " << fail << " fail, " << undetermined << " undetermined, " << missing
+    << " missing** (of " << rows.size() << "; undetermined: our standard error is wider than the band, so the "
+       "value neither passes nor fails)\n\n";
   s << "| id | quantity | paper | ours | band | verdict | study | source | note |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     s << "| " << r.id << " | " << r.what << " | " << (std::isfinite(r.paper) ? g(r.paper) : "—") << " | ";
