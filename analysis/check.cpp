@@ -76,8 +76,10 @@ std::vector<CheckRow> check_bands(const json& bands, const std::map<std::string,
       const double lo = item["band"][0], hi = item["band"][1];
       r.band_text = "[" + g(lo) + ", " + g(hi) + "]";
       r.verdict = (r.value >= lo && r.value <= hi) ? "pass" : "FAIL";
-      // a value whose error is wider than the band says nothing either way
-      if (r.stderr_ > 0.5 * (hi - lo)) {
+      // a value whose error is wider than the band says nothing either way,
+      // unless it lies more than two of its errors outside the band
+      const double outside = r.value < lo ? lo - r.value : (r.value > hi ? r.value - hi : 0.0);
+      if (r.stderr_ > 0.5 * (hi - lo) && !(outside > 2 * r.stderr_)) {
         r.verdict = "undetermined";
         r.detail = "standard error " + g(r.stderr_) + " wider than the band's half-width " + g(0.5 * (hi - lo));
       }
@@ -86,7 +88,7 @@ std::vector<CheckRow> check_bands(const json& bands, const std::map<std::string,
       const double tol = 3 * std::sqrt(pe * pe + r.stderr_ * r.stderr_);
       r.band_text = g(r.paper) + " ± " + g(tol) + " (3σ combined)";
       r.verdict = std::fabs(r.value - r.paper) <= tol ? "pass" : "FAIL";
-      if (r.stderr_ > 3 * pe) {
+      if (r.stderr_ > 3 * pe && !(std::fabs(r.value - r.paper) - 3 * pe > 2 * r.stderr_)) {
         r.verdict = "undetermined";
         r.detail = "standard error " + g(r.stderr_) + " more than 3 x the paper's error " + g(pe);
       }

@@ -147,7 +147,9 @@ std::vector<ScoreRow> score_reading(const json& findings, const Table& runs) {
     const double down = band_score(std::max(row.value - row.err, row.log ? row.value * 1e-3 : -INFINITY), row.paper,
                                    row.lo, row.hi, row.log);
     row.err_score = 0.5 * std::fabs(up - down);
-    if (row.err_score > 1) row.verdict = "undetermined";
+    // undetermined: the error is wider than the band, and the value is not
+    // more than two errors outside it
+    if (row.err_score > 1 && std::fabs(row.score) - 1 <= 2 * row.err_score) row.verdict = "undetermined";
     else row.verdict = std::fabs(row.score) <= 1 ? "in band" : "out";
     rows.push_back(row);
   }
