@@ -9,7 +9,7 @@
 
 namespace laws {
 
-// Physical constants of the paper's scene (MODEL.md); the tool reads them
+// Physical constants of the paper's scene (doc/model.md); the tool reads them
 // from the summaries' parameters where present.
 struct Scene {
   double rho_s = 2500, rho_w = 1000, g = 9.8, radius = 0.05;

@@ -1,4 +1,4 @@
-// Scene construction (MODEL.md, Scene).
+// Scene construction (doc/model.md, Scene).
 #include "scene.hpp"
 
 #include <cmath>

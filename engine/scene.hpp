@@ -1,5 +1,5 @@
 // Initial state: roughness spheres by random sequential addition from the
-// seed, pebbles at rest on a lattice (MODEL.md, Scene).
+// seed, pebbles at rest on a lattice (doc/model.md, Scene).
 #pragma once
 
 #include <cstdint>

@@ -107,7 +107,7 @@ TEST(Contact, BedrockRestitutionModeGivesThePapersEAtBedrock) {
   EXPECT_NEAR(d.pebble_pebble.restitution, 0.16, 0.005);
 }
 
-TEST(Contact, LiteralPaperDampingGivesTheRestitutionMODELmdQuotes) {
+TEST(Contact, LiteralPaperDampingGivesTheRestitutionDocModelQuotes) {
   const Derived d = derive(vacuum_params({{"contact.damping_mode", "literal"}}));
   EXPECT_NEAR(d.pebble_plane.restitution, 0.085, 0.001);
   EXPECT_NEAR(d.pebble_pebble.restitution, 0.0035, 0.0005);
