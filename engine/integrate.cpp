@@ -104,9 +104,7 @@ double momentum_sum(int n, VxOf vx_of) {
 void weigh_bed_contacts(const Model& m, State& s) {
   Pebbles& b = s.peb;
   const int n = b.n;
-  double vmax = 0;
-  for (int i = 0; i < n; ++i) vmax = std::max(vmax, b.speed[i]);
-  const double limit = static_speed_limit(m.p, vmax);
+  const double limit = static_speed_limit_now(m.p, b);
   // the steps of impact_duration collision times, plus the step in which the contact ends
   const long long span =
       m.p.impact_duration > 0

@@ -36,6 +36,12 @@ Model make_model(const Params& p) {
   return m;
 }
 
+double static_speed_limit_now(const Params& p, const Pebbles& b) {
+  double vmax = 0;
+  for (int i = 0; i < b.n; ++i) vmax = std::max(vmax, b.speed[i]);
+  return static_speed_limit(p, vmax);
+}
+
 void prepare_state(const Model& m, State& s) {
   const Params& p = m.p;
   s.grid = make_neighbor_grid(p, s.bed);
@@ -65,9 +71,7 @@ void prepare_state(const Model& m, State& s) {
   b.was_on_bed = b.on_bed;
   if (p.impact_energy == ImpactEnergy::MobileImpacts) {
     // contacts present at the start count only if their pebble is mobile now
-    double vmax = 0;
-    for (int i = 0; i < b.n; ++i) vmax = std::max(vmax, b.speed[i]);
-    const double limit = static_speed_limit(p, vmax);
+    const double limit = static_speed_limit_now(p, b);
     for (int i = 0; i < b.n; ++i) {
       b.bed_weight[i] = b.speed[i] >= limit ? 1.0 : 0.0;
       b.bed_counts[i] = b.bed_weight[i] > 0;

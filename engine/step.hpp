@@ -30,6 +30,9 @@ struct Model {
 
 Model make_model(const Params& p);
 
+// Eq. 18's static rule applied to the predicted speeds now: a pebble slower than this is static.
+double static_speed_limit_now(const Params& p, const Pebbles& b);
+
 // Builds neighbour structures, the static solid fraction and the initial forces.
 void prepare_state(const Model& m, State& s);
 
