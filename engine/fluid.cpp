@@ -20,24 +20,20 @@ void FlowProfile::set_origin(double zd, const std::vector<std::uint8_t>& flowing
   speed[nodes] = speed[nodes + 1] = speed[nodes - 1];
 }
 
-void FlowProfile::setup(double height, double slice_, double u_star_, double kappa_, double z0_) {
-  u_star = u_star_; kappa = kappa_; z0 = z0_; slice = slice_; origin = 0;
-  const double slice = slice_, u_star = u_star_, kappa = kappa_, z0 = z0_;
-  const double dz = slice / kNodes;
-  inv_dz = 1.0 / dz;
-  const int slices = static_cast<int>(std::ceil(height / slice)) + 1;
-  nodes = static_cast<long>(slices) * (kNodes + 1);
+void FlowProfile::setup(double height, double slice_height, double shear_velocity, double von_karman,
+                        double roughness) {
+  u_star = shear_velocity; kappa = von_karman; z0 = roughness; slice = slice_height;
+  inv_dz = kNodes / slice;
+  const long slices = static_cast<long>(std::ceil(height / slice)) + 1;
+  nodes = slices * (kNodes + 1);
   log_speed.assign(nodes + 2, 0.0);
-  for (int k = 0; k < slices; ++k)
-    for (int j = 0; j <= kNodes; ++j)
-      log_speed[k * (kNodes + 1) + j] = log_profile(k * slice + j * dz, u_star, kappa, z0);
-  log_speed[nodes] = log_speed[nodes + 1] = log_speed[nodes - 1];
+  speed.assign(nodes + 2, 0.0);
   // node i = floor(z / dz) is interpolated towards node i + 1 while i + i / kNodes + 1
   // is a table node; from the first i where it is not, V_f is the last node's
   long i_max = 0;
   while ((i_max + 1) + ((i_max + 1) >> kShift) + 1 <= nodes - 1) ++i_max;
   s_limit = static_cast<double>(i_max + 1);
-  speed = log_speed;
+  set_origin(0.0, {});  // the log law from z = 0, every slice flowing
 }
 
 }  // namespace bedload

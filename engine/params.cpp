@@ -43,6 +43,9 @@ double shields_of(double u_star, double rho_w, double rho_s, double g, double ra
   return rho_w * u_star * u_star / (2.0 * (rho_s - rho_w) * g * radius);
 }
 
+const char* phi_shape_name(PhiShape s) { return s == PhiShape::Column ? "column" : "exact_caps"; }
+const char* log_origin_name(LogOrigin o) { return o == LogOrigin::BedSurface ? "bed_surface" : "bedrock"; }
+
 const char* impact_energy_name(ImpactEnergy e) {
   return e == ImpactEnergy::MobileImpacts ? "mobile_impacts" : "all_contacts";
 }

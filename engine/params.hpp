@@ -138,6 +138,8 @@ double stable_dt_bound(const Params& p, const Derived& d);
 
 const char* damping_mode_name(DampingMode m);
 const char* impact_energy_name(ImpactEnergy e);
+const char* phi_shape_name(PhiShape s);
+const char* log_origin_name(LogOrigin o);
 
 // Eq. 18's static rule: slower than threshold x the largest speed, or than the floor.
 inline double static_speed_limit(const Params& p, double max_speed) {

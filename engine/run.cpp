@@ -64,8 +64,7 @@ std::string reading_text(const Params& p) {
                 "damping %s (e %.3g); friction mu %.3g, G %.4g kg/s; phi %s, phi_b %.3g, slices R/%.3g; "
                 "log law from %s%s; Phi_E %s%s; cover: < %.3g x fastest or < %.3g m/s",
                 damping_mode_name(p.damping_mode), p.restitution, p.friction, p.tangential_damping,
-                p.phi_shape == PhiShape::Column ? "column" : "exact_caps", p.phi_b, 1.0 / p.slice_over_radius,
-                p.log_origin == LogOrigin::BedSurface ? "bed_surface" : "bedrock",
+                phi_shape_name(p.phi_shape), p.phi_b, 1.0 / p.slice_over_radius, log_origin_name(p.log_origin),
                 p.log_origin == LogOrigin::BedSurface ? (" - " + std::to_string(p.log_origin_depth) + " R").c_str() : "",
                 impact_energy_name(p.impact_energy),
                 p.impact_energy == ImpactEnergy::MobileImpacts
@@ -94,8 +93,8 @@ json derived_json(const Params& p, const Derived& d) {
           {"roughness_centre_z_m", d.z_roughness},
           {"damping_mode", damping_mode_name(p.damping_mode)},
           {"impact_energy", impact_energy_name(p.impact_energy)},
-          {"solid_fraction_shape", p.phi_shape == PhiShape::Column ? "column" : "exact_caps"},
-          {"log_origin", p.log_origin == LogOrigin::BedSurface ? "bed_surface" : "bedrock"},
+          {"solid_fraction_shape", phi_shape_name(p.phi_shape)},
+          {"log_origin", log_origin_name(p.log_origin)},
           {"reading", reading_text(p)},
           {"pebble_pebble", contact(d.pebble_pebble)},
           {"pebble_sphere", contact(d.pebble_sphere)},
