@@ -30,7 +30,8 @@ usage:
               [--out F.json] [--table F.dat]
 
 Directories are searched for *.summary.json. Runs whose status is not
-"completed" are skipped and listed. Every fit reports its parameters with
+"completed" are skipped and listed; runs whose engines had different
+physics versions (provenance.physics) are refused, never mixed. Every fit reports its parameters with
 standard errors (covariance scaled by chi2/dof), chi2/dof, the number of
 points and the solver status; a fit that cannot be trusted is recorded with
 ok = false and the reason, never with numbers.
@@ -175,6 +176,7 @@ int main(int argc, char** argv) {
     const analysis::Table table = analysis::read_summaries(inputs);
     for (const auto& s : table.skipped) std::cerr << "bedload-fit: skipped " << s << "\n";
     if (table.runs.empty()) throw std::invalid_argument("no usable run summary among the inputs");
+    analysis::require_one_physics(table);
     analysis::Output res = analysis::analyze(table, opt);
     char host[256] = "unknown";
     gethostname(host, sizeof host - 1);

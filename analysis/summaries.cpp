@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -55,7 +56,9 @@ Run run_from_summary(const json& j, const std::string& file) {
   if (j.at("derived").contains("reading")) r.reading = j.at("derived").at("reading").get<std::string>();
   if (j.contains("provenance")) {
     const json& pv = j.at("provenance");
-    r.engine = pv.value("version", std::string("?")) + " (" + pv.value("git_describe", std::string("?")) + ")";
+    r.physics = pv.value("physics", std::string());
+    r.engine = pv.value("version", std::string("?")) + " (" + pv.value("git_describe", std::string("?")) +
+               ", physics " + (r.physics.empty() ? std::string("not recorded") : r.physics) + ")";
   }
   mean_of(j, "Q_s", file, r.q_s, r.q_s_err);
   mean_of(j, "Phi_E", file, r.phi_e, r.phi_e_err);
@@ -110,6 +113,17 @@ Table read_summaries(const std::vector<std::string>& paths) {
     }
   }
   return t;
+}
+
+void require_one_physics(const Table& t) {
+  std::map<std::string, std::vector<std::string>> by;
+  for (const Run& r : t.runs) by[r.physics.empty() ? "(not recorded)" : r.physics].push_back(r.file);
+  if (by.size() <= 1) return;
+  std::string msg = "the runs were made by engines with different physics, which one fit must not mix:";
+  for (const auto& [stamp, files] : by)
+    msg += "\n  physics " + stamp + ": " + std::to_string(files.size()) + " runs, e.g. " + files.front();
+  msg += "\nrerun the stale ones (make reruns them when their manifests are re-expanded by the current engine)";
+  throw std::runtime_error(msg);
 }
 
 }  // namespace analysis

@@ -18,6 +18,7 @@ struct Run {
   double g = 9.8, rho_s = 2500, rho_w = 1000, radius = 0.05;
   std::string reading;  // the model reading the run used (derived.reading), "" for older engines
   std::string engine;   // the engine's version and git describe
+  std::string physics;  // the engine's physics version (hash of its physics sources), "" if not recorded
 };
 
 struct Table {
@@ -34,6 +35,10 @@ Table read_summaries(const std::vector<std::string>& paths);
 
 // Run from one summary's JSON; throws std::runtime_error naming the missing field.
 Run run_from_summary(const nlohmann::json& j, const std::string& file);
+
+// Throws std::runtime_error, listing the stamps, when the runs do not all
+// share one physics version (an unrecorded stamp counts as one more).
+void require_one_physics(const Table& t);
 
 std::string fnv1a64_hex(const std::string& bytes);
 

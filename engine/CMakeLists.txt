@@ -1,6 +1,6 @@
 add_library(bedload_engine STATIC
   params.cpp manifest.cpp fluid.cpp scene.cpp neighbors.cpp step.cpp integrate.cpp solid_fraction.cpp
-  body_forces.cpp contacts.cpp observables.cpp run.cpp
+  body_forces.cpp contacts.cpp observables.cpp run.cpp checkpoint.cpp
   output_h5.cpp study.cpp series_text.cpp bench_scene.cpp)
 target_include_directories(bedload_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                  ${CMAKE_BINARY_DIR}/generated)

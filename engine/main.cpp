@@ -1,5 +1,11 @@
 // bedload: the command-line front end. Parse, validate, run, write.
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <atomic>
 #include <csignal>
@@ -12,6 +18,7 @@
 #include <vector>
 
 #include "bench_scene.hpp"
+#include "checkpoint.hpp"
 #include "manifest.hpp"
 #include "output_h5.hpp"
 #include "run.hpp"
@@ -33,6 +40,7 @@ const char* kUsage = R"(bedload - DEM of pebbles carried by a turbulent flow ove
 
 usage:
   bedload run MANIFEST.json [--out FILE.h5] [--summary FILE.json] [--set key=value ...] [--quiet]
+              [--resume] [--checkpoint-every S]
   bedload validate MANIFEST.json [--set key=value ...]
   bedload info MANIFEST.json [--set key=value ...] [--json]
   bedload keys [--markdown]
@@ -41,7 +49,12 @@ usage:
   bedload --help | --version
 
 run       simulate and write FILE.h5 (default: MANIFEST with .h5) and a summary
-          (default: FILE with .summary.json); progress goes to stderr
+          (default: FILE with .summary.json); progress goes to stderr. Every S
+          simulated seconds (default 1; 0: only on SIGINT/SIGTERM) the whole state
+          goes to FILE.h5.checkpoint; --resume continues from it, bit for bit as
+          if never stopped (a checkpoint of another manifest or engine is set
+          aside with a message and the run starts afresh). An interrupted run
+          writes FILE.partial.h5 and its summary, never the final names
 validate  check the manifest only; exit 0, or 2 with a message naming the key
 info      print the derived quantities (N, N_b, m, U*, Gamma, T_coll, e, dt/T_coll, steps)
 keys      list every manifest key with its default, range and unit
@@ -52,13 +65,14 @@ expand    turn a study (base manifest + swept keys) into DIR/runs/pNNNN.json and
           DIR/points.mk for make (see pipeline/README.md)
 
 exit codes: 0 ok, 1 runtime error, 2 bad usage or manifest, 3 numerical blow-up,
-            4 interrupted (partial results written)
+            4 interrupted (checkpoint and partial results written; rerun with --resume)
 )";
 
 struct Cli {
   std::string command, manifest, out, summary, out_dir, name;
   std::vector<std::string> sets;
-  bool quiet = false, as_json = false, markdown = false;
+  bool quiet = false, as_json = false, markdown = false, resume = false;
+  double checkpoint_every = 1.0;
   double settle = 1.0;
   long long steps = 20000;
   int tile = 1;
@@ -80,6 +94,14 @@ Cli parse(int argc, char** argv) {
     else if (a[i] == "--set") c.sets.push_back(value("--set"));
     else if (a[i].rfind("--set=", 0) == 0) c.sets.push_back(a[i].substr(6));
     else if (a[i] == "--quiet") c.quiet = true;
+    else if (a[i] == "--resume") c.resume = true;
+    else if (a[i] == "--checkpoint-every") {
+      const std::string v = value("--checkpoint-every");
+      char* end = nullptr;
+      c.checkpoint_every = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !(c.checkpoint_every >= 0) || c.checkpoint_every > 1e6)
+        throw ManifestError("--checkpoint-every must be a number of simulated seconds in [0, 1e6], got '" + v + "'");
+    }
     else if (a[i] == "--out-dir") c.out_dir = value("--out-dir");
     else if (a[i] == "--name") c.name = value("--name");
     else if (a[i] == "--settle") c.settle = std::stod(value("--settle"));
@@ -147,7 +169,8 @@ json provenance(const Cli& c, const Params& p) {
   std::string sets;
   for (const auto& s : c.sets) sets += (sets.empty() ? "" : " ") + s;
   return {{"program", "bedload"},     {"version", BEDLOAD_VERSION},
-          {"git_describe", BEDLOAD_GIT_DESCRIBE}, {"compiler", __VERSION__},
+          {"git_describe", BEDLOAD_GIT_DESCRIBE}, {"physics", BEDLOAD_PHYSICS},
+          {"compiler", __VERSION__},
           {"host", host},              {"user", user ? user : "unknown"},
           {"started_utc", iso_now()},  {"manifest_path", c.manifest},
           {"overrides", sets},         {"seed", p.seed}};
@@ -197,6 +220,43 @@ void print_info(const Loaded& l, bool as_json) {
               p.duration, p.transient);
 }
 
+std::string directory_of(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+}
+
+// Fails now, not after hours of simulation, when an output cannot be written:
+// creates and removes a file beside each output, and compares the free space
+// with the size the snapshots will take.
+void check_outputs_writable(const std::vector<std::string>& paths, double bytes_needed) {
+  for (const auto& path : paths) {
+    const std::string dir = directory_of(path);
+    struct stat st;
+    if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+      throw std::runtime_error("cannot write " + path + ": directory " + dir + " does not exist");
+    const std::string probe = path + ".probe." + std::to_string(getpid());
+    const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+    if (fd < 0) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+    ::close(fd);
+    std::remove(probe.c_str());
+    struct statvfs fs;
+    if (::statvfs(dir.c_str(), &fs) == 0) {
+      const double free_bytes = static_cast<double>(fs.f_bavail) * fs.f_frsize;
+      if (free_bytes < bytes_needed) {
+        char msg[256];
+        std::snprintf(msg, sizeof msg, "not enough disk space for %s: the run needs about %.3g MB, %s has %.3g MB free",
+                      path.c_str(), bytes_needed / 1e6, dir.c_str(), free_bytes / 1e6);
+        throw std::runtime_error(msg);
+      }
+    }
+  }
+}
+
+// FILE.h5 -> FILE.partial.h5 (an interrupted run's outputs)
+std::string partial_name(const std::string& path, const std::string& ext) {
+  return replace_extension(path, ".partial" + ext);
+}
+
 int run_command(const Cli& c) {
   Loaded l = load(c);
   const std::string out = c.out.empty() ? replace_extension(c.manifest, ".h5") : c.out;
@@ -204,10 +264,23 @@ int run_command(const Cli& c) {
   Params p = l.params;
   if (c.quiet) p.progress = false;
   const json prov = provenance(c, p);
+  const std::string series_stem = replace_extension(out, "");
+  {
+    // snapshots (position, velocity, spin) plus the checkpoint, with room to spare
+    const double frames = 2 + (p.snapshot_interval > 0 ? p.duration / p.snapshot_interval : 0);
+    const double snapshot_bytes = frames * l.derived.n_pebbles * 9 * 8;
+    check_outputs_writable({out, summary_path, series_stem + ".series.dat"}, 2.5 * snapshot_bytes + 4e6);
+  }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   RunOptions opt;
   opt.stop = &g_stop;
+  opt.checkpoint_path = out + ".checkpoint";
+  opt.checkpoint_interval = c.checkpoint_every;
+  opt.identity = {BEDLOAD_PHYSICS, text_hash(l.resolved.dump())};
+  opt.resume = c.resume;
+  if (const char* k = std::getenv("BEDLOAD_FAULT_KILL_IN_CHECKPOINT")) opt.kill_in_checkpoint = std::atoi(k);
+
   if (p.progress)
     std::fprintf(stderr, "bedload: %d pebbles, %d roughness spheres, %lld steps -> %s\n",
                  l.derived.n_pebbles, l.derived.n_bedrock, l.derived.n_steps, out.c_str());
@@ -215,17 +288,34 @@ int run_command(const Cli& c) {
   json prov_done = prov;
   prov_done["wall_s"] = r.wall_seconds;
   prov_done["finished_utc"] = iso_now();
+  prov_done["resumed_from_step"] = r.resumed_from_step;
   json summary = r.summary;
   summary["parameters"] = l.resolved;
   summary["derived"] = derived_json(p, l.derived);
   summary["provenance"] = prov_done;
-  summary["output_h5"] = out;
+  // an interrupted run never takes the final names: make would take it for done
+  const bool interrupted = r.status == "interrupted";
+  const std::string h5_path = interrupted ? partial_name(out, ".h5") : out;
+  const std::string sum_path = interrupted ? partial_name(summary_path, ".json") : summary_path;
+  const std::string series_path = interrupted ? series_stem + ".partial" : series_stem;
+  summary["output_h5"] = h5_path;
   r.summary = summary;
-  write_run_h5(out, r, {l.text, l.resolved, prov_done});
-  write_json_atomic(summary_path, summary);
-  write_series_text(replace_extension(out, ""), r,
+  write_run_h5(h5_path, r, {l.text, l.resolved, prov_done});
+  write_json_atomic(sum_path, summary);
+  write_series_text(series_path, r,
                     "bedload " + std::string(BEDLOAD_VERSION) + " (" + BEDLOAD_GIT_DESCRIBE + ") " + c.manifest +
                         " seed " + std::to_string(p.seed));
+  if (interrupted) {
+    std::fprintf(stderr, "bedload: interrupted at t = %.3f s; partial results in %s; %s\n", r.state.time,
+                 h5_path.c_str(),
+                 r.checkpoints_written ? "rerun with --resume to continue" : "no checkpoint written");
+  } else {
+    // the run is whole: its checkpoint and any earlier partial results are stale
+    remove_checkpoint(opt.checkpoint_path);
+    for (const std::string& f : {partial_name(out, ".h5"), partial_name(summary_path, ".json"),
+                                series_stem + ".partial.series.dat"})
+      std::remove(f.c_str());
+  }
   if (p.progress || r.status != "completed") {
     const json& s = r.summary;
     std::fprintf(stderr,
@@ -251,7 +341,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (argc >= 2 && std::string(argv[1]) == "--version") {
-      std::cout << "bedload " << BEDLOAD_VERSION << " (" << BEDLOAD_GIT_DESCRIBE << ")\n";
+      std::cout << "bedload " << BEDLOAD_VERSION << " (" << BEDLOAD_GIT_DESCRIBE << ", physics "
+                << BEDLOAD_PHYSICS << ")\n";
       return 0;
     }
     const Cli c = parse(argc, argv);

@@ -27,8 +27,17 @@ struct Handle {
   operator hid_t() const { return id; }
 };
 
+// HDF5 stamps every object with its creation time unless told not to; a file
+// must be a function of the manifest, the seed and the build only
+Handle untimed(hid_t list_class) {
+  Handle p(H5Pcreate(list_class), H5Pclose, "property list");
+  if (H5Pset_obj_track_times(p, 0) < 0) throw std::runtime_error("HDF5: cannot turn off object times");
+  return p;
+}
+
 Handle group(hid_t parent, const std::string& name) {
-  return Handle(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+  Handle gcpl = untimed(H5P_GROUP_CREATE);
+  return Handle(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT), H5Gclose,
                 "group " + name);
 }
 
@@ -40,8 +49,8 @@ void dataset(hid_t parent, const std::string& name, const std::vector<hsize_t>& 
              hid_t mem_type, hid_t file_type, const void* data) {
   Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose,
                "dataspace " + name);
-  Handle set(H5Dcreate2(parent, name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT,
-                        H5P_DEFAULT),
+  Handle dcpl = untimed(H5P_DATASET_CREATE);
+  Handle set(H5Dcreate2(parent, name.c_str(), file_type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
              H5Dclose, "dataset " + name);
   hsize_t total = 1;
   for (auto d : dims) total *= d;
@@ -69,9 +78,16 @@ Handle string_type(size_t n) {
 void text(hid_t parent, const std::string& name, const std::string& s) {
   Handle t = string_type(s.size() + 1);
   Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
-  Handle set(H5Dcreate2(parent, name.c_str(), t, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  Handle dcpl = untimed(H5P_DATASET_CREATE);
+  Handle set(H5Dcreate2(parent, name.c_str(), t, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
              H5Dclose, "dataset " + name);
   check(H5Dwrite(set, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, s.c_str()), name);
+}
+
+// a fixed-size string dataset: its bytes sit at the same place in every file
+void fixed_text(hid_t parent, const std::string& name, std::string s, size_t size) {
+  s.resize(size - 1, ' ');
+  text(parent, name, s);
 }
 
 void attr_string(hid_t obj, const std::string& name, const std::string& s) {
@@ -117,6 +133,37 @@ void frames(hid_t parent, const std::string& name, const Snapshots& s, const std
   attr_string(g, "unit", unit);
 }
 
+}  // namespace
+
+// The wall-clock fields of a summary or a provenance record, which differ
+// between two runs of the same manifest, seed and build.
+const std::vector<std::string>& timing_keys() {
+  static const std::vector<std::string> k = {"wall_s", "ns_per_particle_step", "started_utc", "finished_utc",
+                                             "resumed_from_step"};
+  return k;
+}
+
+nlohmann::json without_timing(nlohmann::json j) {
+  for (const auto& k : timing_keys()) j.erase(k);
+  if (j.contains("provenance") && j["provenance"].is_object())
+    for (const auto& k : timing_keys()) j["provenance"].erase(k);
+  return j;
+}
+
+namespace {
+
+// /provenance/timing: the wall-clock fields, each in a dataset of fixed size,
+// so that two files of the same run differ only in those datasets' bytes
+void timing_group(hid_t prov, const json& provenance, const json& summary) {
+  Handle g = group(prov, "timing");
+  fixed_text(g, "started_utc", provenance.value("started_utc", ""), 24);
+  fixed_text(g, "finished_utc", provenance.value("finished_utc", ""), 24);
+  doubles(g, "wall_s", {summary.value("wall_s", 0.0)});
+  doubles(g, "ns_per_particle_step", {summary.value("ns_per_particle_step", 0.0)});
+  int64s(g, "resumed_from_step", {provenance.value("resumed_from_step", -1LL)});
+  attr_string(g, "note", "wall-clock values: the only bytes that differ between two runs of one manifest, seed and build");
+}
+
 void write_contents(hid_t file, const RunResult& r, const OutputMeta& meta) {
   const Params& p = r.model.p;
   {
@@ -141,8 +188,10 @@ void write_contents(hid_t file, const RunResult& r, const OutputMeta& meta) {
   }
   {
     Handle prov = group(file, "provenance");
-    text(prov, "json", meta.provenance.dump(2));
-    for (auto it = meta.provenance.begin(); it != meta.provenance.end(); ++it)
+    const json untimed_prov = without_timing(meta.provenance);
+    text(prov, "json", untimed_prov.dump(2));
+    timing_group(prov, meta.provenance, r.summary);
+    for (auto it = untimed_prov.begin(); it != untimed_prov.end(); ++it)
       attr_string(prov, it.key(), it.value().is_string() ? it.value().get<std::string>()
                                                            : it.value().dump());
   }
@@ -202,7 +251,8 @@ void write_contents(hid_t file, const RunResult& r, const OutputMeta& meta) {
   }
   {
     Handle sum = group(file, "summary");
-    text(sum, "json", r.summary.dump(2));
+    text(sum, "json", without_timing(r.summary).dump(2));
+    attr_string(sum, "note", "the run's summary without its wall-clock fields (those are in /provenance/timing)");
   }
 }
 
@@ -212,8 +262,8 @@ void write_run_h5(const std::string& path, const RunResult& r, const OutputMeta&
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // we report errors ourselves
   const std::string tmp = path + ".tmp." + std::to_string(getpid());
   {
-    Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
-                "file " + tmp);
+    Handle fcpl = untimed(H5P_FILE_CREATE);
+    Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT), H5Fclose, "file " + tmp);
     try {
       write_contents(file, r, meta);
     } catch (...) {

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "run.hpp"
 
@@ -16,6 +17,13 @@ struct OutputMeta {
   nlohmann::json provenance;        // version, git describe, host, seed, wall time...
 };
 
+// Same manifest, seed and build give the same bytes except in the datasets
+// under /provenance/timing (wall-clock fields, fixed size): HDF5's object
+// times are off and the summary and provenance texts leave those fields out.
 void write_run_h5(const std::string& path, const RunResult& r, const OutputMeta& meta);
+
+// The wall-clock keys (summary and provenance) and a copy of j without them.
+const std::vector<std::string>& timing_keys();
+nlohmann::json without_timing(nlohmann::json j);
 
 }  // namespace bedload

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "checkpoint.hpp"
 #include "scene.hpp"
 
 namespace bedload {
@@ -118,8 +119,43 @@ RunResult run_simulation(const Params& p, const RunOptions& opt) {
   const long long snap_every =
       p.snapshot_interval > 0 ? std::max(1LL, std::llround(p.snapshot_interval / p.dt)) : 0;
   const double overlap_limit = 0.25 * p.radius;
-  take_snapshot(s, res.snapshots);
+  const long long checkpoint_every =
+      opt.checkpoint_interval > 0
+          ? rec.window_steps * std::max(1LL, std::llround(opt.checkpoint_interval / p.window))
+          : 0;
+  double wall_before = 0;  // wall time of the run's earlier lives (resumed runs)
+  CheckpointData ckpt{&s, &rec, &res.snapshots, 0};
+  bool resumed = false;
+  if (opt.resume && !opt.checkpoint_path.empty()) {
+    try {
+      resumed = read_checkpoint(opt.checkpoint_path, opt.identity, ckpt);
+    } catch (const CheckpointError& e) {
+      // another run's or a damaged checkpoint: keep it aside, start afresh
+      std::fprintf(stderr, "bedload: not resuming: %s; set aside as %s.stale, starting afresh\n", e.what(),
+                   opt.checkpoint_path.c_str());
+      std::rename(opt.checkpoint_path.c_str(), (opt.checkpoint_path + ".stale").c_str());
+      std::remove((opt.checkpoint_path + ".prev").c_str());
+      res.state = make_initial_state(p, m.d);  // a failed decode may have touched it
+      prepare_state(m, s);
+      res.recorder = make_recorder(m, s);
+      res.snapshots = Snapshots{};
+    }
+  }
+  if (resumed) {
+    res.resumed_from_step = s.step;
+    wall_before = ckpt.wall_seconds;
+    if (p.progress)
+      std::fprintf(stderr, "bedload: resumed from %s at t = %.3f s (step %lld)\n", opt.checkpoint_path.c_str(),
+                   s.time, s.step);
+  } else {
+    take_snapshot(s, res.snapshots);
+  }
   const auto t0 = std::chrono::steady_clock::now();
+  auto checkpoint = [&] {
+    ckpt.wall_seconds = wall_before + seconds_since(t0);
+    ++res.checkpoints_written;
+    write_checkpoint(opt.checkpoint_path, opt.identity, ckpt, res.checkpoints_written == opt.kill_in_checkpoint);
+  };
   double next_report = 3.0;  // first progress line after 3 s of wall time
   res.status = "completed";
   size_t adaptive_first = static_cast<size_t>(-1);  // transient (windows) an adaptive run found
@@ -158,11 +194,14 @@ RunResult run_simulation(const Params& p, const RunOptions& opt) {
         }
         if (opt.stop && opt.stop->load()) {
           res.status = "interrupted";
+          if (!opt.checkpoint_path.empty()) checkpoint();
           break;
         }
+        if (checkpoint_every && !opt.checkpoint_path.empty() && s.step % checkpoint_every == 0 && s.step < n_steps)
+          checkpoint();
         const double wall = seconds_since(t0);
         if (p.progress && wall >= next_report) {
-          const double rate = s.step / wall;
+          const double rate = (s.step - std::max(0LL, res.resumed_from_step)) / wall;
           std::fprintf(stderr, "bedload: t = %.2f / %.2f s  %.3g steps/s  ETA %s\n", s.time,
                        n_steps * p.dt, rate, format_duration((n_steps - s.step) / rate).c_str());
           next_report = wall + 5.0;
@@ -173,7 +212,7 @@ RunResult run_simulation(const Params& p, const RunOptions& opt) {
     res.status = std::string("failed: ") + e.what();
     drop_last_window(rec.series);  // it may hold non-finite sums
   }
-  res.wall_seconds = seconds_since(t0);
+  res.wall_seconds = wall_before + seconds_since(t0);
   // the final state, unless it is the non-finite one that stopped the run
   const bool failed = res.status.rfind("failed", 0) == 0;
   if (!failed && res.snapshots.step.back() != s.step) take_snapshot(s, res.snapshots);

@@ -9,6 +9,7 @@
 
 #include "errors.hpp"
 #include "observables.hpp"
+#include "run_identity.hpp"
 #include "step.hpp"
 
 namespace bedload {
@@ -26,6 +27,8 @@ struct RunResult {
   Recorder recorder;
   Snapshots snapshots;
   std::string status;  // "completed", "interrupted" or "failed: ..."
+  long long resumed_from_step = -1;  // the checkpoint's step when the run was resumed
+  int checkpoints_written = 0;
   double wall_seconds = 0;
   double ns_per_particle_step = 0;
   nlohmann::json summary;
@@ -35,6 +38,14 @@ struct RunOptions {
   // set by a signal handler in main; the loop stops at the next window and
   // the run is written with status "interrupted"
   const std::atomic<bool>* stop = nullptr;
+  // checkpoints (checkpoint.hpp): written to checkpoint_path every
+  // checkpoint_interval simulated seconds (rounded to whole windows; 0: only
+  // when stopped by a signal); "" writes none
+  std::string checkpoint_path;
+  double checkpoint_interval = 0;
+  RunIdentity identity;
+  bool resume = false;           // continue from checkpoint_path when it holds this run's checkpoint
+  int kill_in_checkpoint = 0;    // fault injection: SIGKILL halfway through writing checkpoint k (1-based)
 };
 
 RunResult run_simulation(const Params& p, const RunOptions& opt);

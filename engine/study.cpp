@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "manifest.hpp"
+#include "version.hpp"
 
 namespace bedload {
 
@@ -67,6 +68,9 @@ std::vector<StudyPoint> expand_study(const json& study, const std::string& origi
       json flat = json::object();
       flat["_study"] = origin;
       flat["_point"] = name;
+      // the engine's physics version: a change of the physics rewrites every
+      // run manifest, so make reruns the runs instead of mixing old ones in
+      flat["_engine_physics"] = BEDLOAD_PHYSICS;
       for (auto it = resolved.begin(); it != resolved.end(); ++it) flat[it.key()] = it.value();
       points.push_back({name, flat});
     }
@@ -98,8 +102,10 @@ void write_study(const std::vector<StudyPoint>& points, const std::string& study
       std::ofstream out(path);
       out << text;
     }
+    // $(SUBMIT): an optional launcher prefix (srun on a cluster); --resume
+    // continues a run that was killed from its last checkpoint
     mk << dir << "/runs/" << p.name << ".summary.json: " << path << " | $(BEDLOAD)\n"
-       << "\t$(BEDLOAD) run $< --out " << dir << "/runs/" << p.name << ".h5 --quiet\n";
+       << "\t$(SUBMIT) $(BEDLOAD) run $< --out " << dir << "/runs/" << p.name << ".h5 --quiet --resume\n";
   }
   std::ofstream(dir + "/points.mk") << mk.str();
 }
