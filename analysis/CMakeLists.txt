@@ -1,6 +1,6 @@
 add_library(bedload_analysis STATIC fit.cpp laws.cpp summaries.cpp analyze.cpp check.cpp convergence.cpp score.cpp)
 target_include_directories(bedload_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bedload_analysis PUBLIC GSL::gsl nlohmann_json::nlohmann_json)
+target_link_libraries(bedload_analysis PUBLIC bedload_io GSL::gsl nlohmann_json::nlohmann_json)
 
 add_executable(bedload-fit bedload_fit.cpp)
 target_include_directories(bedload-fit PRIVATE ${CMAKE_BINARY_DIR}/generated)
@@ -11,7 +11,7 @@ add_executable(bedload-check bedload_check.cpp)
 target_link_libraries(bedload-check PRIVATE bedload_analysis)
 
 add_executable(bedload-baseline bedload_baseline.cpp)
-target_link_libraries(bedload-baseline PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(bedload-baseline PRIVATE bedload_io nlohmann_json::nlohmann_json)
 
 add_executable(bedload-score bedload_score.cpp)
 target_link_libraries(bedload-score PRIVATE bedload_analysis)

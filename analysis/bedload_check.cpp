@@ -3,6 +3,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "atomic_file.hpp"
 #include "check.hpp"
 
 using nlohmann::json;
@@ -58,7 +59,7 @@ int main(int argc, char** argv) {
       }
     }
     preamble += used;
-    std::ofstream(report) << analysis::report_markdown(rows, title, preamble + (bands.contains("source") ? "\n\nBands: " + bands["source"].get<std::string>() : ""));
+    bedload::write_file_atomic(report, analysis::report_markdown(rows, title, preamble + (bands.contains("source") ? "\n\nBands: " + bands["source"].get<std::string>() : "")));
     int bad = 0, passed = 0;
     for (const auto& r : rows) {
       std::cerr << "bedload-check: " << r.verdict << " " << r.id << " = " << r.value << " +- " << r.stderr_

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "atomic_file.hpp"
 #include "analyze.hpp"
 #include "convergence.hpp"
 #include "version.hpp"
@@ -47,18 +48,7 @@ std::string iso_now() {
   return buf;
 }
 
-void write_atomic(const std::string& path, const std::string& text) {
-  const auto parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
-  const std::string tmp = path + ".tmp." + std::to_string(getpid());
-  {
-    std::ofstream o(tmp);
-    if (!o) throw std::runtime_error("cannot write " + tmp);
-    o << text;
-    if (!o) throw std::runtime_error("cannot write " + tmp);
-  }
-  std::filesystem::rename(tmp, path);
-}
+void write_atomic(const std::string& path, const std::string& text) { bedload::write_file_atomic(path, text); }
 
 double number_arg(const std::vector<std::string>& a, size_t& i) {
   if (i + 1 >= a.size()) throw std::invalid_argument(a[i] + " needs a value");

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "atomic_file.hpp"
 #include "score.hpp"
 
 using nlohmann::json;
@@ -59,7 +60,7 @@ int main(int argc, char** argv) {
         std::sort(runs.begin(), runs.end(), [](const auto& x, const auto& y) {
           return x.theta != y.theta ? x.theta < y.theta : x.sigma_nominal < y.sigma_nominal;
         });
-        std::ofstream o(dat + "/" + name + ".dat");
+        std::ostringstream o;
         o << "# " << name << ": Theta sigma Q_s Q_s_err Phi_E Phi_E_err C C_err Q_s/Q_s(sigma 1) Phi_E/max Phi_E(sigma 0.3, 0.6)"
              " (one block per Theta; NaN where the reference scene is missing)\n";
         auto at = [&](double theta, double sigma) -> const analysis::Run* {
@@ -80,14 +81,13 @@ int main(int argc, char** argv) {
           o << " " << (q1 && q1->q_s > 0 ? std::to_string(r.q_s / q1->q_s) : "NaN");
           o << " " << (peak > 0 ? std::to_string(r.phi_e / peak) : "NaN") << "\n";
         }
+        bedload::write_file_atomic(dat + "/" + name + ".dat", o.str());
       }
     }
     const std::string table = analysis::score_markdown(scores, findings);
     std::cout << table;
     if (!md.empty()) {
-      std::ofstream o(md);
-      o << "# " << title << "\n\n" << table;
-      if (!o) throw std::runtime_error("cannot write " + md);
+      bedload::write_file_atomic(md, "# " + title + "\n\n" + table);
     }
     return 0;
   } catch (const std::exception& e) {

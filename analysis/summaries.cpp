@@ -96,9 +96,14 @@ Table read_summaries(const std::vector<std::string>& paths) {
     try {
       j = json::parse(bytes);
     } catch (const json::parse_error& e) {
-      t.skipped.push_back(f + ": not valid JSON");
-      continue;
+      // summaries are written whole (temporary name, then rename): a damaged one
+      // means something is wrong with the files, which no fit should paper over
+      const bool hdf5 = bytes.compare(0, 8, "\x89HDF\r\n\x1a\n") == 0;
+      throw std::runtime_error(f + (hdf5 ? ": an HDF5 file, not a run summary (bedload summary FILE.h5 prints the summary it holds)"
+                                         : ": not a run summary (not valid JSON: truncated or foreign)"));
     }
+    if (!j.is_object() || !j.contains("status") || !j.contains("parameters"))
+      throw std::runtime_error(f + ": not a run summary (JSON without 'status' and 'parameters')");
     const std::string status = j.value("status", "?");
     if (status != "completed") {
       t.skipped.push_back(f + ": run status '" + status + "'");

@@ -30,7 +30,9 @@ struct Table {
 // recursively for *.summary.json; sorted. Throws for a path that does not exist.
 std::vector<std::string> summary_files(const std::vector<std::string>& paths);
 
-// Files and directories (searched recursively for *.summary.json).
+// Files and directories (searched recursively for *.summary.json). Runs that
+// did not complete are skipped (listed in skipped); a file that is not a run
+// summary at all (damaged, truncated, HDF5, other JSON) throws, naming it.
 Table read_summaries(const std::vector<std::string>& paths);
 
 // Run from one summary's JSON; throws std::runtime_error naming the missing field.

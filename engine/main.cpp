@@ -17,8 +17,10 @@
 #include <string>
 #include <vector>
 
+#include "atomic_file.hpp"
 #include "bench_scene.hpp"
 #include "checkpoint.hpp"
+#include "input_h5.hpp"
 #include "manifest.hpp"
 #include "output_h5.hpp"
 #include "run.hpp"
@@ -46,6 +48,8 @@ usage:
   bedload keys [--markdown]
   bedload bench MANIFEST.json [--settle S] [--steps N] [--tile N] [--lammps-dir DIR] [--set key=value ...]
   bedload expand STUDY.json --out-dir DIR [--name NAME] [--set key=value ...]
+  bedload summary RUN.h5
+  bedload frame RUN.h5 [--frame K | --bedrock]
   bedload --help | --version
 
 run       simulate and write FILE.h5 (default: MANIFEST with .h5) and a summary
@@ -61,6 +65,10 @@ keys      list every manifest key with its default, range and unit
 bench     settle the scene for S s, time N steps (median of 3), print JSON; with
           --tile N time an N x N periodic copy of the settled box instead (scaling
           in N); --lammps-dir also writes the settled state for LAMMPS (make bench)
+summary   print the summary a run file holds (without its wall-clock fields)
+frame     print snapshot K of a run file (default -1, the last) as columns
+          x y z vx vy vz wx wy wz, one pebble a row; --bedrock: the roughness
+          spheres' centres x y z (for plots of a scene)
 expand    turn a study (base manifest + swept keys) into DIR/runs/pNNNN.json and
           DIR/points.mk for make (see pipeline/README.md)
 
@@ -76,6 +84,8 @@ struct Cli {
   double settle = 1.0;
   long long steps = 20000;
   int tile = 1;
+  long long frame = -1;
+  bool bedrock = false;
   std::string lammps_dir;
 };
 
@@ -112,6 +122,13 @@ Cli parse(int argc, char** argv) {
       if (c.tile < 1 || c.tile > 100) throw ManifestError("--tile must be in [1, 100], got " + std::to_string(c.tile));
     }
     else if (a[i] == "--json") c.as_json = true;
+    else if (a[i] == "--bedrock") c.bedrock = true;
+    else if (a[i] == "--frame") {
+      const std::string v = value("--frame");
+      char* end = nullptr;
+      c.frame = std::strtoll(v.c_str(), &end, 10);
+      if (end == v.c_str() || *end != '\0') throw ManifestError("--frame must be an integer, got '" + v + "'");
+    }
     else if (a[i] == "--markdown") c.markdown = true;
     else if (!a[i].empty() && a[i][0] == '-') throw ManifestError("unknown option " + a[i]);
     else if (c.manifest.empty()) c.manifest = a[i];
@@ -176,17 +193,7 @@ json provenance(const Cli& c, const Params& p) {
           {"overrides", sets},         {"seed", p.seed}};
 }
 
-void write_json_atomic(const std::string& path, const json& j) {
-  const std::string tmp = path + ".tmp." + std::to_string(getpid());
-  {
-    std::ofstream out(tmp);
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-    out << j.dump(2) << "\n";
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw std::runtime_error("cannot rename " + tmp + " to " + path);
-}
+void write_json_atomic(const std::string& path, const json& j) { write_file_atomic(path, j.dump(2) + "\n"); }
 
 void print_info(const Loaded& l, bool as_json) {
   const json d = derived_json(l.params, l.derived);
@@ -257,6 +264,14 @@ std::string partial_name(const std::string& path, const std::string& ext) {
   return replace_extension(path, ".partial" + ext);
 }
 
+// FILE.summary.json -> FILE.partial.summary.json
+std::string partial_summary_name(const std::string& path) {
+  const std::string tail = ".summary.json";
+  if (path.size() > tail.size() && path.compare(path.size() - tail.size(), tail.size(), tail) == 0)
+    return path.substr(0, path.size() - tail.size()) + ".partial" + tail;
+  return partial_name(path, ".json");
+}
+
 int run_command(const Cli& c) {
   Loaded l = load(c);
   const std::string out = c.out.empty() ? replace_extension(c.manifest, ".h5") : c.out;
@@ -273,6 +288,7 @@ int run_command(const Cli& c) {
   }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
+  std::signal(SIGXFSZ, SIG_IGN);  // a file-size limit: the write fails with EFBIG and we say so
   RunOptions opt;
   opt.stop = &g_stop;
   opt.checkpoint_path = out + ".checkpoint";
@@ -296,7 +312,7 @@ int run_command(const Cli& c) {
   // an interrupted run never takes the final names: make would take it for done
   const bool interrupted = r.status == "interrupted";
   const std::string h5_path = interrupted ? partial_name(out, ".h5") : out;
-  const std::string sum_path = interrupted ? partial_name(summary_path, ".json") : summary_path;
+  const std::string sum_path = interrupted ? partial_summary_name(summary_path) : summary_path;
   const std::string series_path = interrupted ? series_stem + ".partial" : series_stem;
   summary["output_h5"] = h5_path;
   r.summary = summary;
@@ -312,7 +328,7 @@ int run_command(const Cli& c) {
   } else {
     // the run is whole: its checkpoint and any earlier partial results are stale
     remove_checkpoint(opt.checkpoint_path);
-    for (const std::string& f : {partial_name(out, ".h5"), partial_name(summary_path, ".json"),
+    for (const std::string& f : {partial_name(out, ".h5"), partial_summary_name(summary_path),
                                 series_stem + ".partial.series.dat"})
       std::remove(f.c_str());
   }
@@ -355,6 +371,26 @@ int main(int argc, char** argv) {
     }
     if (c.command == "info") {
       print_info(load(c), c.as_json);
+      return 0;
+    }
+    if (c.command == "summary" || c.command == "frame") {
+      if (c.manifest.empty()) throw ManifestError(c.command + " needs a run file RUN.h5");
+      if (c.command == "summary") {
+        std::cout << read_h5_text(c.manifest, "/summary/json") << "\n";
+      } else if (c.bedrock) {
+        const auto b = read_h5_bedrock(c.manifest);
+        std::printf("# %s: %zu roughness spheres\n# x y z (m)\n", c.manifest.c_str(), b.size() / 3);
+        for (size_t i = 0; i + 2 < b.size(); i += 3) std::printf("%.9g %.9g %.9g\n", b[i], b[i + 1], b[i + 2]);
+      } else {
+        const Frame f = read_h5_frame(c.manifest, c.frame);
+        std::printf("# %s: frame %lld of %d, step %lld, t = %.9g s, %zu pebbles\n", c.manifest.c_str(), c.frame,
+                    f.frames, f.step, f.time, f.position.size() / 3);
+        std::printf("# x y z (m)  vx vy vz (m/s)  wx wy wz (rad/s)\n");
+        for (size_t i = 0; i + 2 < f.position.size(); i += 3)
+          std::printf("%.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", f.position[i], f.position[i + 1],
+                      f.position[i + 2], f.velocity[i], f.velocity[i + 1], f.velocity[i + 2],
+                      f.angular_velocity[i], f.angular_velocity[i + 1], f.angular_velocity[i + 2]);
+      }
       return 0;
     }
     if (c.command == "expand") {

@@ -251,8 +251,10 @@ void write_contents(hid_t file, const RunResult& r, const OutputMeta& meta) {
   }
   {
     Handle sum = group(file, "summary");
-    text(sum, "json", without_timing(r.summary).dump(2));
-    attr_string(sum, "note", "the run's summary without its wall-clock fields (those are in /provenance/timing)");
+    json untimed = without_timing(r.summary);
+    untimed.erase("output_h5");  // the file's own name: a copy or a rename must not change its bytes
+    text(sum, "json", untimed.dump(2));
+    attr_string(sum, "note", "the run's summary without its wall-clock fields (those are in /provenance/timing) and its own file name");
   }
 }
 
@@ -261,15 +263,21 @@ void write_contents(hid_t file, const RunResult& r, const OutputMeta& meta) {
 void write_run_h5(const std::string& path, const RunResult& r, const OutputMeta& meta) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // we report errors ourselves
   const std::string tmp = path + ".tmp." + std::to_string(getpid());
-  {
-    Handle fcpl = untimed(H5P_FILE_CREATE);
-    Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT), H5Fclose, "file " + tmp);
-    try {
-      write_contents(file, r, meta);
-    } catch (...) {
-      std::remove(tmp.c_str());
-      throw;
-    }
+  Handle fcpl = untimed(H5P_FILE_CREATE);
+  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
+  if (file < 0) throw std::runtime_error("cannot write " + path + ": HDF5 cannot create " + tmp);
+  try {
+    write_contents(file, r, meta);
+    if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error("HDF5: cannot flush " + tmp);
+  } catch (const std::exception& e) {
+    H5Fclose(file);
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + path + " (disk full or file-size limit?): " + e.what());
+  }
+  // the close writes the last metadata: a failure here is a failed write too
+  if (H5Fclose(file) < 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + path + ": HDF5 could not close " + tmp + " (disk full?)");
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     std::remove(tmp.c_str());

@@ -1,6 +1,8 @@
 // Text tables (see series_text.hpp).
 #include "series_text.hpp"
 
+#include "atomic_file.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -10,15 +12,7 @@
 namespace bedload {
 
 namespace {
-void write_atomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp." + std::to_string(getpid());
-  {
-    std::ofstream o(tmp);
-    o << text;
-    if (!o) throw std::runtime_error("cannot write " + tmp);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp);
-}
+void write_atomic(const std::string& path, const std::string& text) { write_file_atomic(path, text); }
 std::string num(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.9g", v);

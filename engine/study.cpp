@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "atomic_file.hpp"
 #include "manifest.hpp"
 #include "version.hpp"
 
@@ -98,16 +99,13 @@ void write_study(const std::vector<StudyPoint>& points, const std::string& study
       ss << in.rdbuf();
       old = ss.str();
     }
-    if (old != text) {
-      std::ofstream out(path);
-      out << text;
-    }
+    if (old != text) write_file_atomic(path, text);
     // $(SUBMIT): an optional launcher prefix (srun on a cluster); --resume
     // continues a run that was killed from its last checkpoint
     mk << dir << "/runs/" << p.name << ".summary.json: " << path << " | $(BEDLOAD)\n"
        << "\t$(SUBMIT) $(BEDLOAD) run $< --out " << dir << "/runs/" << p.name << ".h5 --quiet --resume\n";
   }
-  std::ofstream(dir + "/points.mk") << mk.str();
+  write_file_atomic(dir + "/points.mk", mk.str());
 }
 
 }  // namespace bedload

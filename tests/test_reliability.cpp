@@ -1,0 +1,308 @@
+// What survives what: byte-identical outputs, kill-and-resume, interrupts,
+// foreign checkpoints, bad output locations, damaged inputs. Each test drives
+// the real command line (BEDLOAD_EXE) in a scratch directory.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+const std::string kExe = BEDLOAD_EXE;
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct Scratch {
+  fs::path dir;
+  explicit Scratch(const std::string& name) {
+    dir = fs::temp_directory_path() / ("bedload-reliability-" + name + "-" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~Scratch() { fs::remove_all(dir); }
+  std::string operator/(const std::string& f) const { return (dir / f).string(); }
+};
+
+// Runs bedload with args; kill_after_ms >= 0 sends sig after that long.
+// Returns the wait status.
+int run_cli(const std::vector<std::string>& args, int kill_after_ms = -1, int sig = SIGKILL,
+            const std::vector<std::string>& env = {}) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    for (const auto& e : env) putenv(const_cast<char*>(e.c_str()));
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(kExe.c_str()));
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(kExe.c_str(), argv.data());
+    _exit(127);
+  }
+  if (kill_after_ms >= 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(kill_after_ms));
+    kill(pid, sig);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return status;
+}
+
+int exit_code(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status); }
+
+// The file's bytes with the wall-clock datasets (/provenance/timing/*) zeroed.
+std::string masked_bytes(const std::string& path) {
+  std::string bytes = slurp(path);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  EXPECT_GE(f, 0) << path;
+  int masked = 0;
+  for (const char* name : {"started_utc", "finished_utc", "wall_s", "ns_per_particle_step", "resumed_from_step"}) {
+    const hid_t d = H5Dopen2(f, (std::string("/provenance/timing/") + name).c_str(), H5P_DEFAULT);
+    EXPECT_GE(d, 0) << name;
+    const haddr_t at = H5Dget_offset(d);
+    const hsize_t size = H5Dget_storage_size(d);
+    EXPECT_NE(at, HADDR_UNDEF) << name << ": not contiguous";
+    if (at != HADDR_UNDEF && at + size <= bytes.size()) {
+      std::fill(bytes.begin() + at, bytes.begin() + at + size, '\0');
+      ++masked;
+    }
+    H5Dclose(d);
+  }
+  H5Fclose(f);
+  EXPECT_EQ(masked, 5);
+  return bytes;
+}
+
+// A summary without its wall-clock fields (output_h5 names the file).
+json untimed_summary(const std::string& path) {
+  json j = json::parse(slurp(path));
+  for (const char* k : {"wall_s", "ns_per_particle_step", "output_h5"}) j.erase(k);
+  for (const char* k : {"wall_s", "started_utc", "finished_utc", "resumed_from_step"}) j["provenance"].erase(k);
+  return j;
+}
+
+// A scene with every cache in play: moving pebbles, feedback, near lists,
+// snapshots; long enough to be killed at several points.
+void write_scene(const std::string& path, double duration, bool adaptive = false) {
+  std::ofstream(path) << json{{"sediment.sigma", 1.0},        {"flow.shields", 0.06},
+                              {"time.duration", duration},      {"time.transient", 0.2},
+                              {"time.dt", 2e-5},                {"output.window", 0.05},
+                              {"output.snapshot_interval", 0.25}, {"time.adaptive", adaptive},
+                              {"output.progress", false}}
+                            .dump();
+}
+
+void expect_same_run(const Scratch& s, const std::string& a, const std::string& b) {
+  EXPECT_EQ(untimed_summary(s / (a + ".summary.json")), untimed_summary(s / (b + ".summary.json")));
+  EXPECT_TRUE(masked_bytes(s / (a + ".h5")) == masked_bytes(s / (b + ".h5")))
+      << a << ".h5 and " << b << ".h5 differ outside /provenance/timing";
+  EXPECT_EQ(slurp(s / (a + ".series.dat")).substr(200), slurp(s / (b + ".series.dat")).substr(200));
+  EXPECT_FALSE(fs::exists(s / (b + ".h5.checkpoint"))) << "a finished run leaves no checkpoint";
+}
+
+}  // namespace
+
+TEST(Output, SameManifestAndSeedGiveTheSameBytesOutsideTheTimingDatasets) {
+  Scratch s("bytes");
+  const std::string m = std::string(BEDLOAD_SOURCE_DIR) + "/tests/cases/tiny_run.json";
+  ASSERT_EQ(exit_code(run_cli({"run", m, "--out", s / "a.h5", "--quiet"})), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // another second on the clock
+  ASSERT_EQ(exit_code(run_cli({"run", m, "--out", s / "b.h5", "--quiet"})), 0);
+  const std::string a = slurp(s / "a.h5"), b = slurp(s / "b.h5");
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_NE(a, b) << "the timing datasets should differ (different start times)";
+  EXPECT_TRUE(masked_bytes(s / "a.h5") == masked_bytes(s / "b.h5")) << "bytes differ outside /provenance/timing";
+  EXPECT_EQ(untimed_summary(s / "a.summary.json"), untimed_summary(s / "b.summary.json"));
+}
+
+TEST(Resume, KillsHalfwayThroughCheckpointWritesResumeBitForBit) {
+  Scratch s("ckpt-kill");
+  const std::string m = s / "m.json";
+  write_scene(m, 1.0);
+  ASSERT_EQ(exit_code(run_cli({"run", m, "--out", s / "ref.h5", "--checkpoint-every", "0.1"})), 0);
+  for (int k : {1, 4, 9}) {
+    const std::string name = "k" + std::to_string(k);
+    const std::vector<std::string> args = {"run", m, "--out", s / (name + ".h5"), "--checkpoint-every", "0.1",
+                                           "--resume"};
+    const int st = run_cli(args, -1, 0, {"BEDLOAD_FAULT_KILL_IN_CHECKPOINT=" + std::to_string(k)});
+    ASSERT_TRUE(WIFSIGNALED(st) && WTERMSIG(st) == SIGKILL) << "checkpoint " << k << ": status " << st;
+    EXPECT_TRUE(fs::exists(s / (name + ".h5.checkpoint.tmp"))) << "killed inside the write";
+    EXPECT_FALSE(fs::exists(s / (name + ".h5"))) << "no final file from a killed run";
+    // the second life is killed in its own first checkpoint write, the third finishes
+    ASSERT_TRUE(WIFSIGNALED(run_cli(args, -1, 0, {"BEDLOAD_FAULT_KILL_IN_CHECKPOINT=1"})));
+    ASSERT_EQ(exit_code(run_cli(args)), 0) << "checkpoint " << k;
+    expect_same_run(s, "ref", name);
+  }
+}
+
+TEST(Resume, AdaptiveRunKilledInACheckpointResumesBitForBit) {
+  Scratch s("ckpt-adaptive");
+  const std::string m = s / "m.json";
+  write_scene(m, 1.5, true);
+  ASSERT_EQ(exit_code(run_cli({"run", m, "--out", s / "ref.h5", "--checkpoint-every", "0.05"})), 0);
+  const std::vector<std::string> args = {"run", m, "--out", s / "a.h5", "--checkpoint-every", "0.05", "--resume"};
+  ASSERT_TRUE(WIFSIGNALED(run_cli(args, -1, 0, {"BEDLOAD_FAULT_KILL_IN_CHECKPOINT=12"})));
+  ASSERT_EQ(exit_code(run_cli(args)), 0);
+  expect_same_run(s, "ref", "a");
+}
+
+TEST(Resume, SigkillAtRandomTimesThenResumeIsBitForBit) {
+  Scratch s("sigkill");
+  const std::string m = s / "m.json";
+  write_scene(m, 3.0);
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(exit_code(run_cli({"run", m, "--out", s / "ref.h5", "--checkpoint-every", "0.1"})), 0);
+  const int wall_ms = static_cast<int>(
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  std::mt19937 rng(std::random_device{}());
+  const std::vector<std::string> args = {"run", m, "--out", s / "a.h5", "--checkpoint-every", "0.1", "--resume"};
+  int kills = 0;
+  for (int life = 0; life < 6; ++life) {  // kill each life at a random moment of its first 60 %
+    const int at = std::uniform_int_distribution<int>(20, std::max(40, wall_ms * 6 / 10))(rng);
+    const int st = run_cli(args, at, SIGKILL);
+    std::printf("life %d: SIGKILL after %d ms of ~%d ms: %s\n", life, at, wall_ms,
+                WIFSIGNALED(st) ? "killed" : "finished first");
+    if (!WIFSIGNALED(st)) break;
+    ++kills;
+  }
+  if (!fs::exists(s / "a.summary.json")) {
+    ASSERT_EQ(exit_code(run_cli(args)), 0);
+  }
+  EXPECT_GE(kills, 1);
+  expect_same_run(s, "ref", "a");
+}
+
+TEST(Resume, SigintWritesACheckpointAndPartialNamesOnly) {
+  Scratch s("sigint");
+  const std::string m = s / "m.json";
+  write_scene(m, 3.0);
+  ASSERT_EQ(exit_code(run_cli({"run", m, "--out", s / "ref.h5", "--checkpoint-every", "0"})), 0);
+  const std::vector<std::string> args = {"run", m, "--out", s / "a.h5", "--checkpoint-every", "0", "--resume"};
+  const int st = run_cli(args, 150, SIGINT);
+  ASSERT_EQ(exit_code(st), 4) << "SIGINT: checkpoint, partial results, exit 4";
+  EXPECT_TRUE(fs::exists(s / "a.partial.h5"));
+  EXPECT_TRUE(fs::exists(s / "a.partial.summary.json"));
+  EXPECT_EQ(json::parse(slurp(s / "a.partial.summary.json"))["status"], "interrupted");
+  EXPECT_FALSE(fs::exists(s / "a.h5")) << "an interrupted run must not take the final name";
+  EXPECT_FALSE(fs::exists(s / "a.summary.json"));
+  EXPECT_TRUE(fs::exists(s / "a.h5.checkpoint"));
+  ASSERT_EQ(exit_code(run_cli(args, 100, SIGTERM)), 4) << "SIGTERM does the same";
+  ASSERT_EQ(exit_code(run_cli(args)), 0);
+  EXPECT_FALSE(fs::exists(s / "a.partial.h5")) << "the finished run removes the partial results";
+  expect_same_run(s, "ref", "a");
+}
+
+TEST(Resume, ACheckpointOfAnotherManifestIsSetAsideNotUsed) {
+  Scratch s("foreign");
+  const std::string m = s / "m.json";
+  write_scene(m, 0.6);
+  ASSERT_EQ(exit_code(run_cli({"run", m, "--out", s / "ref.h5", "--set", "seed=2"})), 0);
+  const std::vector<std::string> a = {"run", m, "--out", s / "a.h5", "--checkpoint-every", "0.1", "--resume"};
+  ASSERT_TRUE(WIFSIGNALED(run_cli(a, -1, 0, {"BEDLOAD_FAULT_KILL_IN_CHECKPOINT=3"})));  // seed 1's checkpoint
+  std::vector<std::string> b = a;
+  b.insert(b.end(), {"--set", "seed=2"});
+  ASSERT_EQ(exit_code(run_cli(b)), 0);
+  EXPECT_TRUE(fs::exists(s / "a.h5.checkpoint.stale"));
+  expect_same_run(s, "ref", "a");
+  // a damaged checkpoint (flipped byte) is set aside too
+  ASSERT_TRUE(WIFSIGNALED(run_cli(a, -1, 0, {"BEDLOAD_FAULT_KILL_IN_CHECKPOINT=3"})));
+  fs::remove(s / "a.h5.checkpoint.prev");
+  {
+    std::fstream f(s / "a.h5.checkpoint", std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(1000);
+    f.put('\x55');
+  }
+  ASSERT_EQ(exit_code(run_cli(b)), 0);
+  expect_same_run(s, "ref", "a");
+}
+
+TEST(BadEnvironment, UnwritableOutputFailsBeforeTheFirstStep) {
+  Scratch s("unwritable");
+  const std::string m = s / "m.json";
+  write_scene(m, 1e5);  // a day of simulation: the test times out if it starts
+  for (const std::string& out : std::vector<std::string>{"/nonexistent/dir/x.h5", "/proc/bedload-x.h5", s / "m.json/x.h5"}) {
+    const std::string cmd = kExe + " run " + m + " --out " + out + " --quiet 2>&1";
+    FILE* p = popen(cmd.c_str(), "r");
+    std::string msg;
+    char buf[512];
+    while (fgets(buf, sizeof buf, p)) msg += buf;
+    const int st = pclose(p);
+    EXPECT_EQ(exit_code(st), 1) << out << ": " << msg;
+    EXPECT_NE(msg.find("cannot write " + out), std::string::npos) << msg;
+  }
+}
+
+TEST(BadEnvironment, FullDiskGivesAMessageAndNoFileUnderTheFinalName) {
+  Scratch s("full");
+  const std::string m = s / "m.json";
+  write_scene(m, 0.6);
+  // a 64 kB file-size limit: every write beyond it fails as on a full disk
+  const std::string cmd = "ulimit -f 64 && " + kExe + " run " + m + " --out " + (s / "a.h5") + " --quiet 2>&1";
+  FILE* p = popen(("sh -c '" + cmd + "'").c_str(), "r");
+  std::string msg;
+  char buf[512];
+  while (fgets(buf, sizeof buf, p)) msg += buf;
+  const int st = pclose(p);
+  EXPECT_NE(exit_code(st), 0) << msg;
+  EXPECT_NE(msg.find("bedload: error: "), std::string::npos) << msg;
+  EXPECT_FALSE(fs::exists(s / "a.h5")) << msg;
+  EXPECT_FALSE(fs::exists(s / "a.summary.json"));
+  for (const auto& e : fs::directory_iterator(s.dir))
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << "left behind: " << e.path();
+}
+
+TEST(BadEnvironment, TruncatedAndForeignFilesAreNamedNotRead) {
+  Scratch s("inputs");
+  const std::string m = std::string(BEDLOAD_SOURCE_DIR) + "/tests/cases/tiny_run.json";
+  ASSERT_EQ(exit_code(run_cli({"run", m, "--out", s / "a.h5", "--quiet"})), 0);
+  const std::string bytes = slurp(s / "a.h5");
+  std::ofstream(s / "trunc.h5", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  auto output_of = [](const std::string& cmd, int& code) {
+    FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+    std::string msg;
+    char buf[512];
+    while (fgets(buf, sizeof buf, p)) msg += buf;
+    code = exit_code(pclose(p));
+    return msg;
+  };
+  int code = 0;
+  std::string msg = output_of(kExe + " summary " + (s / "trunc.h5"), code);
+  EXPECT_NE(code, 0);
+  EXPECT_NE(msg.find("truncated or damaged"), std::string::npos) << msg;
+  msg = output_of(kExe + " frame " + m, code);
+  EXPECT_NE(code, 0);
+  EXPECT_NE(msg.find("not an HDF5 file"), std::string::npos) << msg;
+  msg = output_of(kExe + " frame " + (s / "a.h5") + " --frame 1000", code);
+  EXPECT_NE(code, 0);
+  EXPECT_NE(msg.find("out of range"), std::string::npos) << msg;
+  msg = output_of(std::string(BEDLOAD_FIT_EXE) + " " + (s / "a.h5"), code);
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(msg.find("an HDF5 file, not a run summary"), std::string::npos) << msg;
+  const std::string sum = slurp(s / "a.summary.json");
+  std::ofstream(s / "cut.summary.json") << sum.substr(0, sum.size() / 3);
+  msg = output_of(std::string(BEDLOAD_FIT_EXE) + " " + (s / "cut.summary.json"), code);
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(msg.find("not valid JSON"), std::string::npos) << msg;
+  msg = output_of(kExe + " run " + (s / "missing.json"), code);
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(msg.find("missing.json"), std::string::npos) << msg;
+}
