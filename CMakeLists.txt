@@ -27,6 +27,18 @@ if(BEDLOAD_NATIVE)
   add_compile_options(-march=native)
 endif()
 
+# The sanitizer build (make test-sanitize): AddressSanitizer and
+# UndefinedBehaviorSanitizer, any report fatal; with BEDLOAD_FUZZ (clang) the
+# libraries also carry libFuzzer's coverage instrumentation.
+option(BEDLOAD_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+if(BEDLOAD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(BEDLOAD_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 option(BEDLOAD_BUILD_TESTS "Build the CTest suite" ON)
 option(BEDLOAD_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" OFF)
 

@@ -14,7 +14,6 @@ namespace bedload {
 using nlohmann::json;
 
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
@@ -52,7 +51,7 @@ const std::vector<KeySpec>& manifest_keys() {
       {"contact.tangential_damping", KeyType::Number, "5", 0, 1e9, "kg/s", "G, regularisation of Eq. 10 (paper's printed value)", nullptr},
       {"contact.edge_correction", KeyType::Boolean, "true", 0, 0, "-", "weight the damping term by the in-contact fraction of a step (doc/numerics.md)", nullptr},
       {"time.dt", KeyType::Number, "1e-6", 1e-9, 1e-2, "s", "time step (paper 1e-6)", nullptr},
-      {"time.duration", KeyType::Number, "20", 0, 1e6, "s", "simulated time", nullptr},
+      {"time.duration", KeyType::Number, "20", 1e-5, 1e6, "s", "simulated time (at least one output.window)", nullptr},
       {"time.transient", KeyType::Number, "5", 0, 1e6, "s", "time discarded before the means (< duration)", nullptr},
       {"time.adaptive", KeyType::Boolean, "false", 0, 0, "-", "detect the end of the transient (MSER on q_s, at least time.transient) and stop once Q_s and Phi_E reach time.target_rel_error (time.duration is then the maximum)", nullptr},
       {"time.target_rel_error", KeyType::Number, "0.02", 1e-4, 1, "-", "relative standard error of Q_s and Phi_E at which an adaptive run stops", nullptr},
@@ -148,17 +147,29 @@ void check_value(const std::string& origin, const KeySpec& k, const json& v) {
 
 }  // namespace
 
-json load_json_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ManifestError(path + ": cannot open manifest");
+json parse_manifest_text(const std::string& text, const std::string& origin) {
   try {
-    return json::parse(in, nullptr, true, /*ignore_comments=*/true);
-  } catch (const json::parse_error& e) {
-    throw ManifestError(path + ": not valid JSON: " + e.what());
+    return json::parse(text, nullptr, true, /*ignore_comments=*/true);
+  } catch (const json::exception& e) {  // syntax, or a number beyond double (out_of_range)
+    throw ManifestError(origin + ": not valid JSON: " + e.what());
   }
 }
 
+json load_json_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ManifestError(path + ": cannot open manifest");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_manifest_text(ss.str(), path);
+}
+
 void apply_override(json& input, const std::string& assignment) {
+  if (!input.is_object()) throw ManifestError("--set: a manifest is a JSON object, this one is not");
+  try {
+    (void)json(assignment).dump();  // the text ends up in messages and outputs as JSON
+  } catch (const json::exception&) {
+    throw ManifestError("--set: the assignment is not valid UTF-8 text");
+  }
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw ManifestError("--set '" + assignment + "': expected key.path=value");
@@ -167,7 +178,7 @@ void apply_override(json& input, const std::string& assignment) {
   json value;
   try {
     value = json::parse(text);
-  } catch (const json::parse_error&) {
+  } catch (const json::exception&) {
     value = text;  // bare words are strings: --set contact.damping_mode=literal
   }
   // Write as a flat key; resolve_manifest flattens nested input first, so a
@@ -282,9 +293,12 @@ void check_consistency(const Params& p, const Derived& d, const std::string& ori
   auto fail = [&](const std::string& msg) { throw ManifestError(origin + ": " + msg); };
   if (p.density_solid <= p.density_fluid)
     fail("pebble.density must exceed fluid.density (immersed weight would not pull down)");
-  if (p.transient >= p.duration && p.duration > 0)
+  if (p.transient >= p.duration)
     fail("time.transient = " + std::to_string(p.transient) +
          " must be below time.duration = " + std::to_string(p.duration));
+  if (p.window > p.duration)
+    fail("output.window = " + std::to_string(p.window) + " s must not exceed time.duration = " +
+         std::to_string(p.duration) + " s (a run needs at least one window)");
   if (p.window < p.dt) fail("output.window must be at least time.dt");
   if (p.sample_interval < p.dt) fail("output.sample_interval must be at least time.dt");
   if (p.bedrock_height > 2 * p.radius)

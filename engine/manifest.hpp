@@ -47,6 +47,8 @@ Params params_from_resolved(const nlohmann::json& resolved, const std::string& o
 void check_consistency(const Params& p, const Derived& d, const std::string& origin);
 
 nlohmann::json load_json_file(const std::string& path);
+// The same from text (origin names it in messages).
+nlohmann::json parse_manifest_text(const std::string& text, const std::string& origin);
 
 // README table of keys, generated from the table (tests compare it with README.md).
 std::string keys_markdown();

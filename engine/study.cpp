@@ -24,6 +24,9 @@ std::vector<StudyPoint> expand_study(const json& study, const std::string& origi
                           "' (allowed: base, sweep, zip, seeds)");
   const json base = study.value("base", json::object());
   const json sweep = study.value("sweep", json::object());
+  if (!base.is_object()) throw ManifestError(origin + ": 'base' must be an object of manifest keys");
+  if (!sweep.is_object()) throw ManifestError(origin + ": 'sweep' must be an object: key -> list of values");
+  if (study.contains("zip") && !study["zip"].is_boolean()) throw ManifestError(origin + ": 'zip' must be true or false");
   const bool zip = study.value("zip", false);
   const json seeds = study.value("seeds", json::array({1}));
   std::vector<std::string> keys;
@@ -40,9 +43,20 @@ std::vector<StudyPoint> expand_study(const json& study, const std::string& origi
       if (v.size() != values[0].size())
         throw ManifestError(origin + ": with zip = true every sweep list needs the same length");
     count = values.empty() ? 1 : values[0].size();
-  } else {
-    for (const auto& v : values) count *= v.size();
   }
+  if (!seeds.is_array() || seeds.empty()) throw ManifestError(origin + ": 'seeds' must be a non-empty list");
+  // a study is meant to be run: refuse sizes no pipeline would finish (and
+  // products that overflow)
+  constexpr size_t kMaxPoints = 10000;
+  if (!zip) {
+    size_t n = 1;
+    for (const auto& v : values)
+      if ((n *= v.size()) > kMaxPoints) break;
+    count = n;
+  }
+  if (count > kMaxPoints || count * seeds.size() > kMaxPoints)
+    throw ManifestError(origin + ": the study expands to more than " + std::to_string(kMaxPoints) +
+                        " runs; split it into several studies");
   std::vector<StudyPoint> points;
   for (const json& seed : seeds) {
     for (size_t c = 0; c < count; ++c) {

@@ -49,3 +49,22 @@ cli_test(RunWritesH5SummaryAndSeries "ok-series" sh -c
 add_test(NAME Pipeline.QuickStudyEndToEnd
          COMMAND sh -c "rm -rf ${CMAKE_BINARY_DIR}/pipeline-test && make -C ${CMAKE_SOURCE_DIR} --no-print-directory quick QUICK_OUT=${CMAKE_BINARY_DIR}/pipeline-test BUILD=${CMAKE_BINARY_DIR}")
 set_tests_properties(Pipeline.QuickStudyEndToEnd PROPERTIES LABELS pipeline TIMEOUT 1200)
+
+# Fuzzing the manifest reader and the study expander (tests/fuzz/README.md).
+# Any compiler: the corpus replayed through the fuzz target. With clang and
+# BEDLOAD_FUZZ=ON (make test-sanitize does this): the libFuzzer binary too.
+add_executable(fuzz_replay fuzz/fuzz_manifest.cpp fuzz/replay_main.cpp)
+target_link_libraries(fuzz_replay PRIVATE bedload_engine)
+add_test(NAME Fuzz.CorpusReplay COMMAND fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+set_tests_properties(Fuzz.CorpusReplay PROPERTIES LABELS unit)
+option(BEDLOAD_FUZZ "Build the libFuzzer target (clang only)" OFF)
+if(BEDLOAD_FUZZ)
+  add_executable(fuzz_manifest fuzz/fuzz_manifest.cpp)
+  target_compile_options(fuzz_manifest PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_manifest PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_manifest PRIVATE bedload_engine)
+  set(FUZZ_SECONDS 20 CACHE STRING "seconds of fuzzing in the Fuzz.Run test")
+  add_test(NAME Fuzz.Run COMMAND sh -c
+    "d=$(mktemp -d) && mkdir $d/new && cd $d && $<TARGET_FILE:fuzz_manifest> -max_total_time=${FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1 -dict=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/manifest.dict new ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus > log 2>&1; rc=$?; tail -30 log; ls crash-* leak-* timeout-* oom-* 2>/dev/null; cd / && rm -rf $d; exit $rc")
+  set_tests_properties(Fuzz.Run PROPERTIES LABELS fuzz TIMEOUT 300)
+endif()
