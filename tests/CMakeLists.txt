@@ -16,6 +16,7 @@ bedload_test(test_scene_run physics test_scene_run.cpp)
 bedload_test(test_neighbors physics test_neighbors.cpp)
 bedload_test(test_simd unit test_simd.cpp)
 bedload_test(test_readings physics test_readings.cpp)
+bedload_test(test_hard_cases physics test_hard_cases.cpp)
 bedload_test(test_reliability reliability test_reliability.cpp)
 target_compile_definitions(test_reliability PRIVATE BEDLOAD_EXE="$<TARGET_FILE:bedload>"
                            BEDLOAD_FIT_EXE="$<TARGET_FILE:bedload-fit>")
