@@ -17,15 +17,20 @@ BASELINE := $(BUILD)/analysis/bedload-baseline
 PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev hdf5-tools nlohmann-json3-dev \
             libgsl-dev gnuplot-nox libgtest-dev
 BENCH_PACKAGES := libbenchmark-dev
+# the sanitizer and fuzzing build of make test: clang with its ASan/UBSan and libFuzzer runtimes
+SANITIZE_PACKAGES := clang libclang-rt-14-dev
+SANITIZE ?= 1
+ASAN_BUILD ?= build-asan
+FUZZ_SECONDS ?= 20
 BENCH_STEPS ?= 20000
 BENCH_PASSES ?= 5
 OUT ?= out
 
-.PHONY: all test build deps bench deps-bench clean regen-determinism regen-baselines keys-table help
+.PHONY: all test test-sanitize build deps bench deps-bench clean regen-determinism regen-baselines keys-table help
 
 help:
 	@echo "make all    - build, then run the whole pipeline (runs -> fits -> figures -> REPORT.md)"
-	@echo "make test   - build and run the CTest suite"
+	@echo "make test   - build and run the CTest suite, then the sanitizer build (ASan+UBSan, fuzzing; SANITIZE=0 skips it)"
 	@echo "make bench  - speed benchmarks (installs Google Benchmark; LAMMPS peer: make bench-peer)"
 	@echo "make quick  - the pipeline's quick study only (minutes)"
 
@@ -59,6 +64,19 @@ build: deps $(BUILD)/CMakeCache.txt
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+ifneq ($(SANITIZE),0)
+	+$(MAKE) --no-print-directory test-sanitize
+endif
+
+# The same code built by clang with AddressSanitizer and UndefinedBehaviorSanitizer
+# (any report fails the test): the unit, physics and reliability tests once, the
+# fuzz corpus replayed, and FUZZ_SECONDS of fresh fuzzing (tests/fuzz/README.md).
+test-sanitize:
+	$(call ensure_packages,$(PACKAGES) $(SANITIZE_PACKAGES))
+	CC=clang CXX=clang++ cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DBEDLOAD_SANITIZE=ON -DBEDLOAD_FUZZ=ON -DFUZZ_SECONDS=$(FUZZ_SECONDS)
+	cmake --build $(ASAN_BUILD) -j $(JOBS)
+	cd $(ASAN_BUILD) && ctest --output-on-failure -j $(JOBS) -L 'unit|physics|reliability|fuzz'
 
 regen-determinism: build
 	BEDLOAD_WRITE_FINGERPRINT=$(CURDIR)/tests/reference/determinism.txt \
@@ -84,6 +102,6 @@ keys-table: build
 	@echo "doc/manifest.md key table regenerated"
 
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) $(ASAN_BUILD) out
 
 include pipeline/pipeline.mk

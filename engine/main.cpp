@@ -329,7 +329,7 @@ int run_command(const Cli& c) {
     // the run is whole: its checkpoint and any earlier partial results are stale
     remove_checkpoint(opt.checkpoint_path);
     for (const std::string& f : {partial_name(out, ".h5"), partial_summary_name(summary_path),
-                                series_stem + ".partial.series.dat"})
+                                series_stem + ".partial.series.dat", series_stem + ".partial.profiles.dat"})
       std::remove(f.c_str());
   }
   if (p.progress || r.status != "completed") {

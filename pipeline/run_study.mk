@@ -8,6 +8,10 @@ BUILD   ?= build
 BEDLOAD := $(BUILD)/engine/bedload
 FIT     := $(BUILD)/analysis/bedload-fit
 DIR     := $(OUT)/$(STUDY)
+# the study file: pipeline/studies/NAME.json unless given (tests use their own)
+STUDY_FILE ?= pipeline/studies/$(STUDY).json
+# a launcher before each run command, e.g. SUBMIT='srun -n1 -c1 --quiet' (empty: run here)
+SUBMIT  ?=
 
 ifeq ($(STUDY),)
 $(error STUDY is not set: make -f pipeline/run_study.mk STUDY=name)
@@ -23,7 +27,7 @@ $(shell mkdir -p $(DIR) && (echo '$(EXPAND_SETS)' | cmp -s - $(DIR)/.expand-sett
 # engine is rebuilt (a preset or a default may have changed) but rewrites a run's
 # manifest only when its text changes, so only runs whose resolved manifest
 # changed are run again.
-$(DIR)/points.mk: pipeline/studies/$(STUDY).json $(DIR)/.expand-settings $(BEDLOAD)
+$(DIR)/points.mk: $(STUDY_FILE) $(DIR)/.expand-settings $(BEDLOAD)
 	$(BEDLOAD) expand $< --out-dir $(DIR) --name $(STUDY) $(EXPAND_SETS)
 
 include $(DIR)/points.mk

@@ -58,7 +58,6 @@ add_executable(fuzz_replay fuzz/fuzz_manifest.cpp fuzz/replay_main.cpp)
 target_link_libraries(fuzz_replay PRIVATE bedload_engine)
 add_test(NAME Fuzz.CorpusReplay COMMAND fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
 set_tests_properties(Fuzz.CorpusReplay PROPERTIES LABELS unit)
-option(BEDLOAD_FUZZ "Build the libFuzzer target (clang only)" OFF)
 if(BEDLOAD_FUZZ)
   add_executable(fuzz_manifest fuzz/fuzz_manifest.cpp)
   target_compile_options(fuzz_manifest PRIVATE -fsanitize=fuzzer)
@@ -69,3 +68,8 @@ if(BEDLOAD_FUZZ)
     "d=$(mktemp -d) && mkdir $d/new && cd $d && $<TARGET_FILE:fuzz_manifest> -max_total_time=${FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1 -dict=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/manifest.dict new ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus > log 2>&1; rc=$?; tail -30 log; ls crash-* leak-* timeout-* oom-* 2>/dev/null; cd / && rm -rf $d; exit $rc")
   set_tests_properties(Fuzz.Run PROPERTIES LABELS fuzz TIMEOUT 300)
 endif()
+
+# an interrupted sweep resumes and equals an uninterrupted one; mixed physics is refused
+add_test(NAME Pipeline.InterruptedSweepResumes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline_resume.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(Pipeline.InterruptedSweepResumes PROPERTIES LABELS reliability TIMEOUT 600 PASS_REGULAR_EXPRESSION "PASS")
