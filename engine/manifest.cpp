@@ -165,6 +165,8 @@ json load_json_file(const std::string& path) {
 
 void apply_override(json& input, const std::string& assignment) {
   if (!input.is_object()) throw ManifestError("--set: a manifest is a JSON object, this one is not");
+  if (input.contains("__overrides__") && !input["__overrides__"].is_object())
+    throw ManifestError("--set: '__overrides__' is reserved for --set and must be an object of keys");
   try {
     (void)json(assignment).dump();  // the text ends up in messages and outputs as JSON
   } catch (const json::exception&) {
@@ -192,6 +194,8 @@ json resolve_manifest(const json& input, const std::string& origin) {
   json body = input;
   json overrides = json::object();
   if (body.contains("__overrides__")) {
+    if (!body["__overrides__"].is_object())
+      throw ManifestError(origin + ": '__overrides__' is reserved for --set and must be an object of keys");
     overrides = body["__overrides__"];
     body.erase("__overrides__");
   }

@@ -26,6 +26,8 @@ std::vector<StudyPoint> expand_study(const json& study, const std::string& origi
   const json sweep = study.value("sweep", json::object());
   if (!base.is_object()) throw ManifestError(origin + ": 'base' must be an object of manifest keys");
   if (!sweep.is_object()) throw ManifestError(origin + ": 'sweep' must be an object: key -> list of values");
+  if (base.contains("__overrides__") && !base["__overrides__"].is_object())
+    throw ManifestError(origin + ": '__overrides__' in 'base' is reserved for --set and must be an object of keys");
   if (study.contains("zip") && !study["zip"].is_boolean()) throw ManifestError(origin + ": 'zip' must be true or false");
   const bool zip = study.value("zip", false);
   const json seeds = study.value("seeds", json::array({1}));
