@@ -19,6 +19,7 @@ PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev hdf5-tools nlohmann-json3-d
 BENCH_PACKAGES := libbenchmark-dev
 # the sanitizer and fuzzing build of make test: clang with its ASan/UBSan and libFuzzer runtimes
 SANITIZE_PACKAGES := clang libclang-rt-14-dev
+SLURM_PACKAGES := slurm-wlm slurmctld slurmd munge slurm-client bc
 SANITIZE ?= 1
 ASAN_BUILD ?= build-asan
 FUZZ_SECONDS ?= 20
@@ -26,11 +27,12 @@ BENCH_STEPS ?= 20000
 BENCH_PASSES ?= 5
 OUT ?= out
 
-.PHONY: all test test-sanitize build deps bench deps-bench clean regen-determinism regen-baselines keys-table help
+.PHONY: all test test-sanitize test-slurm build deps bench deps-bench clean regen-determinism regen-baselines keys-table help
 
 help:
 	@echo "make all    - build, then run the whole pipeline (runs -> fits -> figures -> REPORT.md)"
 	@echo "make test   - build and run the CTest suite, then the sanitizer build (ASan+UBSan, fuzzing; SANITIZE=0 skips it)"
+	@echo "make test-slurm - the pipeline through a single-node Slurm cluster on localhost (root)"
 	@echo "make bench  - speed benchmarks (installs Google Benchmark; LAMMPS peer: make bench-peer)"
 	@echo "make quick  - the pipeline's quick study only (minutes)"
 
@@ -63,10 +65,17 @@ build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
 test: build
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE slurm
 ifneq ($(SANITIZE),0)
 	+$(MAKE) --no-print-directory test-sanitize
 endif
+
+# The pipeline through Slurm on a single-node cluster started on localhost
+# (pipeline/slurm/cluster.sh; needs root): local, SUBMIT=srun and job-array runs
+# of the quick study, bit-identical summaries.
+test-slurm: build
+	$(call ensure_packages,$(SLURM_PACKAGES))
+	cd $(BUILD) && ctest --output-on-failure -L slurm
 
 # The same code built by clang with AddressSanitizer and UndefinedBehaviorSanitizer
 # (any report fails the test): the unit, physics and reliability tests once, the

@@ -119,7 +119,7 @@ void write_study(const std::vector<StudyPoint>& points, const std::string& study
     // $(SUBMIT): an optional launcher prefix (srun on a cluster); --resume
     // continues a run that was killed from its last checkpoint
     mk << dir << "/runs/" << p.name << ".summary.json: " << path << " | $(BEDLOAD)\n"
-       << "\t$(SUBMIT) $(BEDLOAD) run $< --out " << dir << "/runs/" << p.name << ".h5 --quiet --resume\n";
+       << "\t$(SUBMIT) $(BEDLOAD) run " << path << " --out " << dir << "/runs/" << p.name << ".h5 --quiet --resume\n";
   }
   write_file_atomic(dir + "/points.mk", mk.str());
 }

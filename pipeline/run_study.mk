@@ -39,4 +39,6 @@ $(DIR)/fits.json: $(STUDY_$(STUDY)_SUMMARIES) | $(FIT)
 	$(FIT) $(DIR)/runs --out $@ --tables $(DIR)/tables --keep-going $(FIT_FLAGS_$(STUDY))
 
 runs: $(STUDY_$(STUDY)_SUMMARIES)
-.PHONY: all runs
+# expansion only (the Slurm job-array route runs the runs itself: pipeline/slurm/array.sh)
+points: $(DIR)/points.mk
+.PHONY: all runs points

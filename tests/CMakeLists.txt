@@ -73,3 +73,9 @@ endif()
 add_test(NAME Pipeline.InterruptedSweepResumes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline_resume.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(Pipeline.InterruptedSweepResumes PROPERTIES LABELS reliability TIMEOUT 600 PASS_REGULAR_EXPRESSION "PASS")
+
+# the pipeline on a single-node Slurm cluster (make test-slurm; needs root and Debian's slurm packages)
+add_test(NAME Slurm.QuickStudyLocalSrunAndJobArray
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(Slurm.QuickStudyLocalSrunAndJobArray PROPERTIES LABELS slurm TIMEOUT 900
+                     SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "PASS")
