@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -48,6 +49,7 @@ usage:
   bedload keys [--markdown]
   bedload bench MANIFEST.json [--settle S] [--steps N] [--tile N] [--lammps-dir DIR] [--set key=value ...]
   bedload expand STUDY.json --out-dir DIR [--name NAME] [--set key=value ...]
+  bedload plan STUDY.json [--set key=value ...] [--ns NS]
   bedload summary RUN.h5
   bedload frame RUN.h5 [--frame K | --bedrock]
   bedload --help | --version
@@ -65,6 +67,9 @@ keys      list every manifest key with its default, range and unit
 bench     settle the scene for S s, time N steps (median of 3), print JSON; with
           --tile N time an N x N periodic copy of the settled box instead (scaling
           in N); --lammps-dir also writes the settled state for LAMMPS (make bench)
+plan      the compute a study costs: runs, simulated seconds, particle-steps and
+          core-hours at NS ns per particle-step (default 20, about this engine
+          on one core of a 2024 server; adaptive runs may stop sooner)
 summary   print the summary a run file holds (without its wall-clock fields)
 frame     print snapshot K of a run file (default -1, the last) as columns
           x y z vx vy vz wx wy wz, one pebble a row; --bedrock: the roughness
@@ -81,6 +86,7 @@ struct Cli {
   std::vector<std::string> sets;
   bool quiet = false, as_json = false, markdown = false, resume = false;
   double checkpoint_every = 1.0;
+  double ns_per_particle_step = 20.0;
   double settle = 1.0;
   long long steps = 20000;
   int tile = 1;
@@ -123,6 +129,13 @@ Cli parse(int argc, char** argv) {
     }
     else if (a[i] == "--json") c.as_json = true;
     else if (a[i] == "--bedrock") c.bedrock = true;
+    else if (a[i] == "--ns") {
+      const std::string v = value("--ns");
+      char* end = nullptr;
+      c.ns_per_particle_step = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !(c.ns_per_particle_step > 0) || c.ns_per_particle_step > 1e6)
+        throw ManifestError("--ns must be a positive number of ns per particle-step, got '" + v + "'");
+    }
     else if (a[i] == "--frame") {
       const std::string v = value("--frame");
       char* end = nullptr;
@@ -391,6 +404,25 @@ int main(int argc, char** argv) {
                       f.position[i + 2], f.velocity[i], f.velocity[i + 1], f.velocity[i + 2],
                       f.angular_velocity[i], f.angular_velocity[i + 1], f.angular_velocity[i + 2]);
       }
+      return 0;
+    }
+    if (c.command == "plan") {
+      if (c.manifest.empty()) throw ManifestError("plan needs STUDY.json");
+      const auto points = expand_study(load_json_file(c.manifest), c.manifest, c.sets);
+      double sim = 0, particle_steps = 0, longest = 0;
+      for (const auto& pt : points) {
+        const Params p = params_from_resolved(resolve_manifest(pt.manifest, c.manifest), c.manifest);
+        const Derived d = derive(p);
+        sim += p.duration;
+        const double ps = double(d.n_steps) * d.n_pebbles;
+        particle_steps += ps;
+        longest = std::max(longest, ps);
+      }
+      const double core_h = particle_steps * c.ns_per_particle_step * 1e-9 / 3600;
+      std::printf("%s: %zu runs, %.0f s simulated, %.3g particle-steps; at %.3g ns per particle-step "
+                  "%.2f core-hours (longest run %.2f h)\n",
+                  c.manifest.c_str(), points.size(), sim, particle_steps, c.ns_per_particle_step, core_h,
+                  longest * c.ns_per_particle_step * 1e-9 / 3600);
       return 0;
     }
     if (c.command == "expand") {
