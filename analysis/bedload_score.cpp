@@ -17,12 +17,13 @@ int main(int argc, char** argv) {
                  "Scores each reading's calibration runs (NAME=directory of *.summary.json) against the\n"
                  "findings; prints the table (Markdown), writes it to --md, and with --dat writes\n"
                  "DIR/NAME.dat (Theta sigma Q_s err Phi_E err C err) for figures/calibration.gp.\n"
-                 "Exit 0, or 2 on bad input.\n";
+                 "Exit 0, or 1 with --strict when a finding is out of its band or missing, 2 on bad input.\n";
     return a.empty() ? 2 : 0;
   }
   try {
     std::string findings_path, md, dat, title = "Calibration: readings of the model against the paper's findings";
     std::vector<std::pair<std::string, std::string>> readings;
+    bool strict = false;
     for (size_t i = 0; i < a.size(); ++i) {
       auto next = [&]() -> std::string {
         if (i + 1 >= a.size()) throw std::invalid_argument(a[i] + " needs a value");
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
       else if (a[i] == "--md") md = next();
       else if (a[i] == "--dat") dat = next();
       else if (a[i] == "--title") title = next();
+      else if (a[i] == "--strict") strict = true;
       else {
         const auto eq = a[i].find('=');
         if (eq == std::string::npos || eq == 0) throw std::invalid_argument("expected NAME=RUNS_DIR, got '" + a[i] + "'");
@@ -89,7 +91,10 @@ int main(int argc, char** argv) {
     if (!md.empty()) {
       bedload::write_file_atomic(md, "# " + title + "\n\n" + table);
     }
-    return 0;
+    int bad = 0;
+    for (const auto& r : scores) bad += r.out + r.missing;
+    if (strict && bad) std::cerr << "bedload-score: " << bad << " findings out of band or missing (--strict)\n";
+    return strict && bad ? 1 : 0;
   } catch (const std::exception& e) {
     std::cerr << "bedload-score: error: " << e.what() << "\n";
     return 2;

@@ -117,9 +117,11 @@ void write_study(const std::vector<StudyPoint>& points, const std::string& study
     }
     if (old != text) write_file_atomic(path, text);
     // $(SUBMIT): an optional launcher prefix (srun on a cluster); --resume
-    // continues a run that was killed from its last checkpoint
+    // continues a run that was killed from its last checkpoint; $(PROGRESS):
+    // a progress line after each run (make all), empty otherwise
     mk << dir << "/runs/" << p.name << ".summary.json: " << path << " | $(BEDLOAD)\n"
-       << "\t$(SUBMIT) $(BEDLOAD) run " << path << " --out " << dir << "/runs/" << p.name << ".h5 --quiet --resume\n";
+       << "\t$(SUBMIT) $(BEDLOAD) run " << path << " --out " << dir << "/runs/" << p.name << ".h5 --quiet --resume\n"
+       << "\t@$(PROGRESS)\n";
   }
   write_file_atomic(dir + "/points.mk", mk.str());
 }

@@ -23,10 +23,22 @@ SPEED_STUDIES := dt_scan k_scan k_scan_dense run_length transient_scan box_scan
 ALL_STUDIES := $(PAPER_STUDIES) quick $(SPEED_STUDIES)
 .PHONY: all quick figures report $(addprefix study-,$(ALL_STUDIES)) $(FIGURES) clean-out
 
-all: build report
+# STRICT=1: exit non-zero (after writing the report) when a paper finding is out of its band
+all: build report $(if $(filter 1,$(STRICT)),check)
 	@echo "done: $(OUT)/REPORT.md, figures in $(OUT)/figures/"
 
-$(addprefix study-,$(ALL_STUDIES)): study-%: build
+# progress of make all: the runs it plans (bedload plan), counted as they finish
+PAPER_STUDY_FILES := $(addprefix pipeline/studies/,$(addsuffix .json,$(PAPER_STUDIES)))
+progress-start: build
+ifneq ($(filter all,$(MAKECMDGOALS)),)
+	@mkdir -p $(OUT); total=0; for s in $(PAPER_STUDY_FILES); do \
+	  n=$$($(BEDLOAD) plan $$s $(if $(FIDELITY),--set fidelity=$(FIDELITY)) | sed -E 's/.*: ([0-9]+) runs.*/\1/'); total=$$((total + n)); done; \
+	echo "$$(date +%s) $$total $$(ls $(OUT)/*/runs/p*.summary.json 2> /dev/null | wc -l)" > $(OUT)/.progress; \
+	echo "make all: $$total runs planned ($(if $(FIDELITY),fidelity $(FIDELITY),each study's own fidelity)); progress after each run"
+endif
+.PHONY: progress-start check
+
+$(addprefix study-,$(ALL_STUDIES)): study-%: build | progress-start
 	+$(STUDY_MAKE) STUDY=$*
 
 # the paper's laws use both sweeps together: Theta laws from theta_sweep's
@@ -63,6 +75,18 @@ report: figures $(OUT)/roughness/fits.json
 	  this_run=$(OUT)/sigma_sweep/runs,$(OUT)/theta_sweep/runs > /dev/null
 	@printf '\n' >> $(OUT)/REPORT.md; sed 's/^# /## /' $(OUT)/paper/findings.md >> $(OUT)/REPORT.md
 	@echo "wrote $(OUT)/REPORT.md"
+
+# every fitted value and finding of the report against its band: exit 1 when one
+# fails or is missing (make all STRICT=1 ends with this)
+check: report
+	@rc=0; \
+	$(CHECK) --strict --bands reference_data/paper_bands.json --report $(OUT)/CHECK.md \
+	  paper=$(OUT)/paper/fits.json roughness=$(OUT)/roughness/fits.json 2> $(OUT)/CHECK.log || rc=1; \
+	tail -1 $(OUT)/CHECK.log; \
+	$(BUILD)/analysis/bedload-score --strict --findings reference_data/calibration_findings.json \
+	  this_run=$(OUT)/sigma_sweep/runs,$(OUT)/theta_sweep/runs > /dev/null || rc=1; \
+	if [ $$rc != 0 ]; then echo "make check: paper findings out of their bands (see $(OUT)/REPORT.md)"; exit 1; fi; \
+	echo "make check: every paper finding in its band"
 
 # CI's end-to-end check: 12 short runs, fits, a figure, checked (strictly)
 # against our own baselines

@@ -12,6 +12,8 @@ DIR     := $(OUT)/$(STUDY)
 STUDY_FILE ?= pipeline/studies/$(STUDY).json
 # a launcher before each run command, e.g. SUBMIT='srun -n1 -c1 --quiet' (empty: run here)
 SUBMIT  ?=
+# a progress line after each run when make all counts them (pipeline/progress.sh)
+PROGRESS ?= sh pipeline/progress.sh $(OUT)
 
 ifeq ($(STUDY),)
 $(error STUDY is not set: make -f pipeline/run_study.mk STUDY=name)
