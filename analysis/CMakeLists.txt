@@ -1,4 +1,4 @@
-add_library(bedload_analysis STATIC fit.cpp laws.cpp summaries.cpp analyze.cpp check.cpp convergence.cpp score.cpp)
+add_library(bedload_analysis STATIC fit.cpp laws.cpp summaries.cpp analyze.cpp check.cpp convergence.cpp score.cpp ensemble.cpp)
 target_include_directories(bedload_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bedload_analysis PUBLIC bedload_io GSL::gsl nlohmann_json::nlohmann_json)
 
@@ -15,3 +15,6 @@ target_link_libraries(bedload-baseline PRIVATE bedload_io nlohmann_json::nlohman
 
 add_executable(bedload-score bedload_score.cpp)
 target_link_libraries(bedload-score PRIVATE bedload_analysis)
+
+add_executable(bedload-ensemble bedload_ensemble.cpp)
+target_link_libraries(bedload-ensemble PRIVATE bedload_analysis)

@@ -53,6 +53,7 @@ Run run_from_summary(const json& j, const std::string& file) {
   r.rho_w = number(p, "fluid.density", file);
   r.radius = number(p, "pebble.radius", file);
   r.sigma = number(j.at("derived"), "sigma_actual", file);
+  if (p.contains("seed") && p.at("seed").is_number()) r.seed = p.at("seed").get<long long>();
   if (j.at("derived").contains("reading")) r.reading = j.at("derived").at("reading").get<std::string>();
   if (j.contains("provenance")) {
     const json& pv = j.at("provenance");

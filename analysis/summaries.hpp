@@ -16,6 +16,7 @@ struct Run {
   double phi_e = 0, phi_e_err = 0;               // W/m^2
   double cover = 0, cover_err = 0;
   double g = 9.8, rho_s = 2500, rho_w = 1000, radius = 0.05;
+  long long seed = 0;   // the run's random seed (ensembles group by it)
   std::string reading;  // the model reading the run used (derived.reading), "" for older engines
   std::string engine;   // the engine's version and git describe
   std::string physics;  // the engine's physics version (hash of its physics sources), "" if not recorded

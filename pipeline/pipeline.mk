@@ -88,16 +88,40 @@ check: report
 	if [ $$rc != 0 ]; then echo "make check: paper findings out of their bands (see $(OUT)/REPORT.md)"; exit 1; fi; \
 	echo "make check: every paper finding in its band"
 
-# CI's end-to-end check: 12 short runs, fits, a figure, checked (strictly)
-# against our own baselines
+# CI's end-to-end check: 12 short runs, fits, two figures, and a report against
+# our own one-trajectory baselines (a change detector, printed, not enforced:
+# the seed-ensemble guard below is what CI enforces)
 QUICK_OUT ?= $(OUT)/quick-check
 quick: build
 	+$(MAKE) --no-print-directory -f pipeline/run_study.mk STUDY=quick OUT=$(QUICK_OUT) BUILD=$(BUILD)
 	@mkdir -p $(QUICK_OUT)/figures
 	$(GNUPLOT) -e "out='$(QUICK_OUT)'; tables='$(QUICK_OUT)/quick/tables'" figures/fig06.gp
 	$(GNUPLOT) -e "out='$(QUICK_OUT)'; tables='$(QUICK_OUT)/quick/tables'" figures/fig10.gp
-	$(CHECK) --strict --bands reference_data/baselines/quick.json --report $(QUICK_OUT)/REPORT.md \
-	  --title "Quick study against its baselines" quick=$(QUICK_OUT)/quick/fits.json
+	$(CHECK) --bands reference_data/baselines/quick.json --report $(QUICK_OUT)/REPORT.md \
+	  --title "Quick study against its one-trajectory baselines (change detector)" quick=$(QUICK_OUT)/quick/fits.json
+
+# The physics guard: the quick scenes with 5 seeds, each seed fitted alone,
+# compared with reference_data/baselines/ensemble.json by Welch's t-test per
+# guarded quantity (Bonferroni, family-wise false alarms at most ENSEMBLE_ALPHA).
+# ENSEMBLE_SETS='--set key=value' runs it with a changed model (the demonstration).
+ENSEMBLE_OUT ?= $(OUT)/ensemble-check
+ENSEMBLE_ALPHA ?= 0.01
+ENSEMBLE_SETS ?=
+ensemble-check: build
+	+$(MAKE) --no-print-directory -f pipeline/run_study.mk STUDY=ci_ensemble OUT=$(ENSEMBLE_OUT) BUILD=$(BUILD) \
+	  EXPAND_SETS="$(ENSEMBLE_SETS)" PROGRESS= runs
+	$(BUILD)/analysis/bedload-ensemble fit $(ENSEMBLE_OUT)/ci_ensemble/runs --out $(ENSEMBLE_OUT)/ensemble.json
+	$(BUILD)/analysis/bedload-ensemble compare reference_data/baselines/ensemble.json $(ENSEMBLE_OUT)/ensemble.json \
+	  --alpha $(ENSEMBLE_ALPHA) --report $(ENSEMBLE_OUT)/REPORT.md > /dev/null
+	@echo "wrote $(ENSEMBLE_OUT)/REPORT.md"
+
+# regenerate the ensemble baseline: only on purpose (a physics change), and read the diff
+regen-ensemble: build
+	rm -rf $(ENSEMBLE_OUT)
+	+$(MAKE) --no-print-directory -f pipeline/run_study.mk STUDY=ci_ensemble OUT=$(ENSEMBLE_OUT) BUILD=$(BUILD) PROGRESS= runs
+	$(BUILD)/analysis/bedload-ensemble fit $(ENSEMBLE_OUT)/ci_ensemble/runs --out reference_data/baselines/ensemble.json
+	@echo "reference_data/baselines/ensemble.json regenerated: review with git diff"
+.PHONY: ensemble-check regen-ensemble
 
 # regenerate the quick baselines: only on purpose, and read the diff
 regen-baselines: build

@@ -51,6 +51,11 @@ add_test(NAME Pipeline.QuickStudyEndToEnd
          COMMAND sh -c "rm -rf ${CMAKE_BINARY_DIR}/pipeline-test && make -C ${CMAKE_SOURCE_DIR} --no-print-directory quick QUICK_OUT=${CMAKE_BINARY_DIR}/pipeline-test BUILD=${CMAKE_BINARY_DIR}")
 set_tests_properties(Pipeline.QuickStudyEndToEnd PROPERTIES LABELS pipeline TIMEOUT 1200)
 
+# the physics guard: a 5-seed ensemble of the quick scenes against its baseline (Welch, Bonferroni)
+add_test(NAME Pipeline.SeedEnsembleGuard
+         COMMAND sh -c "rm -rf ${CMAKE_BINARY_DIR}/ensemble-test && make -C ${CMAKE_SOURCE_DIR} --no-print-directory ensemble-check ENSEMBLE_OUT=${CMAKE_BINARY_DIR}/ensemble-test BUILD=${CMAKE_BINARY_DIR}")
+set_tests_properties(Pipeline.SeedEnsembleGuard PROPERTIES LABELS pipeline TIMEOUT 1200)
+
 # Fuzzing the manifest reader and the study expander (tests/fuzz/README.md).
 # Any compiler: the corpus replayed through the fuzz target. With clang and
 # BEDLOAD_FUZZ=ON (make test-sanitize does this): the libFuzzer binary too.

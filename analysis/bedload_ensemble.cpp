@@ -1,0 +1,91 @@
+// bedload-ensemble: seed ensembles of a study as a statistical regression guard.
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "atomic_file.hpp"
+#include "ensemble.hpp"
+
+using nlohmann::json;
+
+namespace {
+const char* kUsage = R"(bedload-ensemble - seed ensembles as a regression guard of the physics
+
+usage:
+  bedload-ensemble fit SUMMARY_OR_DIR... --out ENSEMBLE.json
+  bedload-ensemble compare BASELINE.json NOW.json [--alpha A] [--report REPORT.md]
+
+fit      groups the runs by seed, fits each seed's runs alone (as bedload-fit), and
+         writes each fitted quantity's values, mean and spread over seeds; a
+         quantity is guarded when every seed fitted it and its spread is at most
+         half its mean
+compare  Welch's t-test of each guarded quantity's mean, baseline against now, at
+         A / m (m guarded quantities; Bonferroni, default A = 0.01): the
+         comparison raises a false alarm with probability at most A
+
+exit codes: 0 pass; 1 a guarded quantity differs (compare); 2 bad usage or input
+)";
+
+json read_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path + ": cannot open");
+  try {
+    return json::parse(in);
+  } catch (const json::exception& e) {
+    throw std::invalid_argument(path + ": not valid JSON: " + e.what());
+  }
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> a(argv + 1, argv + argc);
+  if (a.empty() || a[0] == "--help") {
+    std::cout << kUsage;
+    return a.empty() ? 2 : 0;
+  }
+  try {
+    if (a[0] == "fit") {
+      std::string out;
+      std::vector<std::string> inputs;
+      for (size_t i = 1; i < a.size(); ++i) {
+        if (a[i] == "--out" && i + 1 < a.size()) out = a[++i];
+        else if (!a[i].empty() && a[i][0] == '-') throw std::invalid_argument("unknown option " + a[i]);
+        else inputs.push_back(a[i]);
+      }
+      if (out.empty() || inputs.empty()) throw std::invalid_argument("fit needs summaries and --out");
+      const analysis::Table t = analysis::read_summaries(inputs);
+      if (t.runs.empty()) throw std::invalid_argument("no usable run summary among the inputs");
+      analysis::require_one_physics(t);
+      json e = analysis::ensemble_of(t, analysis::Options{});
+      e["runs"] = t.runs.size();
+      e["engine_physics"] = t.runs.front().physics;
+      bedload::write_file_atomic(out, e.dump(2) + "\n");
+      int guarded = 0;
+      for (auto it = e["quantities"].begin(); it != e["quantities"].end(); ++it) guarded += it.value()["guarded"].get<bool>();
+      std::cerr << "bedload-ensemble: " << e["seeds"].size() << " seeds, " << e["quantities"].size() << " quantities, "
+                << guarded << " guarded -> " << out << "\n";
+      return 0;
+    }
+    if (a[0] == "compare") {
+      if (a.size() < 3) throw std::invalid_argument("compare needs BASELINE.json NOW.json");
+      double alpha = 0.01;
+      std::string report;
+      for (size_t i = 3; i < a.size(); ++i) {
+        if (a[i] == "--alpha" && i + 1 < a.size()) alpha = std::stod(a[++i]);
+        else if (a[i] == "--report" && i + 1 < a.size()) report = a[++i];
+        else throw std::invalid_argument("unknown option " + a[i]);
+      }
+      if (!(alpha > 0 && alpha < 1)) throw std::invalid_argument("--alpha must be in (0, 1)");
+      const auto c = analysis::compare_ensembles(read_json(a[1]), read_json(a[2]), alpha);
+      std::cout << c.markdown;
+      if (!report.empty()) bedload::write_file_atomic(report, "# Seed-ensemble guard: " + a[2] + " against " + a[1] + "\n\n" + c.markdown);
+      std::cerr << "bedload-ensemble: " << (c.failed ? "FAIL" : "pass") << ": " << c.failed << " of " << c.guarded
+                << " guarded quantities differ at p < " << c.per_test_alpha << "\n";
+      return c.failed ? 1 : 0;
+    }
+    throw std::invalid_argument("unknown command '" + a[0] + "' (fit or compare)");
+  } catch (const std::exception& e) {
+    std::cerr << "bedload-ensemble: error: " << e.what() << "\n";
+    return 2;
+  }
+}
