@@ -20,6 +20,7 @@ BENCH_PACKAGES := libbenchmark-dev
 # the sanitizer and fuzzing build of make test: clang with its ASan/UBSan and libFuzzer runtimes
 SANITIZE_PACKAGES := clang libclang-rt-14-dev
 SLURM_PACKAGES := slurm-wlm slurmctld slurmd munge slurm-client bc
+BROWSER_PACKAGES := chromium
 SANITIZE ?= 1
 ASAN_BUILD ?= build-asan
 FUZZ_SECONDS ?= 20
@@ -27,11 +28,12 @@ BENCH_STEPS ?= 20000
 BENCH_PASSES ?= 5
 OUT ?= out
 
-.PHONY: all test test-sanitize test-slurm build deps bench deps-bench clean regen-determinism regen-baselines keys-table help
+.PHONY: all test test-sanitize test-slurm test-browser build deps bench deps-bench clean regen-determinism regen-baselines keys-table help
 
 help:
 	@echo "make all    - build, then run the whole pipeline (runs -> fits -> figures -> REPORT.md)"
 	@echo "make test   - build and run the CTest suite, then the sanitizer build (ASan+UBSan, fuzzing; SANITIZE=0 skips it)"
+	@echo "make test-browser - the quick report page in headless Chromium"
 	@echo "make test-slurm - the pipeline through a single-node Slurm cluster on localhost (root)"
 	@echo "make bench  - speed benchmarks (installs Google Benchmark; LAMMPS peer: make bench-peer)"
 	@echo "make quick  - the pipeline's quick study only (minutes)"
@@ -65,7 +67,7 @@ build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
 test: build
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE slurm
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE 'slurm|browser' 
 ifneq ($(SANITIZE),0)
 	+$(MAKE) --no-print-directory test-sanitize
 endif
@@ -77,15 +79,23 @@ test-slurm: build
 	$(call ensure_packages,$(SLURM_PACKAGES))
 	cd $(BUILD) && ctest --output-on-failure -L slurm
 
+# The report page in a real headless browser (Debian's chromium, playwright-core
+# from npm into tests/browser/node_modules).
+test-browser: build
+	$(call ensure_packages,$(BROWSER_PACKAGES))
+	@command -v npm > /dev/null || { echo "npm is needed (apt-get install nodejs npm)"; exit 1; }
+	cd tests/browser && npm install --no-audit --no-fund --loglevel=error
+	cd $(BUILD) && ctest --output-on-failure -L browser $(if $(wildcard $(BUILD)/pipeline-test/report.html),-FS quick_report)
+
 # The same code built by clang with AddressSanitizer and UndefinedBehaviorSanitizer
-# (any report fails the test): the unit, physics and reliability tests once, the
+# (any report fails the test): the unit and physics tests once, the
 # fuzz corpus replayed, and FUZZ_SECONDS of fresh fuzzing (tests/fuzz/README.md).
 test-sanitize:
 	$(call ensure_packages,$(PACKAGES) $(SANITIZE_PACKAGES))
 	CC=clang CXX=clang++ cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DBEDLOAD_SANITIZE=ON -DBEDLOAD_FUZZ=ON -DFUZZ_SECONDS=$(FUZZ_SECONDS)
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
-	cd $(ASAN_BUILD) && ctest --output-on-failure -j $(JOBS) -L 'unit|physics|reliability|fuzz'
+	cd $(ASAN_BUILD) && ctest --output-on-failure -j $(JOBS) -L 'unit|physics|fuzz'
 
 regen-determinism: build
 	BEDLOAD_WRITE_FINGERPRINT=$(CURDIR)/tests/reference/determinism.txt \

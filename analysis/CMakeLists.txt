@@ -1,4 +1,4 @@
-add_library(bedload_analysis STATIC fit.cpp laws.cpp summaries.cpp analyze.cpp check.cpp convergence.cpp score.cpp ensemble.cpp)
+add_library(bedload_analysis STATIC fit.cpp laws.cpp summaries.cpp analyze.cpp check.cpp convergence.cpp score.cpp ensemble.cpp markdown_html.cpp regress.cpp)
 target_include_directories(bedload_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bedload_analysis PUBLIC bedload_io GSL::gsl nlohmann_json::nlohmann_json)
 
@@ -18,3 +18,6 @@ target_link_libraries(bedload-score PRIVATE bedload_analysis)
 
 add_executable(bedload-ensemble bedload_ensemble.cpp)
 target_link_libraries(bedload-ensemble PRIVATE bedload_analysis)
+
+add_executable(bedload-html bedload_html.cpp)
+target_link_libraries(bedload-html PRIVATE bedload_analysis)

@@ -116,7 +116,7 @@ Output analyze(const Table& t, const Options& opt) {
   }
 
   DatTable runs_dat("theta excess sigma chi h_b Q_s Q_s_err Phi_E Phi_E_err cover cover_err F F_err incision_m_per_yr incision_err");
-  DatTable mpm_dat("theta Q_mpm_0.047 Q_mpm_theta_c   (Eq. 21, kg/(m s))");
+  DatTable mpm_dat("theta Q_mpm_0.047 Q_mpm_theta_c Q_mpm_0.012 theta_c   (Eq. 21, kg/(m s); 0.012: the paper's Theta_c, Sect. 4.1)");
   DatTable n_dat("sigma f f_err n n_err   (Eq. 22, Fig. 6 inset / 7b)");
   DatTable qs_theta("excess Q_s Q_s_err theta   blocks: sigma");
   DatTable qs_sigma("sigma Q_s Q_s_err   blocks: theta (data); then eq23 curves");
@@ -253,7 +253,8 @@ Output analyze(const Table& t, const Options& opt) {
       runs_dat.row({r.theta, ex, r.sigma, r.chi, r.h_b, r.q_s, r.q_s_err, r.phi_e, r.phi_e_err,
                     r.cover, r.cover_err, F, Fe, inc, inc_e});
     }
-    for (const auto& [th, rs] : by_theta) mpm_dat.row({th, laws::mpm(th, 0.047, scene), laws::mpm(th, theta_c, scene)});
+    for (const auto& [th, rs] : by_theta)
+      mpm_dat.row({th, laws::mpm(th, 0.047, scene), laws::mpm(th, theta_c, scene), laws::mpm(th, 0.012, scene), theta_c});
 
     // ---- Eq. 22 and Eq. 25: per sigma, laws in Theta - Theta_c --------------
     laws::Points m_of_sigma;

@@ -1,10 +1,12 @@
 // bedload-check: fitted values against reference bands -> Markdown report.
 #include <fstream>
+#include <map>
 #include <iostream>
 #include <sstream>
 
 #include "atomic_file.hpp"
 #include "check.hpp"
+#include "summaries.hpp"
 
 using nlohmann::json;
 
@@ -12,7 +14,10 @@ int main(int argc, char** argv) {
   std::vector<std::string> a(argv + 1, argv + argc);
   if (a.empty() || a[0] == "--help") {
     std::cout << "usage: bedload-check --bands BANDS.json --report REPORT.md [--title T] [--strict]\n"
-                 "                     STUDY=FITS.json ...\n"
+                 "                     [--figures CAPTIONS.txt] [--runs DIR ...] STUDY=FITS.json ...\n"
+                 "--figures: a section per figure (lines 'figNN caption'; images figures/figNN.png beside\n"
+                 "the report) with what matches and what does not; --runs: the compute cost of the runs in\n"
+                 "DIR (summaries). bedload-html turns the report into one self-contained page.\n"
                  "Compares fitted values with the bands; writes the report. A value whose standard\n"
                  "error is wider than its band is 'undetermined', counted apart. Exit 0, or 1 with\n"
                  "--strict when an item fails or is missing; 2 on bad input.\n";
@@ -22,6 +27,8 @@ int main(int argc, char** argv) {
     std::string bands_path, report, title = "Reproduction report", preamble;
     bool strict = false;
     std::map<std::string, json> fits;
+    std::string figures_path;
+    std::vector<std::string> run_dirs;
     for (size_t i = 0; i < a.size(); ++i) {
       auto next = [&]() -> std::string {
         if (i + 1 >= a.size()) throw std::invalid_argument(a[i] + " needs a value");
@@ -32,6 +39,8 @@ int main(int argc, char** argv) {
       else if (a[i] == "--title") title = next();
       else if (a[i] == "--preamble") preamble = next();
       else if (a[i] == "--strict") strict = true;
+      else if (a[i] == "--figures") figures_path = next();
+      else if (a[i] == "--runs") run_dirs.push_back(next());
       else {
         const auto eq = a[i].find('=');
         if (eq == std::string::npos) throw std::invalid_argument("expected STUDY=FITS.json, got " + a[i]);
@@ -59,7 +68,35 @@ int main(int argc, char** argv) {
       }
     }
     preamble += used;
-    bedload::write_file_atomic(report, analysis::report_markdown(rows, title, preamble + (bands.contains("source") ? "\n\nBands: " + bands["source"].get<std::string>() : "")));
+    std::string text = analysis::report_markdown(rows, title, preamble + (bands.contains("source") ? "\n\nBands: " + bands["source"].get<std::string>() : ""));
+    if (!figures_path.empty()) {
+      std::ifstream fin(figures_path);
+      if (!fin) throw std::invalid_argument(figures_path + ": cannot open");
+      std::vector<std::pair<std::string, std::string>> figs;
+      for (std::string line; std::getline(fin, line);)
+        if (!line.empty() && line[0] != '#') figs.emplace_back(line.substr(0, line.find(' ')), line.substr(line.find(' ') + 1));
+      text += "\n" + analysis::figures_markdown(rows, figs);
+    }
+    if (!run_dirs.empty()) {
+      // what the runs cost, from their summaries
+      const analysis::Table t = analysis::read_summaries(run_dirs);
+      double sim = 0, wall = 0;
+      std::map<std::string, int> engines, readings;
+      for (const auto& f : analysis::summary_files(run_dirs)) {
+        std::ifstream in(f);
+        const json j = json::parse(in);
+        sim += j.value("simulated_s", 0.0);
+        wall += j.value("wall_s", 0.0);
+      }
+      for (const auto& r : t.runs) ++engines[r.engine], ++readings[r.reading];
+      std::ostringstream c;
+      c << "## Compute cost\n\n| runs | simulated | core-hours (wall time of each single-threaded run, summed) |\n|---|---|---|\n| "
+        << analysis::summary_files(run_dirs).size() << " | " << static_cast<long>(sim) << " s | " << wall / 3600 << " |\n\n";
+      for (const auto& [e, n] : engines) c << "- engine " << e << ": " << n << " runs\n";
+      for (const auto& [r, n] : readings) c << "- reading: " << r << " (" << n << " runs)\n";
+      text += "\n" + c.str();
+    }
+    bedload::write_file_atomic(report, text);
     int bad = 0, passed = 0;
     for (const auto& r : rows) {
       std::cerr << "bedload-check: " << r.verdict << " " << r.id << " = " << r.value << " +- " << r.stderr_

@@ -13,6 +13,7 @@
 #include "atomic_file.hpp"
 #include "analyze.hpp"
 #include "convergence.hpp"
+#include "regress.hpp"
 #include "version.hpp"
 
 using nlohmann::json;
@@ -27,6 +28,7 @@ usage:
               [--tensile-strength PA] [--young PA] [--kv K]
   bedload-fit incision --phi-e W_PER_M2 [--tensile-strength PA] [--young PA] [--kv K]
   bedload-fit mill --mass KG --grain-d M --mill-d M [--rho-s KG_PER_M3]
+  bedload-fit regress RECORDED_FITS.json NEW_FITS.json [--rtol R]
   bedload-fit convergence SUMMARY_OR_DIR... --knob KEY --reference VALUE [--tied KEY ...]
               [--out F.json] [--table F.dat]
 
@@ -114,6 +116,24 @@ int main(int argc, char** argv) {
       if (std::isnan(mass) || std::isnan(d) || std::isnan(D)) throw std::invalid_argument("mill needs --mass, --grain-d, --mill-d");
       std::cout << json{{"sigma", laws::mill_sigma(mass, rho, d, D)}}.dump(2) << "\n";
       return 0;
+    }
+    if (a[0] == "regress") {
+      if (a.size() < 3) throw std::invalid_argument("regress needs RECORDED.json NOW.json");
+      double rtol = 1e-9;
+      for (size_t i = 3; i < a.size(); ++i) {
+        if (a[i] == "--rtol") rtol = number_arg(a, i);
+        else throw std::invalid_argument("unknown option " + a[i]);
+      }
+      auto load = [](const std::string& path) {
+        std::ifstream in(path);
+        if (!in) throw std::invalid_argument(path + ": cannot open");
+        return json::parse(in);
+      };
+      const auto r = analysis::regress_fits(load(a[1]), load(a[2]), rtol);
+      for (const auto& p : r.problems) std::cerr << "bedload-fit regress: " << p << "\n";
+      std::cerr << "bedload-fit regress: " << r.compared << " values compared, " << r.problems.size()
+                << " differ beyond rtol " << rtol << " (" << a[2] << " against " << a[1] << ")\n";
+      return r.problems.empty() ? 0 : 1;
     }
     if (a[0] == "convergence") {
       std::string knob, out = "convergence.json", table_path;

@@ -63,6 +63,7 @@ std::vector<CheckRow> check_bands(const json& bands, const std::map<std::string,
     r.what = item.value("what", "");
     r.source = item.value("source", "");
     r.study = item.value("study", "");
+    r.figure = item.value("figure", "");
     r.paper = item.contains("paper") && item["paper"].is_number() ? item["paper"].get<double>() : std::nan("");
     auto it = fits.find(r.study);
     std::string why;
@@ -109,13 +110,35 @@ std::string report_markdown(const std::vector<CheckRow>& rows, const std::string
   s << "**" << pass << " pass, " << fail << " fail, " << undetermined << " undetermined, " << missing
     << " missing** (of " << rows.size() << "; undetermined: our standard error is wider than the band, so the "
        "value neither passes nor fails)\n\n";
-  s << "| id | quantity | paper | ours | band | verdict | study | source | note |\n|---|---|---|---|---|---|---|---|---|\n";
+  s << "| id | quantity | paper | ours | band | verdict | figure | study | source | note |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     s << "| " << r.id << " | " << r.what << " | " << (std::isfinite(r.paper) ? g(r.paper) : "—") << " | ";
     if (r.verdict == "missing") s << "—";
     else s << g(r.value) << " ± " << g(r.stderr_);
-    s << " | " << r.band_text << " | " << (r.verdict == "FAIL" ? "**FAIL**" : r.verdict) << " | " << r.study
-      << " | " << r.source << " | " << r.detail << " |\n";
+    s << " | " << r.band_text << " | " << (r.verdict == "FAIL" ? "**FAIL**" : r.verdict) << " | " << r.figure << " | "
+      << r.study << " | " << r.source << " | " << r.detail << " |\n";
+  }
+  return s.str();
+}
+
+std::string figures_markdown(const std::vector<CheckRow>& rows,
+                             const std::vector<std::pair<std::string, std::string>>& figures) {
+  std::ostringstream s;
+  s << "## The figures\n\n";
+  for (const auto& [fig, caption] : figures) {
+    std::string match, miss;
+    for (const auto& r : rows) {
+      if (r.figure != fig) continue;
+      std::string& to = r.verdict == "pass" ? match : miss;
+      to += (to.empty() ? "" : ", ") + r.id + (r.verdict == "pass" ? "" : " (" + r.verdict + ")");
+    }
+    s << "### " << caption << "\n\n![" << fig << "](figures/" << fig << ".png)\n\n";
+    if (match.empty() && miss.empty()) {
+      s << "No report item is read off this figure; compare it by eye with the paper's (grey, dashed where drawn).\n\n";
+    } else {
+      s << "- Matches the paper: " << (match.empty() ? "nothing checked here" : match) << ".\n";
+      s << "- Does not: " << (miss.empty() ? "nothing checked here" : miss) << ".\n\n";
+    }
   }
   return s.str();
 }

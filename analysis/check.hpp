@@ -19,7 +19,8 @@
 namespace analysis {
 
 struct CheckRow {
-  std::string id, what, source, study, verdict;  // verdict: pass, FAIL, missing
+  std::string id, what, source, study, verdict;  // verdict: pass, FAIL, undetermined, missing
+  std::string figure;                            // the figure it belongs to (figNN), "" if none
   double paper = 0, value = 0, stderr_ = 0;
   std::string band_text, detail;
 };
@@ -29,5 +30,11 @@ std::vector<CheckRow> check_bands(const nlohmann::json& bands,
 
 std::string report_markdown(const std::vector<CheckRow>& rows, const std::string& title,
                             const std::string& preamble);
+
+// One section per figure: the image (figures/figNN.png beside the report) and
+// two lines, what matches (items in band) and what does not. `figures` lists
+// figNN -> caption in order; the items name their figure.
+std::string figures_markdown(const std::vector<CheckRow>& rows,
+                             const std::vector<std::pair<std::string, std::string>>& figures);
 
 }  // namespace analysis

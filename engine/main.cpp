@@ -24,6 +24,7 @@
 #include "input_h5.hpp"
 #include "manifest.hpp"
 #include "output_h5.hpp"
+#include "output_xdmf.hpp"
 #include "run.hpp"
 #include "series_text.hpp"
 #include "study.hpp"
@@ -330,6 +331,8 @@ int run_command(const Cli& c) {
   summary["output_h5"] = h5_path;
   r.summary = summary;
   write_run_h5(h5_path, r, {l.text, l.resolved, prov_done});
+  // ParaView: RUN.xmf beside RUN.h5, pointing at it by name
+  write_run_xdmf(replace_extension(h5_path, ".xmf"), r, h5_path.substr(h5_path.find_last_of('/') + 1));
   write_json_atomic(sum_path, summary);
   write_series_text(series_path, r,
                     "bedload " + std::string(BEDLOAD_VERSION) + " (" + BEDLOAD_GIT_DESCRIBE + ") " + c.manifest +
@@ -341,7 +344,7 @@ int run_command(const Cli& c) {
   } else {
     // the run is whole: its checkpoint and any earlier partial results are stale
     remove_checkpoint(opt.checkpoint_path);
-    for (const std::string& f : {partial_name(out, ".h5"), partial_summary_name(summary_path),
+    for (const std::string& f : {partial_name(out, ".h5"), partial_name(out, ".xmf"), partial_summary_name(summary_path),
                                 series_stem + ".partial.series.dat", series_stem + ".partial.profiles.dat"})
       std::remove(f.c_str());
   }

@@ -205,6 +205,7 @@ void write_contents(hid_t file, const RunResult& r, const OutputMeta& meta) {
       attr_doubles(box, "edges", {p.box_x, p.box_y, p.box_z});
     }
     attr_doubles(peb, "radius", {p.radius});
+    doubles(peb, "radius", std::vector<double>(static_cast<size_t>(r.state.peb.n), p.radius));  // per pebble (XDMF)
     const hsize_t n = static_cast<hsize_t>(r.state.peb.n);
     frames(peb, "position", r.snapshots, r.snapshots.position, n, "m");
     frames(peb, "velocity", r.snapshots, r.snapshots.velocity, n, "m/s");
@@ -215,6 +216,7 @@ void write_contents(hid_t file, const RunResult& r, const OutputMeta& meta) {
       pos.insert(pos.end(), {r.state.bed.x[k], r.state.bed.y[k], r.state.bed.z[k]});
     doubles(bed, "position", pos, {static_cast<hsize_t>(r.state.bed.n), 3});
     attr_doubles(bed, "radius", {p.radius});
+    doubles(bed, "radius", std::vector<double>(static_cast<size_t>(r.state.bed.n), p.radius));
     attr_string(bed, "note", "fixed roughness spheres glued to the plane z = 0");
   }
   {

@@ -2,7 +2,7 @@
 # from bench/run_scaling.sh (make bench). Flat lines mean cost linear in N.
 load "figures/common.gp"
 system("mkdir -p ".out."/figures")
-set output out."/figures/bench_scaling.png"
+name = "bench_scaling"; load "figures/output.gp"
 f = out."/bench/scaling.dat"
 set title "Cost against system size (σ = 2, Θ = 0.083, dt = 10^{-6} s, one core)"
 set logscale x; set xlabel "pebbles N"; set xrange [50:200000]

@@ -1,5 +1,5 @@
 load "figures/common.gp"
-set output out."/figures/fig03.png"
+name = "fig03"; load "figures/output.gp"
 f = out."/fig03/runs/p0000.series.dat"
 set title "Fig. 3: sediment flux against time, {/Symbol Q} = 0.083, {/Symbol s} = 0.6"
 set xlabel "t (s)"; set ylabel "q_s (kg m^{-1} s^{-1})"

@@ -1,5 +1,5 @@
 load "figures/common.gp"
-set output out."/figures/fig05.png"
+name = "fig05"; load "figures/output.gp"
 f = out."/fig05/runs/p0000.profiles.dat"
 set title "Fig. 5: profiles at {/Symbol Q} = 0.061, {/Symbol s} = 1.6"
 set ylabel "z (m)"; set yrange [0:0.4]

@@ -1,5 +1,5 @@
 load "figures/common.gp"
-set output out."/figures/fig06.png"
+name = "fig06"; load "figures/output.gp"
 f = tables."/qs_vs_theta.dat"; c = tables."/curves_eq22.dat"; n = blocks(f)
 set title "Fig. 6: Q_s against {/Symbol Q} - {/Symbol Q}_c with the power laws of Eq. 22"
 set logscale xy; set xlabel "{/Symbol Q} - {/Symbol Q}_c"; set ylabel "Q_s (kg m^{-1} s^{-1})"

@@ -1,10 +1,10 @@
 load "figures/common.gp"
-set output out."/figures/fig08.png"
+name = "fig08"; load "figures/output.gp"
 f = tables."/eq24_sigma0.dat"
 set multiplot layout 1,2 title "Fig. 8: transport capacity Q_t and {/Symbol s}_0 (Eqs. 23-24)"
 set logscale xy; set xlabel "{/Symbol Q} - {/Symbol Q}_c"; set ylabel "Q_t (kg m^{-1} s^{-1})"
 plot f u 1:4:5 w yerrorbars ls 1 t "Q_t (Eq. 23 fits)", \
      f u 1:(column(4)) smooth unique w l ls 1 dt 3 notitle
 unset logscale; set ylabel "{/Symbol s}_0"
-plot f u 1:2:3 w yerrorbars ls 2 t "{/Symbol s}_0 (Eq. 23 fits)", 20*x w l lc rgb "black" dt 2 t "paper: 20 ({/Symbol Q} - {/Symbol Q}_c)"
+plot f u 1:2:3 w yerrorbars ls 2 t "{/Symbol s}_0 (Eq. 23 fits)", 20*x w l ls 20 t "paper: {/Symbol s}_0 = 20 ({/Symbol Q} - {/Symbol Q}_c)"
 unset multiplot

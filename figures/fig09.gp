@@ -1,5 +1,5 @@
 load "figures/common.gp"
-set output out."/figures/fig09.png"
+name = "fig09"; load "figures/output.gp"
 f = tables."/cover_function.dat"; n = blocks(f)
 set title "Fig. 9: static cover fraction against {/Symbol s} (Eq. 18)"
 set xlabel "{/Symbol s}"; set ylabel "C"; set yrange [0:*]

@@ -2,7 +2,7 @@
 # of Phi_E (the most sensitive observable) from the reference, per knob; error
 # bars are one combined statistical standard error (the band to beat).
 load "figures/common.gp"
-set output out."/figures/speed_error.png"
+name = "speed_error"; load "figures/output.gp"
 set title "Speed against error (Θ = 0.083): |ΔΦ_E| / Φ_E against wall time of one run\nerror bars: statistical standard error from 2 seeds"
 set logscale xy; set xlabel "wall time of one run (s, one core; 12 s runs except the run-length knob)"; set ylabel "|relative deviation| of Φ_E"
 set key below maxrows 5; set yrange [1e-4:1]; set size ratio 0.55

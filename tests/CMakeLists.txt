@@ -84,3 +84,17 @@ add_test(NAME Slurm.QuickStudyLocalSrunAndJobArray
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(Slurm.QuickStudyLocalSrunAndJobArray PROPERTIES LABELS slurm TIMEOUT 900
                      SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "PASS")
+
+# the quick report's HTML page in a real headless browser (make test-browser: Debian's
+# chromium, playwright-core from npm): it loads, every image decodes, no console error
+set_tests_properties(Pipeline.QuickStudyEndToEnd PROPERTIES FIXTURES_SETUP quick_report)
+add_test(NAME Browser.QuickReportPageLoadsWithEveryImage
+         COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_report.mjs ${CMAKE_BINARY_DIR}/pipeline-test/report.html
+                 ${CMAKE_BINARY_DIR}/pipeline-test/report-screenshot.png)
+set_tests_properties(Browser.QuickReportPageLoadsWithEveryImage PROPERTIES LABELS browser FIXTURES_REQUIRED quick_report
+                     ENVIRONMENT "NODE_PATH=${CMAKE_CURRENT_SOURCE_DIR}/browser/node_modules" PASS_REGULAR_EXPRESSION "PASS")
+
+# the full report's fits from the recorded summaries of make all (reference_data/summaries)
+add_test(NAME Fits.FullReportRegression
+         COMMAND make -C ${CMAKE_SOURCE_DIR} --no-print-directory fit-regression BUILD=${CMAKE_BINARY_DIR})
+set_tests_properties(Fits.FullReportRegression PROPERTIES LABELS unit TIMEOUT 300)

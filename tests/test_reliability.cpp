@@ -13,6 +13,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -305,4 +306,71 @@ TEST(BadEnvironment, TruncatedAndForeignFilesAreNamedNotRead) {
   msg = output_of(kExe + " run " + (s / "missing.json"), code);
   EXPECT_EQ(code, 2);
   EXPECT_NE(msg.find("missing.json"), std::string::npos) << msg;
+}
+
+namespace {
+std::vector<hsize_t> h5_dims(hid_t f, const std::string& path) {
+  std::vector<hsize_t> d;
+  if (H5Lexists(f, path.c_str(), H5P_DEFAULT) <= 0) return d;  // (parents checked by the caller's path)
+  const hid_t set = H5Dopen2(f, path.c_str(), H5P_DEFAULT);
+  if (set < 0) return d;
+  const hid_t sp = H5Dget_space(set);
+  d.resize(H5Sget_simple_extent_ndims(sp));
+  H5Sget_simple_extent_dims(sp, d.data(), nullptr);
+  H5Sclose(sp);
+  H5Dclose(set);
+  return d;
+}
+std::vector<hsize_t> numbers(const std::string& s) {
+  std::vector<hsize_t> v;
+  std::istringstream in(s);
+  for (hsize_t x; in >> x;) v.push_back(x);
+  return v;
+}
+}  // namespace
+
+TEST(Output, XdmfPointsOnlyAtDatasetsThatExistWithTheShapesItStates) {
+  Scratch s("xdmf");
+  const std::string m = std::string(BEDLOAD_SOURCE_DIR) + "/tests/cases/tiny_run.json";
+  ASSERT_EQ(exit_code(run_cli({"run", m, "--out", s / "a.h5", "--quiet", "--set", "output.snapshot_interval=0.02"})), 0);
+  const std::string x = slurp(s / "a.xmf");
+  ASSERT_FALSE(x.empty()) << "no a.xmf beside a.h5";
+  EXPECT_NE(x.find("<Xdmf Version=\"3.0\""), std::string::npos);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const hid_t f = H5Fopen((s / "a.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  // every HDF item: <DataItem Dimensions="D" ... Format="HDF">FILE:PATH</DataItem>
+  const std::regex hdf(R"re(<DataItem Dimensions="([0-9 ]+)"[^>]*Format="HDF">([^:<]+):([^<]+)</DataItem>)re");
+  int items = 0;
+  for (auto it = std::sregex_iterator(x.begin(), x.end(), hdf); it != std::sregex_iterator(); ++it, ++items) {
+    const std::string file = (*it)[2], path = (*it)[3];
+    EXPECT_EQ(file, "a.h5") << "points at another file";
+    EXPECT_EQ(h5_dims(f, path), numbers((*it)[1])) << path << ": missing, or not of the stated shape";
+  }
+  // every hyperslab selects inside its dataset: start + count <= dims
+  const std::regex slab(R"re(Format="XML">([0-9 ]+)</DataItem>\s*<DataItem Dimensions="([0-9 ]+)"[^>]*Format="HDF">)re");
+  int slabs = 0;
+  for (auto it = std::sregex_iterator(x.begin(), x.end(), slab); it != std::sregex_iterator(); ++it, ++slabs) {
+    const auto sel = numbers((*it)[1]), dims = numbers((*it)[2]);
+    ASSERT_EQ(sel.size(), 9u);
+    ASSERT_EQ(dims.size(), 3u);
+    for (int d = 0; d < 3; ++d) EXPECT_LE(sel[d] + sel[3 + d] * (sel[6 + d] - 1), dims[d] - 1) << "dimension " << d;
+  }
+  // one grid per snapshot, at the snapshot's time
+  std::vector<hsize_t> frames = h5_dims(f, "/particles/pebbles/position/time");
+  ASSERT_EQ(frames.size(), 1u);
+  std::vector<double> t(frames[0]);
+  const hid_t ts = H5Dopen2(f, "/particles/pebbles/position/time", H5P_DEFAULT);
+  H5Dread(ts, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, t.data());
+  H5Dclose(ts);
+  H5Fclose(f);
+  const std::regex time_re(R"re(<Time Value="([^"]+)"/>)re");
+  std::vector<double> xt;
+  for (auto it = std::sregex_iterator(x.begin(), x.end(), time_re); it != std::sregex_iterator(); ++it)
+    xt.push_back(std::stod((*it)[1]));
+  ASSERT_EQ(xt.size(), t.size());
+  EXPECT_GE(t.size(), 3u);
+  for (size_t k = 0; k < t.size(); ++k) EXPECT_NEAR(xt[k], t[k], 1e-9);
+  EXPECT_EQ(slabs, static_cast<int>(3 * t.size())) << "position, velocity, angular velocity per frame";
+  EXPECT_EQ(items, static_cast<int>(4 * t.size()) + 2) << "three slabs and the radius per frame, bedrock position and radius";
 }
