@@ -98,3 +98,8 @@ set_tests_properties(Browser.QuickReportPageLoadsWithEveryImage PROPERTIES LABEL
 add_test(NAME Fits.FullReportRegression
          COMMAND make -C ${CMAKE_SOURCE_DIR} --no-print-directory fit-regression BUILD=${CMAKE_BINARY_DIR})
 set_tests_properties(Fits.FullReportRegression PROPERTIES LABELS unit TIMEOUT 300)
+# ... and the check can fail: a truncated image and a console error are caught
+add_test(NAME Browser.BrokenPageIsRefused COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_report.mjs
+                                                  ${CMAKE_CURRENT_SOURCE_DIR}/browser/broken.html)
+set_tests_properties(Browser.BrokenPageIsRefused PROPERTIES LABELS browser WILL_FAIL TRUE
+                     ENVIRONMENT "NODE_PATH=${CMAKE_CURRENT_SOURCE_DIR}/browser/node_modules")
