@@ -101,5 +101,6 @@ set_tests_properties(Fits.FullReportRegression PROPERTIES LABELS unit TIMEOUT 30
 # ... and the check can fail: a truncated image and a console error are caught
 add_test(NAME Browser.BrokenPageIsRefused COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_report.mjs
                                                   ${CMAKE_CURRENT_SOURCE_DIR}/browser/broken.html)
-set_tests_properties(Browser.BrokenPageIsRefused PROPERTIES LABELS browser WILL_FAIL TRUE
+set_tests_properties(Browser.BrokenPageIsRefused PROPERTIES LABELS browser
+                     PASS_REGULAR_EXPRESSION "console error: an error on purpose.*image truncated does not decode"
                      ENVIRONMENT "NODE_PATH=${CMAKE_CURRENT_SOURCE_DIR}/browser/node_modules")
