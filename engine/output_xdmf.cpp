@@ -26,8 +26,8 @@ std::string xdmf_text(const RunResult& r, const std::string& h5) {
   const size_t nb = static_cast<size_t>(r.state.bed.n);
   std::ostringstream o;
   o << "<?xml version=\"1.0\" ?>\n"
-    << "<!-- written by bedload beside " << h5 << ": open this file in ParaView (Xdmf3 reader) -->\n"
-    << "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n"
+    << "<!-- written by bedload beside " << h5 << ": open this file in ParaView with its \"XDMF Reader\" -->\n"
+    << "<Xdmf Version=\"2.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n"
     << "  <Domain>\n";
   o << "    <Grid Name=\"pebbles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (size_t k = 0; k < frames; ++k) {

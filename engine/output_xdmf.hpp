@@ -1,5 +1,5 @@
-// An XDMF 3 description of a run's HDF5 file, for ParaView (File > Open,
-// "Xdmf3 Reader"): the snapshots as a temporal collection of point clouds
+// An XDMF (2.0) description of a run's HDF5 file, for ParaView (File > Open,
+// "XDMF Reader"; its XDMF 3 readers skip hyperslabs): the snapshots as a temporal collection of point clouds
 // with radius, velocity and angular velocity, and the bedrock spheres as a
 // static point cloud with radius. The data stay in the HDF5 file; the XDMF
 // file only points into it (by the HDF5 file's name, relative to the XDMF's

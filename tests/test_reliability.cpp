@@ -335,7 +335,7 @@ TEST(Output, XdmfPointsOnlyAtDatasetsThatExistWithTheShapesItStates) {
   ASSERT_EQ(exit_code(run_cli({"run", m, "--out", s / "a.h5", "--quiet", "--set", "output.snapshot_interval=0.02"})), 0);
   const std::string x = slurp(s / "a.xmf");
   ASSERT_FALSE(x.empty()) << "no a.xmf beside a.h5";
-  EXPECT_NE(x.find("<Xdmf Version=\"3.0\""), std::string::npos);
+  EXPECT_NE(x.find("<Xdmf Version=\"2.0\""), std::string::npos);
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const hid_t f = H5Fopen((s / "a.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(f, 0);
