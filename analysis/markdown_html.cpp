@@ -1,6 +1,8 @@
 // Markdown -> self-contained HTML (see markdown_html.hpp).
 #include "markdown_html.hpp"
 
+#include "atomic_file.hpp"
+
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -19,14 +21,6 @@ std::string escape(const std::string& s) {
     else o += c;
   }
   return o;
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // inline markup of one line: `code`, **bold**, [text](url)
@@ -125,7 +119,7 @@ std::string markdown_to_html(const std::string& md, const std::string& base_dir,
     } else if (l.rfind("![", 0) == 0 && l.find("](") != std::string::npos) {
       const size_t a = l.find("](");
       const std::string alt = l.substr(2, a - 2), path = l.substr(a + 2, l.find(')', a) - a - 2);
-      const std::string bytes = read_file(base_dir + "/" + path);
+      const std::string bytes = bedload::read_whole_file(base_dir + "/" + path);
       if (bytes.empty())
         o << "<p class=\"missing\">figure " << escape(path) << " did not come out</p>\n";
       else

@@ -1,6 +1,6 @@
-// Whole files or nothing: text goes to PATH.tmp.PID, is flushed to disk, then
-// renamed over PATH. A full disk, a kill or a crash never leaves a truncated
-// file under the final name.
+// Whole files: written whole or not at all (text goes to PATH.tmp.PID, is
+// flushed to disk, then renamed over PATH, so a full disk, a kill or a crash
+// never leaves a truncated file under the final name), and read whole.
 #pragma once
 
 #include <string>
@@ -10,5 +10,8 @@ namespace bedload {
 // Creates missing parent directories; throws std::runtime_error naming the
 // path and the system's reason, after removing the temporary file.
 void write_file_atomic(const std::string& path, const std::string& text);
+
+// The file's bytes; empty when it cannot be read.
+std::string read_whole_file(const std::string& path);
 
 }  // namespace bedload

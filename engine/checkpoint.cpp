@@ -1,6 +1,8 @@
 // Checkpoint files (see checkpoint.hpp).
 #include "checkpoint.hpp"
 
+#include "atomic_file.hpp"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -141,14 +143,6 @@ std::string get_text(In& in) {
   return s;
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // Decodes one file into d; throws CheckpointError saying what is wrong.
 void decode(const std::string& path, const std::string& bytes, const RunIdentity& id, CheckpointData& d) {
   if (bytes.size() < sizeof kMagic + 8 || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
@@ -227,7 +221,7 @@ void write_checkpoint(const std::string& path, const RunIdentity& id, const Chec
 bool read_checkpoint(const std::string& path, const RunIdentity& id, CheckpointData& d) {
   std::string first_problem;
   for (const std::string& p : {path, path + ".prev"}) {
-    const std::string bytes = read_file(p);
+    const std::string bytes = read_whole_file(p);
     if (bytes.empty()) continue;
     try {
       decode(p, bytes, id, d);

@@ -159,13 +159,6 @@ std::string replace_extension(const std::string& path, const std::string& ext) {
   return path + ext;
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 struct Loaded {
   std::string text;
   json resolved;
@@ -178,7 +171,7 @@ Loaded load(const Cli& c) {
   Loaded l;
   json input = load_json_file(c.manifest);
   for (const auto& s : c.sets) apply_override(input, s);
-  l.text = read_text(c.manifest);
+  l.text = read_whole_file(c.manifest);
   l.resolved = resolve_manifest(input, c.manifest);
   l.params = params_from_resolved(l.resolved, c.manifest);
   l.derived = derive(l.params);
