@@ -27,8 +27,11 @@ seconds() { date +%s.%N; }
 untimed() { sed -E '/"(wall_s|ns_per_particle_step|started_utc|finished_utc|resumed_from_step|output_h5|manifest_path|host)"/d' "$1"; }
 
 t0=$(seconds); study "$work/local" runs > "$work/local.log" 2>&1; t1=$(seconds)
-study "$work/srun" runs SUBMIT='srun -n1 -c1 --quiet' > "$work/srun.log" 2>&1; t2=$(seconds)
-grep -q "srun -n1 -c1 --quiet $build/engine/bedload run" "$work/srun.log" || { echo "FAIL: make did not run through srun"; cat "$work/srun.log"; exit 1; }
+# as README says: make inside an allocation, every run a job step on one core
+salloc -N1 -n2 -c1 --quiet make --no-print-directory -f pipeline/run_study.mk STUDY=quick OUT="$work/srun" \
+  BUILD="$build" -j2 runs SUBMIT='srun -n1 -c1 --exact --quiet' > "$work/srun.log" 2>&1 || { cat "$work/srun.log"; exit 1; }
+t2=$(seconds)
+grep -q "srun -n1 -c1 --exact --quiet $build/engine/bedload run" "$work/srun.log" || { echo "FAIL: make did not run through srun"; cat "$work/srun.log"; exit 1; }
 study "$work/array" points > /dev/null
 pipeline/slurm/array.sh "$work/array/quick" --bedload "$build/engine/bedload" --submit --wait --quiet
 t3=$(seconds)
@@ -52,6 +55,6 @@ set +e
 srun -n1 -c1 --quiet sh -c 'exit 3'; rc=$?
 set -e
 [ $rc = 3 ] || { echo "FAIL: srun returned $rc for a step that exited 3"; exit 1; }
-printf 'quick study (%d runs), wall time: local %.1f s, make SUBMIT=srun %.1f s, job array %.1f s\n' \
+printf 'quick study (%d runs), wall time: local %.1f s, make SUBMIT=srun in salloc %.1f s, job array %.1f s\n' \
   "$n" "$(echo "$t1 - $t0" | bc)" "$(echo "$t2 - $t1" | bc)" "$(echo "$t3 - $t2" | bc)"
 echo "PASS: $n summaries bit-identical through srun and the job array"
