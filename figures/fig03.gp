@@ -1,6 +1,7 @@
 load "figures/common.gp"
 name = "fig03"; load "figures/output.gp"
 f = out."/fig03/runs/p0000.series.dat"
+if (!file_ok(f)) { missing = f; load "figures/nodata.gp"; exit }
 set title "Fig. 3: sediment flux against time, {/Symbol Q} = 0.083, {/Symbol s} = 0.6"
 set xlabel "t (s)"; set ylabel "q_s (kg m^{-1} s^{-1})"
 set key bottom right

@@ -1,6 +1,8 @@
 load "figures/common.gp"
 name = "fig04"; load "figures/output.gp"
-f = tables."/qs_vs_theta.dat"; n = blocks(f)
+f = tables."/qs_vs_theta.dat"
+if (!file_ok(f)) { missing = f; load "figures/nodata.gp"; exit }
+n = blocks(f)
 set title "Fig. 4: mean sediment flux against the Shields number"
 set xlabel "{/Symbol Q}"; set ylabel "Q_s (kg m^{-1} s^{-1})"
 idx = keep_blocks(f, PAPER_SIGMAS)

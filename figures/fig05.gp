@@ -1,6 +1,7 @@
 load "figures/common.gp"
 name = "fig05"; load "figures/output.gp"
 f = out."/fig05/runs/p0000.profiles.dat"
+if (!file_ok(f)) { missing = f; load "figures/nodata.gp"; exit }
 set title "Fig. 5: profiles at {/Symbol Q} = 0.061, {/Symbol s} = 1.6"
 set ylabel "z (m)"; set yrange [0:0.4]
 set xlabel "velocity (m s^{-1})"; set x2label "solid fraction {/Symbol f}"

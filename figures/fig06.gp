@@ -1,6 +1,8 @@
 load "figures/common.gp"
 name = "fig06"; load "figures/output.gp"
-f = tables."/qs_vs_theta.dat"; c = tables."/curves_eq22.dat"; n = blocks(f)
+f = tables."/qs_vs_theta.dat"
+if (!file_ok(f)) { missing = f; load "figures/nodata.gp"; exit }
+c = tables."/curves_eq22.dat"; n = blocks(f)
 set title "Fig. 6: Q_s against {/Symbol Q} - {/Symbol Q}_c with the power laws of Eq. 22"
 set logscale xy; set xlabel "{/Symbol Q} - {/Symbol Q}_c"; set ylabel "Q_s (kg m^{-1} s^{-1})"
 set multiplot

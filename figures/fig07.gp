@@ -1,6 +1,8 @@
 load "figures/common.gp"
 name = "fig07"; load "figures/output.gp"
-f = tables."/qs_vs_sigma.dat"; c = tables."/curves_eq23.dat"; n = blocks(f)
+f = tables."/qs_vs_sigma.dat"
+if (!file_ok(f)) { missing = f; load "figures/nodata.gp"; exit }
+c = tables."/curves_eq23.dat"; n = blocks(f)
 set title "Fig. 7: Q_s against {/Symbol s} with Eq. 23, Q_t (1 - e^{-{/Symbol s}/{/Symbol s}_0})"
 set xlabel "{/Symbol s}"; set ylabel "Q_s (kg m^{-1} s^{-1})"
 idx = keep_blocks(f, PAPER_THETAS)

@@ -1,6 +1,7 @@
 load "figures/common.gp"
 name = "fig08"; load "figures/output.gp"
 f = tables."/eq24_sigma0.dat"
+if (!file_ok(f)) { missing = f; load "figures/nodata.gp"; exit }
 set multiplot layout 1,2 title "Fig. 8: transport capacity Q_t and {/Symbol s}_0 (Eqs. 23-24)"
 set logscale xy; set xlabel "{/Symbol Q} - {/Symbol Q}_c"; set ylabel "Q_t (kg m^{-1} s^{-1})"
 plot f u 1:4:5 w yerrorbars ls 1 t "Q_t (Eq. 23 fits)", \

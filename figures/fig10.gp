@@ -1,6 +1,8 @@
 load "figures/common.gp"
 name = "fig10"; load "figures/output.gp"
-f = tables."/phie_vs_sigma.dat"; c = tables."/curves_eq27.dat"; n = blocks(f)
+f = tables."/phie_vs_sigma.dat"
+if (!file_ok(f)) { missing = f; load "figures/nodata.gp"; exit }
+c = tables."/curves_eq27.dat"; n = blocks(f)
 set title "Fig. 10: energy flux to the bedrock against {/Symbol s} with Eq. 27 (dashed: p = 1)"
 set xlabel "{/Symbol s}"; set ylabel "{/Symbol F}_E (W m^{-2})"; set key top right
 idx = keep_blocks(f, PAPER_THETAS)

@@ -1,6 +1,8 @@
 load "figures/common.gp"
 name = "fig11"; load "figures/output.gp"
-f = tables."/phie_vs_theta.dat"; c = tables."/curves_eq25.dat"; n = blocks(f)
+f = tables."/phie_vs_theta.dat"
+if (!file_ok(f)) { missing = f; load "figures/nodata.gp"; exit }
+c = tables."/curves_eq25.dat"; n = blocks(f)
 set title "Fig. 11: {/Symbol F}_E against {/Symbol Q} - {/Symbol Q}_c with Eq. 25"
 set logscale xy; set xlabel "{/Symbol Q} - {/Symbol Q}_c"; set ylabel "{/Symbol F}_E (W m^{-2})"
 set multiplot

@@ -1,6 +1,7 @@
 load "figures/common.gp"
 w = 1400; h = 600; name = "fig13"; load "figures/output.gp"
 f = out."/roughness/tables/runs.dat"
+if (!file_ok(f)) { missing = f; load "figures/nodata.gp"; exit }
 sel(c, h) = (abs($4 - c) < 1e-6 && abs($5 - h) < 1e-6)
 set multiplot layout 1,2 title "Fig. 13: {/Symbol F}_E against {/Symbol s} for (a) roughness densities {/Symbol c} (h_b = 4 cm) and (b) roughness heights h_b ({/Symbol c} = 0.36)"
 set xlabel "{/Symbol s}"; set ylabel "{/Symbol F}_E (W m^{-2})"; set key top right

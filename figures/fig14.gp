@@ -1,6 +1,8 @@
 load "figures/common.gp"
 name = "fig14"; load "figures/output.gp"
-f = tables."/fig14_cover_models.dat"; d = tables."/cover_function.dat"; n = blocks(f)
+f = tables."/fig14_cover_models.dat"
+if (!file_ok(f)) { missing = f; load "figures/nodata.gp"; exit }
+d = tables."/cover_function.dat"; n = blocks(f)
 set title "Fig. 14: cover function F against {/Symbol s}: ours (points, Eq. 32; lines, Eq. 33)\nand the linear (Eq. 2, dashed) and exponential (Eq. 3, {/Symbol f} = 1, dotted) models"
 set xlabel "{/Symbol s}"; set ylabel "F"; set yrange [0:1.5]; set key top right
 idx = keep_blocks(d, PAPER_THETAS); idf = keep_blocks(f, PAPER_THETAS)

@@ -1,6 +1,8 @@
 load "figures/common.gp"
 name = "fig15"; load "figures/output.gp"
-f = tables."/cover_function.dat"; c = tables."/curves_eq33.dat"; n = blocks(f)
+f = tables."/cover_function.dat"
+if (!file_ok(f)) { missing = f; load "figures/nodata.gp"; exit }
+c = tables."/curves_eq33.dat"; n = blocks(f)
 set title "Fig. 15: cover function F (Eq. 32, points) with the exponential tails of Eq. 33 ({/Symbol s} > 1)\nand the static cover C (open symbols)"
 set logscale y; set xlabel "{/Symbol s}"; set ylabel "F, C"; set key top right
 idx = keep_blocks(f, PAPER_THETAS)
