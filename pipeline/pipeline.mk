@@ -35,7 +35,7 @@ progress-start: build
 ifneq ($(filter all,$(MAKECMDGOALS)),)
 	@mkdir -p $(OUT); total=0; for s in $(PAPER_STUDY_FILES); do \
 	  n=$$($(BEDLOAD) plan $$s $(if $(FIDELITY),--set fidelity=$(FIDELITY)) | sed -E 's/.*: ([0-9]+) runs.*/\1/'); total=$$((total + n)); done; \
-	echo "$$(date +%s) $$total $$(ls $(OUT)/*/runs/p*.summary.json 2> /dev/null | wc -l)" > $(OUT)/.progress; \
+	sh pipeline/progress.sh $(OUT) --start $$total; \
 	echo "make all: $$total runs planned ($(if $(FIDELITY),fidelity $(FIDELITY),each study's own fidelity)); progress after each run"
 endif
 .PHONY: progress-start check

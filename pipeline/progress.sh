@@ -1,11 +1,27 @@
 #!/bin/sh
 # One progress line for a long `make all`: runs done of the total planned,
 # elapsed time and a rough ETA (runs differ in cost, so it is a guide).
-# usage: progress.sh OUT      (OUT/.progress holds: start time, total runs, runs done at start)
-out=${1:?usage: progress.sh OUT}
+# usage: progress.sh OUT --start TOTAL   (make all, once: OUT/.progress := now, TOTAL, runs done now)
+#        progress.sh OUT                 (after each run: one line; nothing without OUT/.progress)
+out=${1:?usage: progress.sh OUT [--start TOTAL]}
+# a run is done when its summary is newer than its manifest (as make decides)
+count_done() {
+  n=0
+  for m in "$out"/*/runs/p*[0-9].json; do
+    [ -e "$m" ] || continue
+    s=${m%.json}.summary.json
+    [ "$s" -nt "$m" ] && n=$((n + 1))
+  done
+  echo $n
+}
+if [ "${2:-}" = "--start" ]; then
+  mkdir -p "$out"
+  echo "$(date +%s) ${3:?--start needs the number of runs planned} $(count_done)" > "$out/.progress"
+  exit 0
+fi
 [ -f "$out/.progress" ] || exit 0
 read -r start total before < "$out/.progress"
-done_now=$(ls "$out"/*/runs/p*.summary.json 2> /dev/null | wc -l)
+done_now=$(count_done)
 now=$(date +%s)
 elapsed=$((now - start))
 new=$((done_now - before))
