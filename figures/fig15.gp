@@ -12,6 +12,6 @@ f1(j) = block_at(f, word(idx,j)+0, 1.0, 2)
 plot for [j=1:words(idx)] f index (word(idx,j)+0) u 1:2:3 w yerrorbars ls j t "{/Symbol Q} = ".title_of(f, word(idx,j)+0), \
      for [j=1:words(idx)] c index (word(idx,j)+0) u 1:2 w l ls j notitle, \
      for [j=1:words(idx)] f index (word(idx,j)+0) u 1:($4 > 0 ? $4 : 1/0) w p ls j pt 6 notitle, \
-     for [j=1:words(idx)] [1:4] '+' u 1:(f1(j) * exp(-word(T3_PHI,kk(j)) * ($1 - 1) / (3 * 20 * word(PAPER_EXCESS,kk(j))))) w l ls 20 \
+     for [j=1:words(idx)] [1:4] '+' u 1:(f1(j) * exp(-(word(T3_PHI,kk(j))+0) * ($1 - 1) / (3 * 20 * (word(PAPER_EXCESS,kk(j))+0)))) w l ls 20 \
          t (j == 1 ? "paper: Table 3 slopes {/Symbol f}' (Eq. 33, {/Symbol s}_0 = 20({/Symbol Q} - {/Symbol Q}_c)), from our F({/Symbol s} = 1)" : ""), \
      1 w l ls 20 dt 3 t "paper: F = 1 (K = 1)"

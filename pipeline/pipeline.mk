@@ -167,7 +167,10 @@ clean-out:
 # as recorded (guards the analysis code and the fits, apart from the engine).
 RECORD_DIR := reference_data/summaries
 RECORD_STUDIES := theta_sweep sigma_sweep roughness_chi roughness_hb
-record-summaries: report
+# (no prerequisites: it records what the last make all left in OUT, and must
+# not re-expand the studies at another fidelity)
+record-summaries:
+	@test -f $(OUT)/paper/fits.json -a -f $(OUT)/roughness/fits.json || { echo "no fits in $(OUT): make all first"; exit 1; }
 	rm -rf $(RECORD_DIR)
 	@for s in $(RECORD_STUDIES); do mkdir -p $(RECORD_DIR)/$$s; cp $(OUT)/$$s/runs/*.summary.json $(RECORD_DIR)/$$s/; done
 	cp $(OUT)/paper/fits.json $(RECORD_DIR)/paper_fits.json
