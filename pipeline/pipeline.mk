@@ -2,8 +2,8 @@
 # Included by the top-level Makefile. Each study runs in its own make
 # (pipeline/run_study.mk) so that `make test` never expands a study.
 #
-#   make all                  everything (about 4 hours one run at a time at FIDELITY=standard,
-#                             2 with make -j2; 53 min measured at FIDELITY=fast)
+#   make all                  everything: about 3.3 hours on 2 cores at FIDELITY=standard (6.5
+#                             core-hours, bedload plan), 33 min measured at FIDELITY=fast
 #   make all FIDELITY=fast    the same chain with the cheaper preset
 #   make study-NAME           one study's runs and fits
 #   make fig07                one figure (and what it needs)
@@ -172,7 +172,7 @@ RECORD_STUDIES := theta_sweep sigma_sweep roughness_chi roughness_hb
 record-summaries:
 	@test -f $(OUT)/paper/fits.json -a -f $(OUT)/roughness/fits.json || { echo "no fits in $(OUT): make all first"; exit 1; }
 	rm -rf $(RECORD_DIR)
-	@for s in $(RECORD_STUDIES); do mkdir -p $(RECORD_DIR)/$$s; cp $(OUT)/$$s/runs/*.summary.json $(RECORD_DIR)/$$s/; done
+	@for s in $(RECORD_STUDIES); do mkdir -p $(RECORD_DIR)/$$s; cp $(OUT)/$$s/runs/p[0-9][0-9][0-9][0-9].summary.json $(RECORD_DIR)/$$s/; done
 	cp $(OUT)/paper/fits.json $(RECORD_DIR)/paper_fits.json
 	cp $(OUT)/roughness/fits.json $(RECORD_DIR)/roughness_fits.json
 	@echo "$(RECORD_DIR): $$(ls $(RECORD_DIR)/*/*.summary.json | wc -l) summaries and the fits recorded (review and commit)"
