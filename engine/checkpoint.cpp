@@ -197,8 +197,8 @@ void write_checkpoint(const std::string& path, const RunIdentity& id, const Chec
   put_text(o, id.manifest);
   CheckpointData d = data;
   payload(o, d);
-  const std::uint64_t sum = fnv1a64(o.bytes.data(), o.bytes.size());
-  o(const_cast<std::uint64_t&>(sum));
+  std::uint64_t sum = fnv1a64(o.bytes.data(), o.bytes.size());
+  o(sum);
 
   const std::string tmp = path + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
