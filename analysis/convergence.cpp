@@ -3,6 +3,7 @@
 
 #include "summaries.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -16,10 +17,16 @@ using nlohmann::json;
 
 namespace {
 struct Agg {
-  double sum[3] = {0, 0, 0}, var[3] = {0, 0, 0}, wall = 0, ns = 0;
+  double sum[3] = {0, 0, 0}, sumsq[3] = {0, 0, 0}, var[3] = {0, 0, 0}, wall = 0, ns = 0;
   int n = 0;
 };
 const char* kObs[3] = {"Q_s", "Phi_E", "cover"};
+// sample variance of the seeds' means (NaN below two seeds)
+double seed_variance(const Agg& a, int o) {
+  if (a.n < 2) return std::nan("");
+  const double m = a.sum[o] / a.n;
+  return std::max(0.0, (a.sumsq[o] - a.n * m * m) / (a.n - 1));
+}
 }  // namespace
 
 json convergence(const std::vector<std::string>& inputs, const std::string& knob, double reference,
@@ -40,7 +47,9 @@ json convergence(const std::vector<std::string>& inputs, const std::string& knob
     p.erase("_point");
     Agg& a = groups[p.dump()][kv];
     for (int o = 0; o < 3; ++o) {
-      a.sum[o] += s[kObs[o]]["mean"].get<double>();
+      const double m = s[kObs[o]]["mean"].get<double>();
+      a.sum[o] += m;
+      a.sumsq[o] += m * m;
       const double e = s[kObs[o]]["stderr"].is_number() ? s[kObs[o]]["stderr"].get<double>() : 0.0;
       a.var[o] += e * e;
     }
@@ -72,7 +81,16 @@ json convergence(const std::vector<std::string>& inputs, const std::string& knob
         pj[kObs[o]] = {{"mean", m}, {"relative_deviation", rel}, {"relative_error", rel_err}};
         len += std::snprintf(line + len, sizeof line - len, " %.5g %.5g", rel, rel_err);
       }
-      std::snprintf(line + len, sizeof line - len, " %d\n", a.n);
+      len += std::snprintf(line + len, sizeof line - len, " %d", a.n);
+      // the seed-to-seed spread: the honest error where a run's own block error has not converged
+      for (int o = 0; o < 3; ++o) {
+        const double mr = r.sum[o] / r.n;
+        const double va = seed_variance(a, o), vr = seed_variance(r, o);
+        const double sc = (kv == reference ? std::sqrt(vr / r.n) : std::sqrt(va / a.n + vr / r.n)) / std::fabs(mr);
+        pj[kObs[o]]["relative_error_scatter"] = std::isfinite(sc) ? json(sc) : json(nullptr);
+        len += std::snprintf(line + len, sizeof line - len, " %.5g", sc);
+      }
+      std::snprintf(line + len, sizeof line - len, "\n");
       t << line;
       sj["points"].push_back(pj);
     }

@@ -11,8 +11,10 @@ namespace analysis {
 // Reads summaries (files or directories); groups them by scene (every
 // parameter but the knob and the seed), averages seeds, and reports for each
 // knob value the mean wall time and the relative deviation of Q_s, Phi_E and
-// C from the reference value, with its standard error (seeds' block errors
-// combined). Returns JSON; `table` receives the gnuplot table.
+// C from the reference value, with its standard error twice: from the seeds'
+// block errors combined, and from the seed-to-seed spread of the means (the
+// honest one where slow fluctuations outlast a run's blocks). Returns JSON;
+// `table` receives the gnuplot table.
 // `tied`: keys that change together with the knob (dt scaled with k).
 nlohmann::json convergence(const std::vector<std::string>& inputs, const std::string& knob,
                            double reference, std::string& table,

@@ -38,6 +38,18 @@ std::map<std::string, double> quantities_of(const json& fits) {
   return q;
 }
 
+// each run's own time means, by scene: the engine's direct outputs, which a
+// change of the physics moves before it moves a fitted exponent
+void add_observables(const Table& t, std::map<std::string, double>& q) {
+  for (const Run& r : t.runs) {
+    const std::string at = "@sigma=" + num(r.sigma_nominal) + ",Theta=" + num(r.theta) + ",chi=" + num(r.chi) +
+                           ",h_b=" + num(r.h_b);
+    q["run:Q_s" + at] = r.q_s;
+    q["run:Phi_E" + at] = r.phi_e;
+    q["run:C" + at] = r.cover;
+  }
+}
+
 }  // namespace
 
 json ensemble_of(const Table& runs, const Options& opt) {
@@ -47,7 +59,9 @@ json ensemble_of(const Table& runs, const Options& opt) {
   json seeds = json::array();
   for (const auto& [seed, t] : by_seed) {
     seeds.push_back(seed);
-    for (const auto& [id, v] : quantities_of(analyze(t, opt).fits)) values[id].push_back(v);
+    std::map<std::string, double> q = quantities_of(analyze(t, opt).fits);
+    add_observables(t, q);
+    for (const auto& [id, v] : q) values[id].push_back(v);
   }
   const int n_seeds = static_cast<int>(by_seed.size());
   json q = json::object();

@@ -66,7 +66,7 @@ const std::vector<KeySpec>& manifest_keys() {
       {"output.impact_energy", KeyType::Choice, "\"mobile_impacts\"", 0, 0, "-", "Eq. 19-20 reading: all_contacts (damping work of every pebble-bedrock contact) or mobile_impacts (only contacts a pebble began while mobile by the Eq. 18 rule, over their first output.impact_duration)", "all_contacts|mobile_impacts"},
       {"output.impact_duration", KeyType::Number, "0", 0, 1e6, "T_coll", "mobile_impacts: count each contact's first this many bedrock collision times (0: the whole contact)", nullptr},
       {"output.progress", KeyType::Boolean, "true", 0, 0, "-", "progress lines on stderr for runs longer than a few seconds", nullptr},
-      {"fidelity", KeyType::Choice, "\"custom\"", 0, 0, "-", "preset of time.dt, time.duration, time.transient (keys given explicitly win); see README, Fidelity presets", "custom|paper|standard|fast"},
+      {"fidelity", KeyType::Choice, "\"custom\"", 0, 0, "-", "preset of time.dt, time.duration, time.transient (keys given explicitly win); see README, Fidelity presets", "custom|paper|long|standard|fast"},
       {"seed", KeyType::Integer, "1", 0, 9.007199254740992e15, "-", "random seed (roughness placement)", nullptr},
   };
   return keys;
@@ -77,7 +77,8 @@ const std::vector<KeySpec>& manifest_keys() {
 const std::vector<std::pair<std::string, std::vector<std::pair<std::string, double>>>>& presets() {
   static const std::vector<std::pair<std::string, std::vector<std::pair<std::string, double>>>> p = {
       {"paper", {{"time.dt", 1e-6}, {"time.duration", 60.0}, {"time.transient", 5.0}}},
-      {"standard", {{"time.dt", 2e-6}, {"time.duration", 30.0}, {"time.transient", 5.0}}},
+      {"long", {{"time.dt", 2e-6}, {"time.duration", 30.0}, {"time.transient", 5.0}}},
+      {"standard", {{"time.dt", 2e-6}, {"time.duration", 10.0}, {"time.transient", 2.0}}},
       {"fast", {{"time.dt", 5e-6}, {"time.duration", 15.0}, {"time.transient", 4.0}}},
   };
   return p;

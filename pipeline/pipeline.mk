@@ -22,7 +22,9 @@ FIGURES := fig03 fig04 fig05 fig06 fig07 fig08 fig09 fig10 fig11 fig13 fig14 fig
 SCENE_FIGURES := fig01 fig12
 
 SPEED_STUDIES := dt_scan k_scan k_scan_dense run_length transient_scan box_scan
-ALL_STUDIES := $(PAPER_STUDIES) quick $(SPEED_STUDIES)
+# the standard preset against the paper preset, all its knobs at once (make preset-check)
+PRESET_STUDIES := preset_check preset_check_paper
+ALL_STUDIES := $(PAPER_STUDIES) quick $(SPEED_STUDIES) $(PRESET_STUDIES)
 .PHONY: all quick figures report $(addprefix study-,$(ALL_STUDIES)) $(FIGURES) clean-out
 
 # STRICT=1: exit non-zero (after writing the report) when a paper finding is out of its band
@@ -198,4 +200,13 @@ speed-error: $(addprefix study-,$(SPEED_STUDIES))
 	$(GNUPLOT) -e "out='$(OUT)'" figures/speed_error.gp
 	@echo "wrote $(OUT)/speed/ and $(OUT)/figures/speed_error.png"
 .PHONY: speed-error
+
+# the preset make all uses (standard: dt 2e-6 s, 10 s, 2 s transient; 4 seeds) against the
+# paper preset (dt 1e-6 s, 60 s, 5 s transient; 2 seeds) in three scenes
+preset-check: $(addprefix study-,$(PRESET_STUDIES))
+	@mkdir -p $(OUT)/speed
+	$(FIT) convergence $(OUT)/preset_check/runs $(OUT)/preset_check_paper/runs --knob time.duration --reference 60 \
+	  --tied time.dt --tied time.transient --tied fidelity --out $(OUT)/speed/preset_check.json --table $(OUT)/speed/preset_check.dat
+	@cat $(OUT)/speed/preset_check.dat
+.PHONY: preset-check
 include pipeline/calibration.mk

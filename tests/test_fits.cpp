@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "analyze.hpp"
+#include "ensemble.hpp"
 #include "laws.hpp"
 #include "scene.hpp"  // bedload::Rng, a portable generator
 
@@ -283,4 +284,60 @@ TEST(FitsChain, AnalyzeRecoversThresholdAndSigma0) {
   EXPECT_TRUE(found);
   EXPECT_FALSE(o.tables.at("table2.dat").empty());
   EXPECT_NE(o.tables.at("runs.dat").find("# theta excess sigma"), std::string::npos);
+}
+
+// The seed-ensemble guard's statistics (analysis/ensemble.cpp).
+TEST(Ensemble, WelchMatchesATextbookValueAndIdenticalSamplesGiveOne) {
+  EXPECT_DOUBLE_EQ(analysis::welch_p(3.0, 0.5, 5, 3.0, 0.7, 5), 1.0);
+  // t = 2 / sqrt(4/10 + 9/12) = 1.8650, Welch-Satterthwaite dof = 19.19: two-sided p = 0.0775
+  EXPECT_NEAR(analysis::welch_p(20, 2, 10, 22, 3, 12), 0.0775, 0.0010);
+}
+
+TEST(Ensemble, WelchFalseAlarmRateIsAlphaForNormalSamples) {
+  // two 5-value samples of one normal law: p < alpha in a fraction alpha of the trials
+  Noise nz(7);
+  const int trials = 4000;
+  int below5 = 0, below1 = 0;
+  for (int t = 0; t < trials; ++t) {
+    double m[2], s[2];
+    for (int k = 0; k < 2; ++k) {
+      double x[5], sum = 0, ss = 0;
+      for (double& v : x) sum += (v = 10 + nz.normal());
+      m[k] = sum / 5;
+      for (double v : x) ss += (v - m[k]) * (v - m[k]);
+      s[k] = std::sqrt(ss / 4);
+    }
+    const double p = analysis::welch_p(m[0], s[0], 5, m[1], s[1], 5);
+    below5 += p < 0.05;
+    below1 += p < 0.01;
+  }
+  // Welch is slightly conservative at equal n; binomial spread 0.34 % and 0.16 %
+  EXPECT_NEAR(below5 / double(trials), 0.05, 0.012);
+  EXPECT_NEAR(below1 / double(trials), 0.01, 0.006);
+}
+
+TEST(Ensemble, ShiftedMeanFailsAndUnsteadyQuantitiesAreListedUnguarded) {
+  using nlohmann::json;
+  auto quantity = [](std::vector<double> v) {
+    double m = 0, ss = 0;
+    for (double x : v) m += x;
+    m /= v.size();
+    for (double x : v) ss += (x - m) * (x - m);
+    return json{{"values", v}, {"mean", m}, {"sd", std::sqrt(ss / (v.size() - 1))}, {"n", v.size()},
+                {"guarded", true}, {"why", ""}};
+  };
+  json base = {{"quantities", {{"a", quantity({1.00, 1.02, 0.98, 1.01, 0.99})},
+                               {"b", quantity({2.0, 2.1, 1.9, 2.05, 1.95})}}}};
+  base["quantities"]["c"] = {{"guarded", false}, {"why", "spread over seeds 80 % of the mean"}};
+  json same = base, moved = base;
+  moved["quantities"]["a"] = quantity({1.10, 1.12, 1.08, 1.11, 1.09});  // +10 %, 14 sd of the mean
+  const auto c0 = analysis::compare_ensembles(base, same, 0.01);
+  EXPECT_EQ(c0.guarded, 2);
+  EXPECT_EQ(c0.failed, 0);
+  EXPECT_DOUBLE_EQ(c0.per_test_alpha, 0.005);
+  const auto c1 = analysis::compare_ensembles(base, moved, 0.01);
+  EXPECT_EQ(c1.failed, 1);
+  EXPECT_NE(c1.markdown.find("`c`: spread over seeds 80 %"), std::string::npos);
+  moved["quantities"].erase("b");  // a guarded quantity the new ensemble could not fit
+  EXPECT_EQ(analysis::compare_ensembles(base, moved, 0.01).failed, 2);
 }
