@@ -60,8 +60,9 @@ json convergence(const std::vector<std::string>& inputs, const std::string& knob
   json out = {{"knob", knob}, {"reference", reference}, {"scenes", json::array()}};
   std::ostringstream t;
   t << "# knob=" << knob << " reference=" << reference
-    << "\n# value wall_s ns_per_particle_step dQ_s dQ_s_err dPhi_E dPhi_E_err dC dC_err seeds   "
-       "(relative deviations from the reference; blocks: scenes)\n";
+    << "\n# value wall_s ns_per_particle_step dQ_s dQ_s_err dPhi_E dPhi_E_err dC dC_err seeds "
+       "dQ_s_scatter_err dPhi_E_scatter_err dC_scatter_err   (relative deviations from the reference; _err from "
+       "the runs' block errors, _scatter_err from the seed-to-seed spread, nan below 2 seeds; blocks: scenes)\n";
   for (const auto& [scene, byk] : groups) {
     auto ref = byk.find(reference);
     if (ref == byk.end()) continue;
