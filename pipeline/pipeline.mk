@@ -2,9 +2,9 @@
 # Included by the top-level Makefile. Each study runs in its own make
 # (pipeline/run_study.mk) so that `make test` never expands a study.
 #
-#   make all                  everything: about 3.3 hours on 2 cores at FIDELITY=standard (6.5
-#                             core-hours, bedload plan), 33 min measured at FIDELITY=fast
-#   make all FIDELITY=fast    the same chain with the cheaper preset
+#   make all                  everything, each study at its own fidelity (standard: dt 2e-6 s,
+#                             10 s runs); time on 2 cores measured in README ("make all")
+#   make all FIDELITY=NAME    the same chain at another preset (fast, long, paper)
 #   make study-NAME           one study's runs and fits
 #   make fig07                one figure (and what it needs)
 #   make quick                the CI study, end to end, checked against its baselines

@@ -45,8 +45,8 @@ cli_test(InfoPrintsContactTypes "pebble-pebble.*pebble-sphere.*pebble-plane" sh 
 cli_test(RunWritesH5SummaryAndSeries "ok-series" sh -c
   "d=$(mktemp -d) && $<TARGET_FILE:bedload> run ${CASES}/tiny_run.json --out $d/t.h5 --quiet && h5ls -r $d/t.h5 | grep -q '/observables/q_s/value' && echo ok-h5 && grep -q '\"Q_s\"' $d/t.summary.json && echo ok-summary && test -s $d/t.series.dat && echo ok-series")
 
-# the whole chain on the quick study, checked strictly against its baselines;
-# from scratch every time (runs depend on their manifests, not on the engine)
+# the whole chain on the quick study (runs, fits, figures, report; its one-trajectory
+# baselines are printed as a change detector, not enforced); from scratch every time (runs depend on their manifests, not on the engine)
 add_test(NAME Pipeline.QuickStudyEndToEnd
          COMMAND sh -c "rm -rf ${CMAKE_BINARY_DIR}/pipeline-test && make -C ${CMAKE_SOURCE_DIR} --no-print-directory quick QUICK_OUT=${CMAKE_BINARY_DIR}/pipeline-test BUILD=${CMAKE_BINARY_DIR}")
 set_tests_properties(Pipeline.QuickStudyEndToEnd PROPERTIES LABELS pipeline TIMEOUT 1200)
