@@ -27,6 +27,7 @@ const std::vector<KeySpec>& manifest_keys() {
       {"pebble.density", KeyType::Number, "2500", 1, 30000, "kg/m^3", "rho_s; doc/model.md Scene", nullptr},
       {"sediment.sigma", KeyType::Number, "0.6", 0, 10, "-", "sediment supply sigma = N pi R^2/(WL), Eq. 5", nullptr},
       {"sediment.count", KeyType::Integer, "-1", -1, 1e7, "-", "N directly (-1: from sediment.sigma; give one of the two)", nullptr},
+      {"sediment.initial_lattice", KeyType::Choice, "\"square\"", 0, 0, "-", "start (Sect. 2.5, 'a regular lattice'): square (every layer above the last) or staggered (odd layers shifted by half a spacing in x and y, over the pockets of the layer below)", "square|staggered"},
       {"bedrock.chi", KeyType::Number, "0.36", 0, 0.54, "-", "roughness density chi = N_b pi R^2/(WL), Eq. 4 (RSA below jamming)", nullptr},
       {"bedrock.height", KeyType::Number, "0.04", 0, 0.1, "m", "h_b, top of the roughness spheres (centres at h_b - R)", nullptr},
       {"fluid.density", KeyType::Number, "1000", 0, 30000, "kg/m^3", "rho_w", nullptr},
@@ -246,6 +247,7 @@ Params params_from_resolved(const json& r, const std::string& origin) {
   p.density_solid = num("pebble.density");
   p.sigma = num("sediment.sigma");
   p.pebble_count = static_cast<int>(num("sediment.count"));
+  p.staggered_lattice = r.at("sediment.initial_lattice").get<std::string>() == "staggered";
   p.chi = num("bedrock.chi");
   p.bedrock_height = num("bedrock.height");
   p.density_fluid = num("fluid.density");

@@ -42,6 +42,7 @@ struct Params {
   double density_solid = 0;  // kg/m^3
   double sigma = 0;          // sediment supply, Eq. 5 (used when pebble_count < 0)
   int pebble_count = -1;     // N given directly; -1: derived from sigma
+  bool staggered_lattice = false;  // start: odd layers offset by half a spacing (Sect. 2.5 reading)
 
   // bedrock
   double chi = 0;             // roughness surface density, Eq. 4

@@ -72,7 +72,8 @@ std::string reading_text(const Params& p) {
                     ? (p.impact_duration > 0 ? (" over " + std::to_string(p.impact_duration) + " T_coll").c_str() : " (whole contacts)")
                     : "",
                 p.cover_threshold, p.cover_speed_floor);
-  return b;
+  // the default start is left out, so that default readings read as before
+  return std::string(b) + (p.staggered_lattice ? "; start lattice staggered" : "");
 }
 
 json derived_json(const Params& p, const Derived& d) {

@@ -94,7 +94,10 @@ Pebbles place_pebbles(const Params& p, const Derived& d, const Bedrock& bed) {
                                " pebbles on the initial lattice; raise box.height_z");
     for (int i = 0; i < nx && placed < d.n_pebbles; ++i)
       for (int j = 0; j < ny && placed < d.n_pebbles; ++j) {
-        const double x = (i + 0.5) * p.box_x / nx, y = (j + 0.5) * p.box_y / ny;
+        // staggered: odd layers over the pockets of the layer below (wrapped into the box)
+        const double shift = p.staggered_lattice && layer % 2 == 1 ? 0.5 : 0.0;
+        const double x = std::fmod((i + 0.5 + shift) * p.box_x / nx, p.box_x);
+        const double y = std::fmod((j + 0.5 + shift) * p.box_y / ny, p.box_y);
         bool touches = false;
         if (z - d.z_roughness < 2.02 * p.radius)
           for (int k = 0; k < bed.n && !touches; ++k) {

@@ -77,6 +77,34 @@ TEST(Scene, InitialLatticeHasNoOverlapsAndStartsAt8cm) {
   }
 }
 
+TEST(Scene, StaggeredLatticeShiftsOddLayersByHalfASpacingInsideTheBox) {
+  const State sq = make_initial_state(params_of({{"sediment", {{"sigma", 2.0}}}}),
+                                      derive(params_of({{"sediment", {{"sigma", 2.0}}}})));
+  const Params p = params_of({{"sediment", {{"sigma", 2.0}, {"initial_lattice", "staggered"}}}});
+  const State st = make_initial_state(p, derive(p));
+  ASSERT_EQ(st.peb.n, sq.peb.n);
+  const double a = 0.101, hx = 2.0 / 19 / 2, hy = 1.0 / 9 / 2;  // half the site spacings
+  int shifted = 0;
+  for (int i = 0; i < st.peb.n; ++i) {
+    ASSERT_GE(st.peb.x[i], 0.0);
+    ASSERT_LT(st.peb.x[i], 2.0);
+    ASSERT_GE(st.peb.y[i], 0.0);
+    ASSERT_LT(st.peb.y[i], 1.0);
+    const int layer = static_cast<int>(std::lround((st.peb.z[i] - 0.08) / a));
+    // site centres sit at odd multiples of the half spacing, even ones after the shift
+    const double ux = st.peb.x[i] / hx, uy = st.peb.y[i] / hy;
+    const bool on_shifted = std::fabs(ux - 2 * std::round(ux / 2)) < 1e-9 && std::fabs(uy - 2 * std::round(uy / 2)) < 1e-9;
+    EXPECT_EQ(on_shifted, layer % 2 == 1) << "pebble " << i << " layer " << layer;
+    shifted += on_shifted;
+    for (int j = i + 1; j < st.peb.n; ++j) {
+      const double dx = periodic_dist(st.peb.x[j] - st.peb.x[i], 2.0),
+                   dy = periodic_dist(st.peb.y[j] - st.peb.y[i], 1.0), dz = st.peb.z[j] - st.peb.z[i];
+      ASSERT_GE(dx * dx + dy * dy + dz * dz, 0.01);
+    }
+  }
+  EXPECT_GT(shifted, 100);  // sigma 2: 109 + 171 + 171 + 58, layers 1 and 3 shifted
+}
+
 TEST(Scene, SameSeedSameSceneOtherSeedOtherScene) {
   const Params p = params_of(json::object());
   const Derived d = derive(p);
