@@ -201,8 +201,8 @@ speed-error: $(addprefix study-,$(SPEED_STUDIES))
 	@echo "wrote $(OUT)/speed/ and $(OUT)/figures/speed_error.png"
 .PHONY: speed-error
 
-# the preset make all uses (standard: dt 2e-6 s, 10 s, 2 s transient; 4 seeds) against the
-# paper preset (dt 1e-6 s, 60 s, 5 s transient; 2 seeds) in three scenes
+# the preset make all uses (standard: dt 2e-6 s, 10 s, 2 s transient; 12 seeds) against the
+# paper preset (dt 1e-6 s, 60 s, 5 s transient; 3 seeds) in three scenes
 preset-check: $(addprefix study-,$(PRESET_STUDIES))
 	@mkdir -p $(OUT)/speed
 	$(FIT) convergence $(OUT)/preset_check/runs $(OUT)/preset_check_paper/runs --knob time.duration --reference 60 \
