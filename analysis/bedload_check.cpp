@@ -80,19 +80,12 @@ int main(int argc, char** argv) {
     if (!run_dirs.empty()) {
       // what the runs cost, from their summaries
       const analysis::Table t = analysis::read_summaries(run_dirs);
-      const std::vector<std::string> files = analysis::summary_files(run_dirs);
-      double sim = 0, wall = 0;
       std::map<std::string, int> engines, readings;
-      for (const auto& f : files) {
-        std::ifstream in(f);
-        const json j = json::parse(in);
-        sim += j.value("simulated_s", 0.0);
-        wall += j.value("wall_s", 0.0);
-      }
       for (const auto& r : t.runs) ++engines[r.engine], ++readings[r.reading];
       std::ostringstream c;
       c << "## Compute cost\n\n| runs | simulated | core-hours (wall time of each single-threaded run, summed) |\n|---|---|---|\n| "
-        << files.size() << " | " << static_cast<long>(sim) << " s | " << wall / 3600 << " |\n\n";
+        << t.runs.size() + t.skipped.size() << " | " << static_cast<long>(t.simulated_s) << " s | " << t.wall_s / 3600
+        << " |\n\n";
       for (const auto& [e, n] : engines) c << "- engine " << e << ": " << n << " runs\n";
       for (const auto& [r, n] : readings) c << "- reading: " << r << " (" << n << " runs)\n";
       text += "\n" + c.str();

@@ -1,8 +1,9 @@
 // Band checks and the report (see check.hpp).
 #include "check.hpp"
 
+#include "number_text.hpp"
+
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 namespace analysis {
@@ -10,12 +11,6 @@ namespace analysis {
 using nlohmann::json;
 
 namespace {
-std::string g(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
-}
-
 // finds {value, stderr} for an item; returns false with a reason
 bool lookup(const json& item, const json& fits, double& v, double& e, std::string& why) {
   if (item.contains("family")) {
@@ -75,23 +70,23 @@ std::vector<CheckRow> check_bands(const json& bands, const std::map<std::string,
       r.detail = why;
     } else if (item.contains("band")) {
       const double lo = item["band"][0], hi = item["band"][1];
-      r.band_text = "[" + g(lo) + ", " + g(hi) + "]";
+      r.band_text = "[" + number_text(lo) + ", " + number_text(hi) + "]";
       r.verdict = (r.value >= lo && r.value <= hi) ? "pass" : "FAIL";
       // a value whose error is wider than the band says nothing either way,
       // unless it lies more than two of its errors outside the band
       const double outside = r.value < lo ? lo - r.value : (r.value > hi ? r.value - hi : 0.0);
       if (r.stderr_ > 0.5 * (hi - lo) && !(outside > 2 * r.stderr_)) {
         r.verdict = "undetermined";
-        r.detail = "standard error " + g(r.stderr_) + " wider than the band's half-width " + g(0.5 * (hi - lo));
+        r.detail = "standard error " + number_text(r.stderr_) + " wider than the band's half-width " + number_text(0.5 * (hi - lo));
       }
     } else {
       const double pe = item.at("paper_error");
       const double tol = 3 * std::sqrt(pe * pe + r.stderr_ * r.stderr_);
-      r.band_text = g(r.paper) + " ± " + g(tol) + " (3σ combined)";
+      r.band_text = number_text(r.paper) + " ± " + number_text(tol) + " (3σ combined)";
       r.verdict = std::fabs(r.value - r.paper) <= tol ? "pass" : "FAIL";
       if (r.stderr_ > 3 * pe && !(std::fabs(r.value - r.paper) - 3 * pe > 2 * r.stderr_)) {
         r.verdict = "undetermined";
-        r.detail = "standard error " + g(r.stderr_) + " more than 3 x the paper's error " + g(pe);
+        r.detail = "standard error " + number_text(r.stderr_) + " more than 3 x the paper's error " + number_text(pe);
       }
     }
     if (item.contains("band_why")) r.detail += (r.detail.empty() ? "" : "; ") + item["band_why"].get<std::string>();
@@ -112,9 +107,9 @@ std::string report_markdown(const std::vector<CheckRow>& rows, const std::string
        "value neither passes nor fails)\n\n";
   s << "| id | quantity | paper | ours | band | verdict | figure | study | source | note |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
-    s << "| " << r.id << " | " << r.what << " | " << (std::isfinite(r.paper) ? g(r.paper) : "—") << " | ";
+    s << "| " << r.id << " | " << r.what << " | " << (std::isfinite(r.paper) ? number_text(r.paper) : "—") << " | ";
     if (r.verdict == "missing") s << "—";
-    else s << g(r.value) << " ± " << g(r.stderr_);
+    else s << number_text(r.value) << " ± " << number_text(r.stderr_);
     s << " | " << r.band_text << " | " << (r.verdict == "FAIL" ? "**FAIL**" : r.verdict) << " | " << r.figure << " | "
       << r.study << " | " << r.source << " | " << r.detail << " |\n";
   }

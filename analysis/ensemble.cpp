@@ -1,10 +1,11 @@
 // Seed ensembles (see ensemble.hpp).
 #include "ensemble.hpp"
 
+#include "number_text.hpp"
+
 #include <gsl/gsl_cdf.h>
 
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <sstream>
 
@@ -14,19 +15,13 @@ using nlohmann::json;
 
 namespace {
 
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
-}
-
 // every converged fitted value of one fits.json, by a stable id
 std::map<std::string, double> quantities_of(const json& fits) {
   std::map<std::string, double> q;
   for (const auto& fam : fits.at("families"))
     for (const char* key : {"theta_c", "theta_i"})
       if (fam.contains(key) && fam[key].contains("value") && fam[key]["value"].is_number())
-        q[std::string(key) + "@chi=" + num(fam.value("chi", 0.0)) + ",h_b=" + num(fam.value("h_b", 0.0))] =
+        q[std::string(key) + "@chi=" + number_text(fam.value("chi", 0.0)) + ",h_b=" + number_text(fam.value("h_b", 0.0))] =
             fam[key]["value"].get<double>();
   for (const auto& r : fits.at("fits")) {
     if (!r.at("ok").get<bool>()) continue;
@@ -42,8 +37,8 @@ std::map<std::string, double> quantities_of(const json& fits) {
 // change of the physics moves before it moves a fitted exponent
 void add_observables(const Table& t, std::map<std::string, double>& q) {
   for (const Run& r : t.runs) {
-    const std::string at = "@sigma=" + num(r.sigma_nominal) + ",Theta=" + num(r.theta) + ",chi=" + num(r.chi) +
-                           ",h_b=" + num(r.h_b);
+    const std::string at = "@sigma=" + number_text(r.sigma_nominal) + ",Theta=" + number_text(r.theta) + ",chi=" + number_text(r.chi) +
+                           ",h_b=" + number_text(r.h_b);
     q["run:Q_s" + at] = r.q_s;
     q["run:Phi_E" + at] = r.phi_e;
     q["run:C" + at] = r.cover;
@@ -77,12 +72,12 @@ json ensemble_of(const Table& runs, const Options& opt) {
     else if (n < kMinSeeds) why = "fewer than " + std::to_string(kMinSeeds) + " seeds";
     else if (!(sd > 0)) why = "no spread over seeds (fixed, not fitted)";
     else if (sd > kMaxRelativeSpread * std::fabs(mean))
-      why = "spread over seeds " + num(sd / std::fabs(mean) * 100) + " % of the mean: the data do not determine it";
+      why = "spread over seeds " + number_text(sd / std::fabs(mean) * 100) + " % of the mean: the data do not determine it";
     q[id] = {{"values", v}, {"mean", mean}, {"sd", sd}, {"n", n}, {"guarded", why.empty()}, {"why", why}};
   }
   return {{"seeds", seeds}, {"quantities", q},
           {"rule", "guarded: fitted in every seed, at least " + std::to_string(kMinSeeds) +
-                       " seeds, spread over seeds at most " + num(kMaxRelativeSpread * 100) + " % of the mean"}};
+                       " seeds, spread over seeds at most " + number_text(kMaxRelativeSpread * 100) + " % of the mean"}};
 }
 
 double welch_p(double m1, double s1, int n1, double m2, double s2, int n2) {
@@ -128,18 +123,18 @@ Comparison compare_ensembles(const json& baseline, const json& now, double alpha
     }
     if (verdict != "pass") ++c.failed;
     row["verdict"] = verdict;
-    md << "| `" << it.key() << "` | " << num(b["mean"].get<double>()) << " ± " << num(b["sd"].get<double>()) << " ("
+    md << "| `" << it.key() << "` | " << number_text(b["mean"].get<double>()) << " ± " << number_text(b["sd"].get<double>()) << " ("
        << b["n"].get<int>() << ") | "
-       << (row.contains("now_mean") ? num(row["now_mean"].get<double>()) + " ± " + num(row["now_sd"].get<double>()) +
+       << (row.contains("now_mean") ? number_text(row["now_mean"].get<double>()) + " ± " + number_text(row["now_sd"].get<double>()) +
                                           " (" + std::to_string(row["now_n"].get<int>()) + ")"
                                     : std::string("—"))
-       << " | " << (row.contains("p") ? num(p) : std::string("—")) << " | " << verdict << " |\n";
+       << " | " << (row.contains("p") ? number_text(p) : std::string("—")) << " | " << verdict << " |\n";
     c.rows.push_back(row);
   }
   std::ostringstream head;
-  head << "Welch's t-test per guarded quantity at alpha / m = " << num(alpha) << " / " << c.guarded << " = "
-       << num(c.per_test_alpha) << " (Bonferroni: the whole comparison raises a false alarm with probability at most "
-       << num(alpha) << "). " << c.failed << " of " << c.guarded << " guarded quantities fail.\n\n";
+  head << "Welch's t-test per guarded quantity at alpha / m = " << number_text(alpha) << " / " << c.guarded << " = "
+       << number_text(c.per_test_alpha) << " (Bonferroni: the whole comparison raises a false alarm with probability at most "
+       << number_text(alpha) << "). " << c.failed << " of " << c.guarded << " guarded quantities fail.\n\n";
   c.markdown = head.str() + md.str() + "\nUnguarded (listed, not checked):\n\n" + unguarded.str();
   return c;
 }

@@ -1,8 +1,9 @@
 // Fit regression (see regress.hpp).
 #include "regress.hpp"
 
+#include "number_text.hpp"
+
 #include <cmath>
-#include <cstdio>
 #include <map>
 
 namespace analysis {
@@ -11,17 +12,11 @@ using nlohmann::json;
 
 namespace {
 
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.10g", v);
-  return b;
-}
-
 std::map<std::string, json> fits_by_key(const json& doc) {
   std::map<std::string, json> m;
   for (const auto& f : doc.at("fits")) m[f.value("law", std::string("?")) + " @ " + f.value("subset", std::string("?"))] = f;
   for (const auto& fam : doc.at("families")) {
-    const std::string k = "family chi=" + num(fam.value("chi", 0.0)) + ",h_b=" + num(fam.value("h_b", 0.0));
+    const std::string k = "family chi=" + number_text(fam.value("chi", 0.0), 10) + ",h_b=" + number_text(fam.value("h_b", 0.0), 10);
     json t = json::object();
     for (const char* key : {"theta_c", "theta_i"})
       if (fam.contains(key)) t[key] = fam[key];
@@ -43,7 +38,7 @@ void compare_value(RegressResult& r, const std::string& what, const json& a, con
   const double x = a.get<double>(), y = b.get<double>();
   if (std::isnan(x) && std::isnan(y)) return;
   if (!(std::fabs(x - y) <= rtol * std::max(std::fabs(x), std::fabs(y)) + 1e-300))
-    r.problems.push_back(what + ": recorded " + num(x) + ", now " + num(y));
+    r.problems.push_back(what + ": recorded " + number_text(x, 10) + ", now " + number_text(y, 10));
 }
 
 }  // namespace

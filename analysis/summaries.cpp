@@ -105,6 +105,8 @@ Table read_summaries(const std::vector<std::string>& paths) {
     }
     if (!j.is_object() || !j.contains("status") || !j.contains("parameters"))
       throw std::runtime_error(f + ": not a run summary (JSON without 'status' and 'parameters')");
+    t.simulated_s += j.value("simulated_s", 0.0);
+    t.wall_s += j.value("wall_s", 0.0);
     const std::string status = j.value("status", "?");
     if (status != "completed") {
       t.skipped.push_back(f + ": run status '" + status + "'");

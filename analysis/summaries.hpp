@@ -25,6 +25,8 @@ struct Run {
 struct Table {
   std::vector<Run> runs;
   std::vector<std::string> skipped;  // "file: why"
+  // what every summary read cost, skipped ones too (the report's compute section)
+  double simulated_s = 0, wall_s = 0;
 };
 
 // The summary files named by paths: files as given, directories searched

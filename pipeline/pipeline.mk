@@ -56,13 +56,18 @@ $(OUT)/roughness/fits.json: study-roughness_chi study-roughness_hb $(OUT)/paper/
 	$(FIT) $(OUT)/roughness_chi/runs $(OUT)/roughness_hb/runs --theta-c-from $(OUT)/paper/fits.json \
 	  --out $@ --tables $(OUT)/roughness/tables --keep-going
 
+# one figure script, drawn as PNG and as PDF
+define draw_figure
+	$(GNUPLOT) -e "out='$(OUT)'" figures/$(1).gp
+	@$(GNUPLOT) -e "out='$(OUT)'; pdf=1" figures/$(1).gp
+	@echo "wrote $(OUT)/figures/$(1).png and .pdf"
+endef
+
 # each figure needs one study's runs or one set of fits; prerequisites, not
 # recursive makes, so that `make -j` builds each input once
 $(FIGURES): %: build
 	@mkdir -p $(OUT)/figures
-	$(GNUPLOT) -e "out='$(OUT)'" figures/$*.gp
-	@$(GNUPLOT) -e "out='$(OUT)'; pdf=1" figures/$*.gp
-	@echo "wrote $(OUT)/figures/$*.png and .pdf"
+	$(call draw_figure,$*)
 fig03: study-fig03
 fig05: study-fig05
 fig04 fig06 fig07 fig08 fig09 fig10 fig11 fig14 fig15: $(OUT)/paper/fits.json
@@ -74,9 +79,7 @@ fig01: study-fig05
 	@mkdir -p $(OUT)/figures/data
 	$(BEDLOAD) frame $(OUT)/fig05/runs/p0000.h5 > $(OUT)/figures/data/fig01_pebbles.dat
 	$(BEDLOAD) frame $(OUT)/fig05/runs/p0000.h5 --bedrock > $(OUT)/figures/data/fig01_bedrock.dat
-	$(GNUPLOT) -e "out='$(OUT)'" figures/fig01.gp
-	@$(GNUPLOT) -e "out='$(OUT)'; pdf=1" figures/fig01.gp
-	@echo "wrote $(OUT)/figures/fig01.png and .pdf"
+	$(call draw_figure,fig01)
 fig12: study-roughness_chi
 	@mkdir -p $(OUT)/figures/data
 	@for c in 0.08 0.52; do \
@@ -84,9 +87,7 @@ fig12: study-roughness_chi
 	  echo "$(BEDLOAD) frame $${m%.json}.h5 --bedrock > $(OUT)/figures/data/fig12_bedrock_chi$$c.dat"; \
 	  $(BEDLOAD) frame $${m%.json}.h5 --bedrock > $(OUT)/figures/data/fig12_bedrock_chi$$c.dat; \
 	done
-	$(GNUPLOT) -e "out='$(OUT)'" figures/fig12.gp
-	@$(GNUPLOT) -e "out='$(OUT)'; pdf=1" figures/fig12.gp
-	@echo "wrote $(OUT)/figures/fig12.png and .pdf"
+	$(call draw_figure,fig12)
 .PHONY: $(SCENE_FIGURES)
 
 figures: $(FIGURES) $(SCENE_FIGURES)

@@ -46,7 +46,8 @@ cli_test(RunWritesH5SummaryAndSeries "ok-series" sh -c
   "d=$(mktemp -d) && $<TARGET_FILE:bedload> run ${CASES}/tiny_run.json --out $d/t.h5 --quiet && h5ls -r $d/t.h5 | grep -q '/observables/q_s/value' && echo ok-h5 && grep -q '\"Q_s\"' $d/t.summary.json && echo ok-summary && test -s $d/t.series.dat && echo ok-series")
 
 # the whole chain on the quick study (runs, fits, figures, report; its one-trajectory
-# baselines are printed as a change detector, not enforced); from scratch every time (runs depend on their manifests, not on the engine)
+# baselines are printed as a change detector, not enforced); from scratch every time
+# (runs depend on their manifests, not on the engine)
 add_test(NAME Pipeline.QuickStudyEndToEnd
          COMMAND sh -c "rm -rf ${CMAKE_BINARY_DIR}/pipeline-test && make -C ${CMAKE_SOURCE_DIR} --no-print-directory quick QUICK_OUT=${CMAKE_BINARY_DIR}/pipeline-test BUILD=${CMAKE_BINARY_DIR}")
 set_tests_properties(Pipeline.QuickStudyEndToEnd PROPERTIES LABELS pipeline TIMEOUT 1200)
@@ -85,6 +86,11 @@ add_test(NAME Slurm.QuickStudyLocalSrunAndJobArray
 set_tests_properties(Slurm.QuickStudyLocalSrunAndJobArray PROPERTIES LABELS slurm TIMEOUT 900
                      SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "PASS")
 
+# the full report's fits from the recorded summaries of make all (reference_data/summaries)
+add_test(NAME Fits.FullReportRegression
+         COMMAND make -C ${CMAKE_SOURCE_DIR} --no-print-directory fit-regression BUILD=${CMAKE_BINARY_DIR})
+set_tests_properties(Fits.FullReportRegression PROPERTIES LABELS unit TIMEOUT 300)
+
 # the quick report's HTML page in a real headless browser (make test-browser: Debian's
 # chromium, playwright-core from npm): it loads, every image decodes, no console error
 set_tests_properties(Pipeline.QuickStudyEndToEnd PROPERTIES FIXTURES_SETUP quick_report)
@@ -93,11 +99,6 @@ add_test(NAME Browser.QuickReportPageLoadsWithEveryImage
                  ${CMAKE_BINARY_DIR}/pipeline-test/report-screenshot.png)
 set_tests_properties(Browser.QuickReportPageLoadsWithEveryImage PROPERTIES LABELS browser FIXTURES_REQUIRED quick_report
                      ENVIRONMENT "NODE_PATH=${CMAKE_CURRENT_SOURCE_DIR}/browser/node_modules" PASS_REGULAR_EXPRESSION "PASS")
-
-# the full report's fits from the recorded summaries of make all (reference_data/summaries)
-add_test(NAME Fits.FullReportRegression
-         COMMAND make -C ${CMAKE_SOURCE_DIR} --no-print-directory fit-regression BUILD=${CMAKE_BINARY_DIR})
-set_tests_properties(Fits.FullReportRegression PROPERTIES LABELS unit TIMEOUT 300)
 # ... and the check can fail: a truncated image and a console error are caught
 add_test(NAME Browser.BrokenPageIsRefused COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_report.mjs
                                                   ${CMAKE_CURRENT_SOURCE_DIR}/browser/broken.html)

@@ -78,8 +78,8 @@ TEST(Scene, InitialLatticeHasNoOverlapsAndStartsAt8cm) {
 }
 
 TEST(Scene, StaggeredLatticeShiftsOddLayersByHalfASpacingInsideTheBox) {
-  const State sq = make_initial_state(params_of({{"sediment", {{"sigma", 2.0}}}}),
-                                      derive(params_of({{"sediment", {{"sigma", 2.0}}}})));
+  const Params ps = params_of({{"sediment", {{"sigma", 2.0}}}});
+  const State sq = make_initial_state(ps, derive(ps));
   const Params p = params_of({{"sediment", {{"sigma", 2.0}, {"initial_lattice", "staggered"}}}});
   const State st = make_initial_state(p, derive(p));
   ASSERT_EQ(st.peb.n, sq.peb.n);
