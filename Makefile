@@ -1,13 +1,29 @@
 # Entry point for users. `make all` reproduces the results, `make test` runs
-# the test suite; both install missing Debian packages first (as root) and
-# print every command they run.
+# the everyday test suite; both install missing Debian packages first (as root)
+# and print every command they run.
+#
+# Two levels. The dispatcher (this file read with BEDLOAD_MAKE_INNER unset)
+# runs the goals given on the command line one after another, each in a make
+# of its own that uses every core (or the -j given): `make clean all` cleans,
+# then builds; `make test test-browser` never writes one folder from two jobs.
+# Inside a goal, independent runs go in parallel.
 
 BUILD    ?= build
 JOBS     ?= $(shell nproc 2>/dev/null || echo 2)
-# every core by default: independent runs go in parallel unless -j was given
-ifeq ($(filter -j% j%,$(MAKEFLAGS)),)
-MAKEFLAGS += -j$(JOBS)
-endif
+
+ifeq ($(BEDLOAD_MAKE_INNER),)
+
+.NOTPARALLEL:
+GOALS := $(if $(MAKECMDGOALS),$(MAKECMDGOALS),help)
+.PHONY: $(GOALS)
+# a -j given on the command line is in MAKEFLAGS (and its job server reaches the
+# inner make); otherwise every core
+$(GOALS):
+	@+case " $$MAKEFLAGS " in *" -j"*) jobs= ;; *) jobs=-j$(JOBS) ;; esac; \
+	$(MAKE) --no-print-directory -f $(firstword $(MAKEFILE_LIST)) BEDLOAD_MAKE_INNER=1 $$jobs $@
+
+else
+
 BEDLOAD  := $(BUILD)/engine/bedload
 FIT      := $(BUILD)/analysis/bedload-fit
 CHECK    := $(BUILD)/analysis/bedload-check
@@ -21,22 +37,26 @@ BENCH_PACKAGES := libbenchmark-dev
 SANITIZE_PACKAGES := clang libclang-rt-14-dev
 SLURM_PACKAGES := slurm-wlm slurmctld slurmd munge slurm-client bc
 BROWSER_PACKAGES := chromium
-SANITIZE ?= 1
 ASAN_BUILD ?= build-asan
 FUZZ_SECONDS ?= 20
 BENCH_STEPS ?= 20000
 BENCH_PASSES ?= 5
 OUT ?= out
 
-.PHONY: all test test-sanitize test-slurm test-browser build deps bench deps-bench clean regen-determinism regen-baselines keys-table help
+.PHONY: all test test-all test-sanitize test-slurm test-browser build deps bench deps-bench clean regen-determinism regen-baselines keys-table help
 
 help:
-	@echo "make all    - build, then run the whole pipeline (runs -> fits -> figures -> REPORT.md)"
-	@echo "make test   - build and run the CTest suite, then the sanitizer build (ASan+UBSan, fuzzing; SANITIZE=0 skips it)"
-	@echo "make test-browser - the quick report page in headless Chromium"
-	@echo "make test-slurm - the pipeline through a single-node Slurm cluster on localhost (root)"
-	@echo "make bench  - speed benchmarks (installs Google Benchmark; LAMMPS peer: make bench-peer)"
-	@echo "make quick  - the pipeline's quick study only (minutes)"
+	@echo "make all           build, then the whole pipeline (runs -> fits -> figures -> REPORT.md)"
+	@echo "make test          build and run the everyday CTest suite (physics, reliability, pipeline)"
+	@echo "make test-sanitize the same code under clang ASan+UBSan, the fuzz corpus and FUZZ_SECONDS of fuzzing"
+	@echo "make test-all      what CI runs: test, test-sanitize, test-slurm, test-browser"
+	@echo "make test-browser  the quick report page in headless Chromium"
+	@echo "make test-slurm    the pipeline through a single-node Slurm cluster on localhost (root)"
+	@echo "make bench         speed benchmarks: stages, whole steps and the LAMMPS peer (installs both)"
+	@echo "make quick         the pipeline's quick study only (minutes)"
+	@echo "make calibration   score the readings of the model against the paper's findings"
+	@echo "make keys-table    regenerate the key tables of the docs from the engine's key table"
+	@echo "goals given together run one after another; each uses every core unless -j is given"
 
 # Install what is missing: as root with apt-get, otherwise say what to run.
 define ensure_packages
@@ -60,24 +80,31 @@ deps:
 deps-bench:
 	$(call ensure_packages,$(PACKAGES) $(BENCH_PACKAGES))
 
-$(BUILD)/CMakeCache.txt:
+# cmake configures only once the packages are in (order-only: deps is phony)
+$(BUILD)/CMakeCache.txt: | deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
 
-build: deps $(BUILD)/CMakeCache.txt
+build: $(BUILD)/CMakeCache.txt | deps
 	cmake --build $(BUILD) -j $(JOBS)
 
+# the everyday suite: every label but the sanitizer build's, Slurm and the browser
+# (ctest without this make's flags: a test that runs make starts afresh, as a user would)
+CTEST := env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL -u BEDLOAD_MAKE_INNER ctest --output-on-failure
 test: build
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE 'slurm|browser' 
-ifneq ($(SANITIZE),0)
+	cd $(BUILD) && $(CTEST) -j $(JOBS) -LE 'slurm|browser'
+
+# everything CI runs, one after another
+test-all: test
 	+$(MAKE) --no-print-directory test-sanitize
-endif
+	+$(MAKE) --no-print-directory test-slurm
+	+$(MAKE) --no-print-directory test-browser
 
 # The pipeline through Slurm on a single-node cluster started on localhost
 # (pipeline/slurm/cluster.sh; needs root): local, SUBMIT=srun and job-array runs
 # of the quick study, bit-identical summaries.
 test-slurm: build
 	$(call ensure_packages,$(SLURM_PACKAGES))
-	cd $(BUILD) && ctest --output-on-failure -L slurm
+	cd $(BUILD) && $(CTEST) -L slurm
 
 # The report page in a real headless browser (Debian's chromium, playwright-core
 # from npm into tests/browser/node_modules).
@@ -85,7 +112,7 @@ test-browser: build
 	$(call ensure_packages,$(BROWSER_PACKAGES))
 	@command -v npm > /dev/null || { echo "npm is needed (apt-get install nodejs npm)"; exit 1; }
 	cd tests/browser && npm install --no-audit --no-fund --loglevel=error
-	cd $(BUILD) && ctest --output-on-failure -L browser $(if $(wildcard $(BUILD)/pipeline-test/report.html),-FS quick_report)
+	cd $(BUILD) && $(CTEST) -L browser $(if $(wildcard $(BUILD)/pipeline-test/report.html),-FS quick_report)
 
 # The same code built by clang with AddressSanitizer and UndefinedBehaviorSanitizer
 # (any report fails the test): the unit and physics tests once, the
@@ -95,7 +122,7 @@ test-sanitize:
 	CC=clang CXX=clang++ cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DBEDLOAD_SANITIZE=ON -DBEDLOAD_FUZZ=ON -DFUZZ_SECONDS=$(FUZZ_SECONDS)
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
-	cd $(ASAN_BUILD) && ctest --output-on-failure -j $(JOBS) -L 'unit|physics|fuzz'
+	cd $(ASAN_BUILD) && $(CTEST) -j $(JOBS) -L 'unit|physics|fuzz'
 
 regen-determinism: build
 	BEDLOAD_WRITE_FINGERPRINT=$(CURDIR)/tests/reference/determinism.txt \
@@ -116,11 +143,17 @@ bench: deps-bench
 	bench/run_scaling.sh $(BENCH_BUILD) $(OUT)/bench
 	@command -v gnuplot > /dev/null && gnuplot -e 'out="$(OUT)"' figures/bench_scaling.gp && echo "figure: $(OUT)/figures/bench_scaling.png" || true
 
+# the one key table (engine/manifest.cpp) into README.md, doc/manifest.md and the
+# fuzz dictionary; a test fails while any of them differs
 keys-table: build
-	@python3 -c 'import re,subprocess,sys; t=open("doc/manifest.md").read(); k=subprocess.check_output(["$(BEDLOAD)","keys","--markdown"]).decode(); a="<!-- keys:begin -->\n"; b="<!-- keys:end -->"; i=t.index(a)+len(a); j=t.index(b); open("doc/manifest.md","w").write(t[:i]+k+t[j:])'
-	@echo "doc/manifest.md key table regenerated"
+	$(BEDLOAD) keys --splice README.md
+	$(BEDLOAD) keys --splice doc/manifest.md
+	$(BEDLOAD) keys --fuzz-dict > tests/fuzz/manifest.dict.tmp
+	mv tests/fuzz/manifest.dict.tmp tests/fuzz/manifest.dict
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) out
+	rm -rf $(BUILD) $(ASAN_BUILD) $(BENCH_BUILD) $(OUT)
 
 include pipeline/pipeline.mk
+
+endif

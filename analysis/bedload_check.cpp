@@ -14,7 +14,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> a(argv + 1, argv + argc);
   if (a.empty() || a[0] == "--help") {
     std::cout << "usage: bedload-check --bands BANDS.json --report REPORT.md [--title T] [--strict]\n"
-                 "                     [--figures CAPTIONS.txt] [--runs DIR ...] STUDY=FITS.json ...\n"
+                 "                     [--figures CAPTIONS.txt] [--runs DIR ...] [--append MD ...] STUDY=FITS.json ...\n"
+                 "--append: a Markdown file added at the end, its headings one level down (the report is\n"
+                 "written once, under a temporary name first).\n"
                  "--figures: a section per figure (lines 'figNN caption'; images figures/figNN.png beside\n"
                  "the report) with what matches and what does not; --runs: the compute cost of the runs in\n"
                  "DIR (summaries). bedload-html turns the report into one self-contained page.\n"
@@ -28,7 +30,7 @@ int main(int argc, char** argv) {
     bool strict = false;
     std::map<std::string, json> fits;
     std::string figures_path;
-    std::vector<std::string> run_dirs;
+    std::vector<std::string> run_dirs, appendices;
     for (size_t i = 0; i < a.size(); ++i) {
       auto next = [&]() -> std::string {
         if (i + 1 >= a.size()) throw std::invalid_argument(a[i] + " needs a value");
@@ -41,6 +43,7 @@ int main(int argc, char** argv) {
       else if (a[i] == "--strict") strict = true;
       else if (a[i] == "--figures") figures_path = next();
       else if (a[i] == "--runs") run_dirs.push_back(next());
+      else if (a[i] == "--append") appendices.push_back(next());
       else {
         const auto eq = a[i].find('=');
         if (eq == std::string::npos) throw std::invalid_argument("expected STUDY=FITS.json, got " + a[i]);
@@ -89,6 +92,12 @@ int main(int argc, char** argv) {
       for (const auto& [e, n] : engines) c << "- engine " << e << ": " << n << " runs\n";
       for (const auto& [r, n] : readings) c << "- reading: " << r << " (" << n << " runs)\n";
       text += "\n" + c.str();
+    }
+    for (const auto& path : appendices) {
+      std::ifstream in(path);
+      if (!in) throw std::invalid_argument(path + " (--append): cannot open");
+      text += "\n";
+      for (std::string line; std::getline(in, line);) text += (line.rfind("#", 0) == 0 ? "#" : "") + line + "\n";
     }
     bedload::write_file_atomic(report, text);
     int bad = 0, passed = 0;

@@ -47,7 +47,7 @@ usage:
               [--resume] [--checkpoint-every S]
   bedload validate MANIFEST.json [--set key=value ...]
   bedload info MANIFEST.json [--set key=value ...] [--json]
-  bedload keys [--markdown]
+  bedload keys [--markdown | --fuzz-dict | --splice FILE.md]
   bedload bench MANIFEST.json [--settle S] [--steps N] [--tile N] [--lammps-dir DIR] [--set key=value ...]
   bedload expand STUDY.json --out-dir DIR [--name NAME] [--set key=value ...]
   bedload plan STUDY.json [--set key=value ...] [--ns NS]
@@ -64,7 +64,9 @@ run       simulate and write FILE.h5 (default: MANIFEST with .h5) and a summary
           writes FILE.partial.h5 and its summary, never the final names
 validate  check the manifest only; exit 0, or 2 with a message naming the key
 info      print the derived quantities (N, N_b, m, U*, Gamma, T_coll, e, dt/T_coll, steps)
-keys      list every manifest key with its default, range and unit
+keys      list every manifest key with its default, allowed range, unit and source;
+          --markdown as a table, --fuzz-dict as the fuzzer's dictionary, --splice
+          writes the table into FILE.md between <!-- keys:begin --> and <!-- keys:end -->
 bench     settle the scene for S s, time N steps (median of 3), print JSON; with
           --tile N time an N x N periodic copy of the settled box instead (scaling
           in N); --lammps-dir also writes the settled state for LAMMPS (make bench)
@@ -85,7 +87,7 @@ exit codes: 0 ok, 1 runtime error, 2 bad usage or manifest, 3 numerical blow-up,
 struct Cli {
   std::string command, manifest, out, summary, out_dir, name;
   std::vector<std::string> sets;
-  bool quiet = false, as_json = false, markdown = false, resume = false;
+  bool quiet = false, as_json = false, markdown = false, resume = false, splice = false, fuzz_dict = false;
   double checkpoint_every = 1.0;
   double ns_per_particle_step = 20.0;
   double settle = 1.0;
@@ -144,6 +146,8 @@ Cli parse(int argc, char** argv) {
       if (end == v.c_str() || *end != '\0') throw ManifestError("--frame must be an integer, got '" + v + "'");
     }
     else if (a[i] == "--markdown") c.markdown = true;
+    else if (a[i] == "--splice") c.splice = true;
+    else if (a[i] == "--fuzz-dict") c.fuzz_dict = true;
     else if (!a[i].empty() && a[i][0] == '-') throw ManifestError("unknown option " + a[i]);
     else if (c.manifest.empty()) c.manifest = a[i];
     else throw ManifestError("unexpected argument " + a[i]);
@@ -323,13 +327,24 @@ int run_command(const Cli& c) {
   const std::string series_path = interrupted ? series_stem + ".partial" : series_stem;
   summary["output_h5"] = h5_path;
   r.summary = summary;
+  // The summary is what make waits for: it is written last, so a run killed
+  // between two outputs has no summary and make runs it again (it resumes
+  // from its checkpoint, which is removed only after the summary).
+  // BEDLOAD_FAULT_KILL_AFTER=h5|xmf|series: fault injection for that test.
+  const char* kill_after = std::getenv("BEDLOAD_FAULT_KILL_AFTER");
+  auto written = [&](const char* what) {
+    if (kill_after && std::strcmp(kill_after, what) == 0) std::raise(SIGKILL);
+  };
   write_run_h5(h5_path, r, {l.text, l.resolved, prov_done});
+  written("h5");
   // ParaView: RUN.xmf beside RUN.h5, pointing at it by name
   write_run_xdmf(replace_extension(h5_path, ".xmf"), r, h5_path.substr(h5_path.find_last_of('/') + 1));
-  write_json_atomic(sum_path, summary);
+  written("xmf");
   write_series_text(series_path, r,
                     "bedload " + std::string(BEDLOAD_VERSION) + " (" + BEDLOAD_GIT_DESCRIBE + ") " + c.manifest +
                         " seed " + std::to_string(p.seed));
+  written("series");
+  write_json_atomic(sum_path, summary);
   if (interrupted) {
     std::fprintf(stderr, "bedload: interrupted at t = %.3f s; partial results in %s; %s\n", r.state.time,
                  h5_path.c_str(),
@@ -445,11 +460,16 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (c.command == "keys") {
-      if (c.markdown) {
-        std::cout << keys_markdown();
+      if (!c.manifest.empty()) {  // --splice FILE: the key table written into FILE's block
+        if (!c.splice) throw ManifestError("keys takes no file (only with --splice FILE)");
+        write_file_atomic(c.manifest, splice_key_table(read_whole_file(c.manifest), c.manifest));
+        std::cout << c.manifest << ": key table written\n";
+      } else if (c.splice) {
+        throw ManifestError("--splice needs a file: bedload keys --splice README.md");
+      } else if (c.fuzz_dict) {
+        std::cout << fuzz_dictionary();
       } else {
-        for (const auto& k : manifest_keys())
-          std::cout << k.name << " = " << k.fallback << "  [" << k.unit << "]  " << k.doc << "\n";
+        std::cout << (c.markdown ? keys_markdown() : keys_text());
       }
       return 0;
     }

@@ -17,61 +17,72 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
+// How a key's value reaches its Params field: written beside the key, so that
+// a key is declared in one line (name, type, default, range, unit, source and
+// field) and everything else (validation, Params, bedload keys, the docs' key
+// tables, the fuzz dictionary) reads it from this table.
+#define NUMBER(field) [](Params& p, const json& v) { p.field = v.get<double>(); }
+#define INTEGER(field) [](Params& p, const json& v) { p.field = static_cast<int>(v.get<double>()); }
+#define FLAG(field) [](Params& p, const json& v) { p.field = v.get<bool>(); }
+
 // Defaults follow doc/model.md (the paper's model as this engine implements it); "MODEL" below names its sections.
 const std::vector<KeySpec>& manifest_keys() {
   static const std::vector<KeySpec> keys = {
-      {"box.length_x", KeyType::Number, "2.0", 0.3, 1000, "m", "box length along the flow (periodic); doc/model.md Scene", nullptr},
-      {"box.width_y", KeyType::Number, "1.0", 0.3, 1000, "m", "box width (periodic); doc/model.md Scene", nullptr},
-      {"box.height_z", KeyType::Number, "2.0", 0.2, 1000, "m", "box height (no lid: pebbles above it are reported)", nullptr},
-      {"pebble.radius", KeyType::Number, "0.05", 1e-4, 1.0, "m", "R, pebbles and roughness spheres; doc/model.md Scene", nullptr},
-      {"pebble.density", KeyType::Number, "2500", 1, 30000, "kg/m^3", "rho_s; doc/model.md Scene", nullptr},
-      {"sediment.sigma", KeyType::Number, "0.6", 0, 10, "-", "sediment supply sigma = N pi R^2/(WL), Eq. 5", nullptr},
-      {"sediment.count", KeyType::Integer, "-1", -1, 1e7, "-", "N directly (-1: from sediment.sigma; give one of the two)", nullptr},
-      {"sediment.initial_lattice", KeyType::Choice, "\"square\"", 0, 0, "-", "start (Sect. 2.5, 'a regular lattice'): square (every layer above the last) or staggered (odd layers shifted by half a spacing in x and y, over the pockets of the layer below)", "square|staggered"},
-      {"bedrock.chi", KeyType::Number, "0.36", 0, 0.54, "-", "roughness density chi = N_b pi R^2/(WL), Eq. 4 (RSA below jamming)", nullptr},
-      {"bedrock.height", KeyType::Number, "0.04", 0, 0.1, "m", "h_b, top of the roughness spheres (centres at h_b - R)", nullptr},
-      {"fluid.density", KeyType::Number, "1000", 0, 30000, "kg/m^3", "rho_w", nullptr},
-      {"fluid.viscosity", KeyType::Number, "1e-3", 0, 1e6, "Pa s", "eta_w", nullptr},
-      {"gravity", KeyType::Number, "9.8", 0, 100, "m/s^2", "g", nullptr},
-      {"flow.shields", KeyType::Number, "0.083", 0, 1, "-", "Shields number Theta, sets U* by Eq. 13", nullptr},
-      {"flow.kappa", KeyType::Number, "0.41", 0.01, 1, "-", "von Karman constant, Eq. 11", nullptr},
-      {"flow.z0_over_radius", KeyType::Number, "0.0666666666666666667", 1e-6, 1, "-", "z0/R (paper z0 = R/15), Eq. 11", nullptr},
-      {"flow.feedback", KeyType::Boolean, "true", 0, 0, "-", "V_f = 0 in slices where phi >= phi_b (Sect. 2.3)", nullptr},
-      {"flow.feedback_counts_fixed", KeyType::Boolean, "false", 0, 0, "-", "roughness spheres count in phi (doc/model.md: mobile only)", nullptr},
-      {"flow.solid_fraction_shape", KeyType::Choice, "\"exact_caps\"", 0, 0, "-", "how a pebble's volume enters the slices' phi: exact_caps (the sphere's volume inside each slice) or column (spread evenly over its height 2R); Sect. 2.3 says 'average solid fraction in slices'", "exact_caps|column"},
-      {"flow.log_origin", KeyType::Choice, "\"bedrock\"", 0, 0, "-", "origin of the Eq. 11 log law: bedrock (z from the plane z = 0, the paper's text) or bed_surface (from the top of the highest slice with phi >= phi_b, less flow.log_origin_depth; beyond the text, doc/model.md)", "bedrock|bed_surface"},
-      {"flow.log_origin_depth", KeyType::Number, "0", 0, 10, "R", "bed_surface: the origin lies this far (in R) below the top of the dense region", nullptr},
-      {"flow.phi_b", KeyType::Number, "0.5", 0, 1, "-", "solid-fraction threshold phi_b", nullptr},
-      {"flow.solid_fraction_moments", KeyType::Boolean, "true", 0, 0, "-", "exact O(N) moment method for phi when 2R/slice is whole (else slice sweep); same numbers to rounding", nullptr},
-      {"flow.slice_over_radius", KeyType::Number, "0.285714285714285714", 0.01, 10, "-", "slice height / R (paper R/3.5)", nullptr},
-      {"contact.stiffness", KeyType::Number, "2e8", 1e2, 1e12, "N/m", "k, Eq. 8", nullptr},
-      {"contact.damping_mode", KeyType::Choice, "\"per_pair_restitution\"", 0, 0, "-", "how Gamma is set (doc/model.md Contacts)", "bedrock_restitution|per_pair_restitution|literal"},
-      {"contact.restitution", KeyType::Number, "0.1", 0.001, 0.999, "-", "e for the restitution modes, Eq. 9 (default 0.1, chosen by the calibration score; the paper states 0.3, its printed Gamma gives 0.085: doc/model.md)", nullptr},
-      {"contact.damping", KeyType::Number, "2e4", 0, 1e9, "kg/s", "Gamma for damping_mode literal (paper's printed value)", nullptr},
-      {"contact.friction", KeyType::Number, "0.6", 0, 10, "-", "mu, Coulomb cap of Eq. 10", nullptr},
-      {"contact.tangential_damping", KeyType::Number, "5", 0, 1e9, "kg/s", "G, regularisation of Eq. 10 (paper's printed value)", nullptr},
-      {"contact.edge_correction", KeyType::Boolean, "true", 0, 0, "-", "weight the damping term by the in-contact fraction of a step (doc/numerics.md)", nullptr},
-      {"time.dt", KeyType::Number, "1e-6", 1e-9, 1e-2, "s", "time step (paper 1e-6)", nullptr},
-      {"time.duration", KeyType::Number, "20", 1e-5, 1e6, "s", "simulated time (at least one output.window)", nullptr},
-      {"time.transient", KeyType::Number, "5", 0, 1e6, "s", "time discarded before the means (< duration)", nullptr},
-      {"time.adaptive", KeyType::Boolean, "false", 0, 0, "-", "detect the end of the transient (MSER on q_s, at least time.transient) and stop once Q_s and Phi_E reach time.target_rel_error (time.duration is then the maximum)", nullptr},
-      {"time.target_rel_error", KeyType::Number, "0.02", 1e-4, 1, "-", "relative standard error of Q_s and Phi_E at which an adaptive run stops", nullptr},
-      {"time.force_dt", KeyType::Boolean, "false", 0, 0, "-", "accept a dt beyond the stability bound", nullptr},
-      {"neighbors.skin_over_radius", KeyType::Number, "0.1", 0.001, 2, "-", "Verlet-list skin / R", nullptr},
-      {"neighbors.near_skin_over_radius", KeyType::Number, "0.01", 0, 2, "-", "near lists drawn from the Verlet list: twice the largest allowance a pebble may travel before they are redrawn / R (each pebble's own allowance follows its speed; 0 or not above 25 dt: scan the whole list every step; results are the same)", nullptr},
-      {"output.window", KeyType::Number, "0.1", 1e-5, 1e6, "s", "q_s window delta t, Eq. 17 (paper 100 ms)", nullptr},
-      {"output.sample_interval", KeyType::Number, "0.01", 1e-6, 1e6, "s", "cover, profile and health sampling", nullptr},
-      {"output.snapshot_interval", KeyType::Number, "1.0", 0, 1e6, "s", "particle snapshots (0: final state only)", nullptr},
-      {"output.cover_threshold", KeyType::Number, "0.1", 0, 1, "-", "static if speed < this x the largest speed, Eq. 18", nullptr},
-      {"output.cover_speed_floor", KeyType::Number, "0.01", 0, 100, "m/s", "static also needs speed < this floor at least: a pebble slower than the floor is static whatever the largest speed (a bed at rest reads C = sigma; 0: the paper's relative rule alone), Eq. 18", nullptr},
-      {"output.impact_energy", KeyType::Choice, "\"mobile_impacts\"", 0, 0, "-", "Eq. 19-20 reading: all_contacts (damping work of every pebble-bedrock contact) or mobile_impacts (only contacts a pebble began while mobile by the Eq. 18 rule, over their first output.impact_duration)", "all_contacts|mobile_impacts"},
-      {"output.impact_duration", KeyType::Number, "0", 0, 1e6, "T_coll", "mobile_impacts: count each contact's first this many bedrock collision times (0: the whole contact)", nullptr},
-      {"output.progress", KeyType::Boolean, "true", 0, 0, "-", "progress lines on stderr for runs longer than a few seconds", nullptr},
-      {"fidelity", KeyType::Choice, "\"custom\"", 0, 0, "-", "preset of time.dt, time.duration, time.transient (keys given explicitly win); see README, Fidelity presets", "custom|paper|long|standard|fast"},
-      {"seed", KeyType::Integer, "1", 0, 9.007199254740992e15, "-", "random seed (roughness placement)", nullptr},
+      {"box.length_x", KeyType::Number, "2.0", 0.3, 1000, "m", "box length along the flow (periodic); doc/model.md Scene", nullptr, NUMBER(box_x)},
+      {"box.width_y", KeyType::Number, "1.0", 0.3, 1000, "m", "box width (periodic); doc/model.md Scene", nullptr, NUMBER(box_y)},
+      {"box.height_z", KeyType::Number, "2.0", 0.2, 1000, "m", "box height (no lid: pebbles above it are reported)", nullptr, NUMBER(box_z)},
+      {"pebble.radius", KeyType::Number, "0.05", 1e-4, 1.0, "m", "R, pebbles and roughness spheres; doc/model.md Scene", nullptr, NUMBER(radius)},
+      {"pebble.density", KeyType::Number, "2500", 1, 30000, "kg/m^3", "rho_s; doc/model.md Scene", nullptr, NUMBER(density_solid)},
+      {"sediment.sigma", KeyType::Number, "0.6", 0, 10, "-", "sediment supply sigma = N pi R^2/(WL), Eq. 5", nullptr, NUMBER(sigma)},
+      {"sediment.count", KeyType::Integer, "-1", -1, 1e7, "-", "N directly (-1: from sediment.sigma; give one of the two)", nullptr, INTEGER(pebble_count)},
+      {"sediment.initial_lattice", KeyType::Choice, "\"square\"", 0, 0, "-", "start (Sect. 2.5, 'a regular lattice'): square (every layer above the last) or staggered (odd layers shifted by half a spacing in x and y, over the pockets of the layer below)", "square|staggered", [](Params& p, const json& v) { p.staggered_lattice = v == "staggered"; }},
+      {"bedrock.chi", KeyType::Number, "0.36", 0, 0.54, "-", "roughness density chi = N_b pi R^2/(WL), Eq. 4 (RSA below jamming)", nullptr, NUMBER(chi)},
+      {"bedrock.height", KeyType::Number, "0.04", 0, 0.1, "m", "h_b, top of the roughness spheres (centres at h_b - R)", nullptr, NUMBER(bedrock_height)},
+      {"fluid.density", KeyType::Number, "1000", 0, 30000, "kg/m^3", "rho_w", nullptr, NUMBER(density_fluid)},
+      {"fluid.viscosity", KeyType::Number, "1e-3", 0, 1e6, "Pa s", "eta_w", nullptr, NUMBER(viscosity)},
+      {"gravity", KeyType::Number, "9.8", 0, 100, "m/s^2", "g", nullptr, NUMBER(gravity)},
+      {"flow.shields", KeyType::Number, "0.083", 0, 1, "-", "Shields number Theta, sets U* by Eq. 13", nullptr, NUMBER(shields)},
+      {"flow.kappa", KeyType::Number, "0.41", 0.01, 1, "-", "von Karman constant, Eq. 11", nullptr, NUMBER(kappa)},
+      {"flow.z0_over_radius", KeyType::Number, "0.0666666666666666667", 1e-6, 1, "-", "z0/R (paper z0 = R/15), Eq. 11", nullptr, NUMBER(z0_over_radius)},
+      {"flow.feedback", KeyType::Boolean, "true", 0, 0, "-", "V_f = 0 in slices where phi >= phi_b (Sect. 2.3)", nullptr, FLAG(feedback)},
+      {"flow.feedback_counts_fixed", KeyType::Boolean, "false", 0, 0, "-", "roughness spheres count in phi (doc/model.md: mobile only)", nullptr, FLAG(feedback_counts_fixed)},
+      {"flow.solid_fraction_shape", KeyType::Choice, "\"exact_caps\"", 0, 0, "-", "how a pebble's volume enters the slices' phi: exact_caps (the sphere's volume inside each slice) or column (spread evenly over its height 2R); Sect. 2.3 says 'average solid fraction in slices'", "exact_caps|column", [](Params& p, const json& v) { p.phi_shape = v == "column" ? PhiShape::Column : PhiShape::ExactCaps; }},
+      {"flow.log_origin", KeyType::Choice, "\"bedrock\"", 0, 0, "-", "origin of the Eq. 11 log law: bedrock (z from the plane z = 0, the paper's text) or bed_surface (from the top of the highest slice with phi >= phi_b, less flow.log_origin_depth; beyond the text, doc/model.md)", "bedrock|bed_surface", [](Params& p, const json& v) { p.log_origin = v == "bed_surface" ? LogOrigin::BedSurface : LogOrigin::Bedrock; }},
+      {"flow.log_origin_depth", KeyType::Number, "0", 0, 10, "R", "bed_surface: the origin lies this far (in R) below the top of the dense region", nullptr, NUMBER(log_origin_depth)},
+      {"flow.phi_b", KeyType::Number, "0.5", 0, 1, "-", "solid-fraction threshold phi_b", nullptr, NUMBER(phi_b)},
+      {"flow.solid_fraction_moments", KeyType::Boolean, "true", 0, 0, "-", "exact O(N) moment method for phi when 2R/slice is whole (else slice sweep); same numbers to rounding", nullptr, FLAG(solid_fraction_moments)},
+      {"flow.slice_over_radius", KeyType::Number, "0.285714285714285714", 0.01, 10, "-", "slice height / R (paper R/3.5)", nullptr, NUMBER(slice_over_radius)},
+      {"contact.stiffness", KeyType::Number, "2e8", 1e2, 1e12, "N/m", "k, Eq. 8", nullptr, NUMBER(stiffness)},
+      {"contact.damping_mode", KeyType::Choice, "\"per_pair_restitution\"", 0, 0, "-", "how Gamma is set (doc/model.md Contacts)", "bedrock_restitution|per_pair_restitution|literal", [](Params& p, const json& v) { p.damping_mode = v == "literal" ? DampingMode::Literal : v == "per_pair_restitution" ? DampingMode::PerPairRestitution : DampingMode::BedrockRestitution; }},
+      {"contact.restitution", KeyType::Number, "0.1", 0.001, 0.999, "-", "e for the restitution modes, Eq. 9 (default 0.1, chosen by the calibration score; the paper states 0.3, its printed Gamma gives 0.085: doc/model.md)", nullptr, NUMBER(restitution)},
+      {"contact.damping", KeyType::Number, "2e4", 0, 1e9, "kg/s", "Gamma for damping_mode literal (paper's printed value)", nullptr, NUMBER(damping_literal)},
+      {"contact.friction", KeyType::Number, "0.6", 0, 10, "-", "mu, Coulomb cap of Eq. 10", nullptr, NUMBER(friction)},
+      {"contact.tangential_damping", KeyType::Number, "5", 0, 1e9, "kg/s", "G, regularisation of Eq. 10 (paper's printed value)", nullptr, NUMBER(tangential_damping)},
+      {"contact.edge_correction", KeyType::Boolean, "true", 0, 0, "-", "weight the damping term by the in-contact fraction of a step (doc/numerics.md)", nullptr, FLAG(edge_correction)},
+      {"time.dt", KeyType::Number, "1e-6", 1e-9, 1e-2, "s", "time step (paper 1e-6)", nullptr, NUMBER(dt)},
+      {"time.duration", KeyType::Number, "20", 1e-5, 1e6, "s", "simulated time (at least one output.window)", nullptr, NUMBER(duration)},
+      {"time.transient", KeyType::Number, "5", 0, 1e6, "s", "time discarded before the means (< duration)", nullptr, NUMBER(transient)},
+      {"time.adaptive", KeyType::Boolean, "false", 0, 0, "-", "detect the end of the transient (MSER on q_s, at least time.transient) and stop once Q_s and Phi_E reach time.target_rel_error (time.duration is then the maximum)", nullptr, FLAG(adaptive)},
+      {"time.target_rel_error", KeyType::Number, "0.02", 1e-4, 1, "-", "relative standard error of Q_s and Phi_E at which an adaptive run stops", nullptr, NUMBER(target_rel_error)},
+      {"time.force_dt", KeyType::Boolean, "false", 0, 0, "-", "accept a dt beyond the stability bound", nullptr, FLAG(force_dt)},
+      {"neighbors.skin_over_radius", KeyType::Number, "0.1", 0.001, 2, "-", "Verlet-list skin / R", nullptr, NUMBER(skin_over_radius)},
+      {"neighbors.near_skin_over_radius", KeyType::Number, "0.01", 0, 2, "-", "near lists drawn from the Verlet list: twice the largest allowance a pebble may travel before they are redrawn / R (each pebble's own allowance follows its speed; 0 or not above 25 dt: scan the whole list every step; results are the same)", nullptr, NUMBER(near_skin_over_radius)},
+      {"output.window", KeyType::Number, "0.1", 1e-5, 1e6, "s", "q_s window delta t, Eq. 17 (paper 100 ms)", nullptr, NUMBER(window)},
+      {"output.sample_interval", KeyType::Number, "0.01", 1e-6, 1e6, "s", "cover, profile and health sampling", nullptr, NUMBER(sample_interval)},
+      {"output.snapshot_interval", KeyType::Number, "1.0", 0, 1e6, "s", "particle snapshots (0: final state only)", nullptr, NUMBER(snapshot_interval)},
+      {"output.cover_threshold", KeyType::Number, "0.1", 0, 1, "-", "static if speed < this x the largest speed, Eq. 18", nullptr, NUMBER(cover_threshold)},
+      {"output.cover_speed_floor", KeyType::Number, "0.01", 0, 100, "m/s", "static also needs speed < this floor at least: a pebble slower than the floor is static whatever the largest speed (a bed at rest reads C = sigma; 0: the paper's relative rule alone), Eq. 18", nullptr, NUMBER(cover_speed_floor)},
+      {"output.impact_energy", KeyType::Choice, "\"mobile_impacts\"", 0, 0, "-", "Eq. 19-20 reading: all_contacts (damping work of every pebble-bedrock contact) or mobile_impacts (only contacts a pebble began while mobile by the Eq. 18 rule, over their first output.impact_duration)", "all_contacts|mobile_impacts", [](Params& p, const json& v) { p.impact_energy = v == "mobile_impacts" ? ImpactEnergy::MobileImpacts : ImpactEnergy::AllContacts; }},
+      {"output.impact_duration", KeyType::Number, "0", 0, 1e6, "T_coll", "mobile_impacts: count each contact's first this many bedrock collision times (0: the whole contact)", nullptr, NUMBER(impact_duration)},
+      {"output.progress", KeyType::Boolean, "true", 0, 0, "-", "progress lines on stderr for runs longer than a few seconds", nullptr, FLAG(progress)},
+      {"fidelity", KeyType::Choice, "\"custom\"", 0, 0, "-", "preset of time.dt, time.duration, time.transient (keys given explicitly win); see README, Fidelity presets", "custom|paper|long|standard|fast", nullptr},
+      {"seed", KeyType::Integer, "1", 0, 9.007199254740992e15, "-", "random seed (roughness placement)", nullptr, [](Params& p, const json& v) { p.seed = v.get<std::uint64_t>(); }},
   };
   return keys;
 }
+#undef NUMBER
+#undef INTEGER
+#undef FLAG
 
 // Fidelity presets: defaults for the keys that trade cost against error,
 // chosen from the speed-against-error study (README, Fidelity presets).
@@ -238,61 +249,11 @@ json resolve_manifest(const json& input, const std::string& origin) {
 
 Params params_from_resolved(const json& r, const std::string& origin) {
   Params p;
-  auto num = [&](const char* key) { return r.at(key).get<double>(); };
-  auto flag = [&](const char* key) { return r.at(key).get<bool>(); };
-  p.box_x = num("box.length_x");
-  p.box_y = num("box.width_y");
-  p.box_z = num("box.height_z");
-  p.radius = num("pebble.radius");
-  p.density_solid = num("pebble.density");
-  p.sigma = num("sediment.sigma");
-  p.pebble_count = static_cast<int>(num("sediment.count"));
-  p.staggered_lattice = r.at("sediment.initial_lattice").get<std::string>() == "staggered";
-  p.chi = num("bedrock.chi");
-  p.bedrock_height = num("bedrock.height");
-  p.density_fluid = num("fluid.density");
-  p.viscosity = num("fluid.viscosity");
-  p.gravity = num("gravity");
-  p.shields = num("flow.shields");
-  p.kappa = num("flow.kappa");
-  p.z0_over_radius = num("flow.z0_over_radius");
-  p.feedback = flag("flow.feedback");
-  p.feedback_counts_fixed = flag("flow.feedback_counts_fixed");
-  p.phi_b = num("flow.phi_b");
-  p.phi_shape = r.at("flow.solid_fraction_shape").get<std::string>() == "column" ? PhiShape::Column : PhiShape::ExactCaps;
-  p.log_origin = r.at("flow.log_origin").get<std::string>() == "bed_surface" ? LogOrigin::BedSurface : LogOrigin::Bedrock;
-  p.log_origin_depth = num("flow.log_origin_depth");
-  p.slice_over_radius = num("flow.slice_over_radius");
-  p.solid_fraction_moments = flag("flow.solid_fraction_moments");
-  p.stiffness = num("contact.stiffness");
-  const std::string mode = r.at("contact.damping_mode").get<std::string>();
-  p.damping_mode = mode == "literal"                ? DampingMode::Literal
-                   : mode == "per_pair_restitution" ? DampingMode::PerPairRestitution
-                                                    : DampingMode::BedrockRestitution;
-  p.restitution = num("contact.restitution");
-  p.damping_literal = num("contact.damping");
-  p.friction = num("contact.friction");
-  p.tangential_damping = num("contact.tangential_damping");
-  p.edge_correction = flag("contact.edge_correction");
-  p.dt = num("time.dt");
-  p.duration = num("time.duration");
-  p.transient = num("time.transient");
-  p.force_dt = flag("time.force_dt");
-  p.adaptive = flag("time.adaptive");
-  p.target_rel_error = num("time.target_rel_error");
-  p.skin_over_radius = num("neighbors.skin_over_radius");
-  p.near_skin_over_radius = num("neighbors.near_skin_over_radius");
-  p.window = num("output.window");
-  p.sample_interval = num("output.sample_interval");
-  p.snapshot_interval = num("output.snapshot_interval");
-  p.cover_threshold = num("output.cover_threshold");
-  p.cover_speed_floor = num("output.cover_speed_floor");
-  p.impact_energy = r.at("output.impact_energy").get<std::string>() == "mobile_impacts" ? ImpactEnergy::MobileImpacts
-                                                                                       : ImpactEnergy::AllContacts;
-  p.impact_duration = num("output.impact_duration");
-  p.progress = flag("output.progress");
-  p.seed = r.at("seed").get<std::uint64_t>();
-  (void)origin;
+  for (const KeySpec& k : manifest_keys()) {
+    if (!k.store) continue;  // read by resolve_manifest itself (fidelity)
+    if (!r.contains(k.name)) throw ManifestError(origin + ": resolved manifest lacks '" + k.name + "'");
+    k.store(p, r.at(k.name));
+  }
   return p;
 }
 
@@ -353,6 +314,23 @@ void check_consistency(const Params& p, const Derived& d, const std::string& ori
       << " (see doc/numerics.md); lower time.dt or set time.force_dt = true";
     fail(s.str());
   }
+}
+
+std::string keys_text() {
+  std::ostringstream s;
+  for (const auto& k : manifest_keys())
+    s << k.name << " = " << json::parse(k.fallback).dump() << "  [" << k.unit << "]  allowed: " << range_text(k)
+      << "\n    " << k.doc << "\n";
+  return s.str();
+}
+
+std::string splice_key_table(const std::string& text, const std::string& origin) {
+  const std::string begin = "<!-- keys:begin -->\n", end = "<!-- keys:end -->";
+  const auto a = text.find(begin);
+  const auto b = a == std::string::npos ? a : text.find(end, a);
+  if (b == std::string::npos)
+    throw ManifestError(origin + ": no '<!-- keys:begin -->' ... '<!-- keys:end -->' block for the key table");
+  return text.substr(0, a + begin.size()) + keys_markdown() + text.substr(b);
 }
 
 std::string keys_markdown() {

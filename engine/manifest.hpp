@@ -28,6 +28,7 @@ struct KeySpec {
   const char* unit;
   const char* doc;      // meaning and source
   const char* choices;  // for KeyType::Choice: '|'-separated
+  void (*store)(Params&, const nlohmann::json&);  // writes a checked value into its field (nullptr: none)
 };
 
 const std::vector<KeySpec>& manifest_keys();
@@ -50,7 +51,12 @@ nlohmann::json load_json_file(const std::string& path);
 // The same from text (origin names it in messages).
 nlohmann::json parse_manifest_text(const std::string& text, const std::string& origin);
 
-// README table of keys, generated from the table (tests compare it with README.md).
+// The key table as Markdown (README.md and doc/manifest.md hold it between
+// "<!-- keys:begin -->" and "<!-- keys:end -->"; make keys-table writes it there,
+// a test compares) and as text (bedload keys).
 std::string keys_markdown();
+std::string keys_text();
+// text with its key-table block replaced by keys_markdown() (ManifestError: no block)
+std::string splice_key_table(const std::string& text, const std::string& origin);
 
 }  // namespace bedload

@@ -19,6 +19,14 @@ struct StudyPoint {
   nlohmann::json manifest;
 };
 
+// The keys a study file may hold (besides "_..." comments).
+const std::vector<std::string>& study_keys();
+
+// libFuzzer dictionary for the manifest and study reader: every manifest key,
+// every choice value, the study keys and the tokens of the input format
+// (tests/fuzz/manifest.dict is this text; make keys-table writes it).
+std::string fuzz_dictionary();
+
 // Each manifest is validated like a run's; errors name the study and the point.
 // `sets` ("key=value", as --set) apply to every point, after the sweep.
 std::vector<StudyPoint> expand_study(const nlohmann::json& study, const std::string& origin,

@@ -1,11 +1,13 @@
 // The manifest boundary: defaults, documented errors, README agreement.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <fstream>
 #include <regex>
 #include <sstream>
 
 #include "manifest.hpp"
+#include "study.hpp"
 
 using namespace bedload;
 using nlohmann::json;
@@ -91,15 +93,53 @@ TEST(Manifest, OverrideWinsAndIsValidated) {
   EXPECT_THROW(resolve_manifest(bad, "m"), ManifestError);
 }
 
-TEST(Manifest, DocKeyTableMatchesTheCode) {
-  std::ifstream in(BEDLOAD_SOURCE_DIR "/doc/manifest.md");
-  ASSERT_TRUE(in) << "doc/manifest.md not found";
+// One key table feeds every copy of it: README, doc/manifest.md, the fuzz dictionary.
+std::string source_file(const std::string& rel) {
+  std::ifstream in(std::string(BEDLOAD_SOURCE_DIR) + "/" + rel, std::ios::binary);
+  EXPECT_TRUE(in) << rel << " not found";
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string text = ss.str();
-  const auto a = text.find("<!-- keys:begin -->\n"), b = text.find("<!-- keys:end -->");
-  ASSERT_NE(a, std::string::npos);
-  ASSERT_NE(b, std::string::npos);
-  const std::string table = text.substr(a + 20, b - a - 20);
-  EXPECT_EQ(table, keys_markdown()) << "regenerate with: make keys-table";
+  return ss.str();
+}
+
+TEST(Manifest, TheDocsKeyTablesAreTheCodesTable) {
+  for (const char* doc : {"README.md", "doc/manifest.md"}) {
+    const std::string text = source_file(doc);
+    EXPECT_EQ(splice_key_table(text, doc), text) << doc << ": its key table is not the engine's (make keys-table)";
+  }
+}
+
+TEST(Manifest, FuzzDictionaryIsGeneratedFromTheKeyTable) {
+  const std::string dict = source_file("tests/fuzz/manifest.dict");
+  EXPECT_EQ(dict, fuzz_dictionary()) << "tests/fuzz/manifest.dict is stale: make keys-table";
+  for (const KeySpec& k : manifest_keys())
+    EXPECT_NE(dict.find(std::string("\"") + k.name + "\""), std::string::npos) << k.name;
+}
+
+TEST(Manifest, EveryKeyButTheFidelityPresetSetsAParamsField) {
+  // a value away from the default must change the run's parameters
+  const Params base = params_from_resolved(resolve_manifest(json::object(), "m"), "m");
+  for (const KeySpec& k : manifest_keys()) {
+    if (std::string(k.name) == "fidelity") {
+      EXPECT_EQ(k.store, nullptr);
+      continue;
+    }
+    ASSERT_NE(k.store, nullptr) << k.name;
+    json v;
+    const json def = json::parse(k.fallback);
+    switch (k.type) {
+      case KeyType::Boolean: v = !def.get<bool>(); break;
+      case KeyType::Choice: {
+        std::stringstream ss(k.choices);
+        for (std::string c; std::getline(ss, c, '|');)
+          if (c != def.get<std::string>()) { v = c; break; }
+        break;
+      }
+      default: v = def.get<double>() == k.max ? k.min : (k.max > 1e6 ? def.get<double>() + 1 : k.max);
+    }
+    Params p;
+    std::memcpy(static_cast<void*>(&p), &base, sizeof(Params));  // the same bytes, padding included
+    k.store(p, v);
+    EXPECT_NE(std::memcmp(&p, &base, sizeof(Params)), 0) << k.name << " = " << v.dump() << " changes no field";
+  }
 }

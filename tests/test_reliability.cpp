@@ -212,6 +212,29 @@ TEST(Resume, SigintWritesACheckpointAndPartialNamesOnly) {
   expect_same_run(s, "ref", "a");
 }
 
+// make counts a run done when its summary exists: a kill between two outputs
+// must leave no summary, and the next run (make's rerun, --resume) writes them all
+TEST(Resume, ARunKilledBetweenItsOutputsHasNoSummaryAndIsRedone) {
+  Scratch s("outputs");
+  const std::string m = s / "m.json";
+  write_scene(m, 0.6);
+  ASSERT_EQ(exit_code(run_cli({"run", m, "--out", s / "ref.h5", "--checkpoint-every", "0.1"})), 0);
+  for (const std::string stage : {"h5", "xmf", "series"}) {
+    const std::string name = "after_" + stage;
+    const std::vector<std::string> args = {"run", m, "--out", s / (name + ".h5"), "--checkpoint-every", "0.1",
+                                           "--resume"};
+    const int st = run_cli(args, -1, 0, {"BEDLOAD_FAULT_KILL_AFTER=" + stage});
+    ASSERT_TRUE(WIFSIGNALED(st) && WTERMSIG(st) == SIGKILL) << stage << ": status " << st;
+    EXPECT_TRUE(fs::exists(s / (name + ".h5"))) << "killed after the " << stage << " output";
+    EXPECT_FALSE(fs::exists(s / (name + ".summary.json"))) << "killed after " << stage << ": a summary says done";
+    EXPECT_TRUE(fs::exists(s / (name + ".h5.checkpoint"))) << "the checkpoint outlives a kill before the summary";
+    ASSERT_EQ(exit_code(run_cli(args)), 0) << stage;
+    EXPECT_TRUE(fs::exists(s / (name + ".series.dat")) && fs::exists(s / (name + ".profiles.dat")) &&
+                fs::exists(s / (name + ".xmf")));
+    expect_same_run(s, "ref", name);
+  }
+}
+
 TEST(Resume, ACheckpointOfAnotherManifestIsSetAsideNotUsed) {
   Scratch s("foreign");
   const std::string m = s / "m.json";
