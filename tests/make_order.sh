@@ -15,7 +15,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 shims=$work/shims log=$work/log
 mkdir -p "$shims"
-export ORDER_LOG=$log ORDER_SLEEP=${ORDER_SLEEP:-3}
+export ORDER_LOG=$log ORDER_SLEEP=${ORDER_SLEEP:-2}
 
 # every package is missing; the install takes ORDER_SLEEP seconds
 printf '#!/bin/sh\nexit 1\n' > "$shims/dpkg-query"
