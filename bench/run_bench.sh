@@ -27,7 +27,7 @@ for pass in $(seq "$passes"); do
     dir="$out/lammps_sigma$sigma"
     echo "+ [pass $pass] $bedload bench $manifest --set sediment.sigma=$sigma --steps $steps --lammps-dir $dir" >&2
     ours=$($pin $bedload bench "$manifest" --set sediment.sigma=$sigma --steps "$steps" --lammps-dir "$dir")
-    nofb=$($pin $bedload bench "$manifest" --set sediment.sigma=$sigma --set flow.feedback=false --steps "$steps")
+    nofb=$($pin $bedload bench "$manifest" --set sediment.sigma=$sigma --set flow.feedback=none --steps "$steps")
     n=$(echo "$ours" | sed 's/.*"n_mobile":\([0-9]*\).*/\1/')
     ns_ours=$(echo "$ours" | sed 's/.*"ns_per_particle_step_median":\([0-9.e+-]*\).*/\1/')
     ns_nofb=$(echo "$nofb" | sed 's/.*"ns_per_particle_step_median":\([0-9.e+-]*\).*/\1/')

@@ -3,7 +3,7 @@ add_library(bedload_io STATIC atomic_file.cpp)
 target_include_directories(bedload_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_library(bedload_engine STATIC
-  params.cpp manifest.cpp fluid.cpp scene.cpp neighbors.cpp step.cpp integrate.cpp solid_fraction.cpp
+  params.cpp manifest.cpp fluid.cpp scene.cpp neighbors.cpp step.cpp integrate.cpp solid_fraction.cpp momentum_balance.cpp
   body_forces.cpp contacts.cpp observables.cpp run.cpp checkpoint.cpp
   output_h5.cpp output_xdmf.cpp input_h5.cpp study.cpp series_text.cpp bench_scene.cpp)
 target_include_directories(bedload_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}

@@ -173,7 +173,7 @@ json bench_scene(const Params& p, const BenchOptions& opt) {
           {"steps_per_list_build", 3.0 * chunk / std::max(1LL, s.nl.builds - builds0)},
           {"steps_per_near_build", 3.0 * chunk / std::max(1LL, s.nl.near_builds - near0)},
           {"steps_per_solid_fraction_update", 3.0 * chunk / std::max(1LL, s.phi_updates - phi0)},
-          {"feedback", p.feedback}, {"dt", p.dt}};
+          {"feedback", feedback_name(p.feedback)}, {"dt", p.dt}};
 }
 
 }  // namespace bedload

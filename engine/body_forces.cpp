@@ -25,6 +25,8 @@ void body_forces(const Model& m, State& s) {
     double* __restrict fx = b.fx.data(); double* __restrict fy = b.fy.data(); double* __restrict fz = b.fz.data();
     double* __restrict tx = b.tx.data(); double* __restrict ty = b.ty.data(); double* __restrict tz = b.tz.data();
     std::uint8_t* __restrict on = b.on_bed.data();
+    double* __restrict drag_x = b.drag_x.data();  // summed over steps: the momentum budget
+    double* __restrict drag_c = b.drag_c.data();  // ... and the drag factor (momentum_balance.cpp)
     int i0 = 0;
 #ifdef BEDLOAD_AVX512
     // by hand, for the table lookup: the compiler's version gathers, which on
@@ -63,7 +65,10 @@ void body_forces(const Model& m, State& s) {
         const __m512d uy = _mm512_xor_pd(_mm512_loadu_pd(py + i), sign), uz = _mm512_xor_pd(_mm512_loadu_pd(pz + i), sign);
         const __m512d u2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(ux, ux), _mm512_mul_pd(uy, uy)), _mm512_mul_pd(uz, uz));
         const __m512d c = _mm512_add_pd(stokes, _mm512_mul_pd(newton, _mm512_maskz_sqrt_pd(0xFF, u2)));
-        _mm512_storeu_pd(fx + i, _mm512_mul_pd(c, ux));
+        const __m512d drag = _mm512_mul_pd(c, ux);
+        _mm512_storeu_pd(fx + i, drag);
+        _mm512_storeu_pd(drag_x + i, _mm512_add_pd(_mm512_loadu_pd(drag_x + i), drag));
+        _mm512_storeu_pd(drag_c + i, _mm512_add_pd(_mm512_loadu_pd(drag_c + i), c));
         _mm512_storeu_pd(fy + i, _mm512_mul_pd(c, uy));
         _mm512_storeu_pd(fz + i, _mm512_sub_pd(_mm512_mul_pd(c, uz), weight));
         _mm512_storeu_pd(tx + i, _mm512_mul_pd(minus_rot, _mm512_loadu_pd(qx + i)));
@@ -78,7 +83,10 @@ void body_forces(const Model& m, State& s) {
     for (int i = i0; i < n; ++i) {
       const double ux = flow.at(z[i]) - px[i], uy = -py[i], uz = -pz[i];
       const double c = drag_factor(drag, ux, uy, uz);
-      fx[i] = c * ux; fy[i] = c * uy; fz[i] = c * uz - w;
+      const double drag = c * ux;
+      fx[i] = drag; fy[i] = c * uy; fz[i] = c * uz - w;
+      drag_x[i] += drag;
+      drag_c[i] += c;
       tx[i] = -rot * qx[i]; ty[i] = -rot * qy[i]; tz[i] = -rot * qz[i];
       on[i] = 0;
     }

@@ -19,7 +19,7 @@ namespace bedload {
 namespace {
 
 constexpr char kMagic[8] = {'B', 'E', 'D', 'C', 'K', 'P', 'T', '\n'};
-constexpr std::uint32_t kFormat = 1;
+constexpr std::uint32_t kFormat = 2;  // 2: the momentum budget and the fluid column
 
 std::uint64_t fnv1a64(const char* p, size_t n, std::uint64_t h = 1469598103934665603ull) {
   for (size_t i = 0; i < n; ++i) {
@@ -68,24 +68,25 @@ struct In {
 
 // Every member of the run's state. A member added to one of these structures
 // changes its size and stops the build here: add it to the list below too.
-static_assert(sizeof(Pebbles) == 8 + 27 * 24, "Pebbles changed: update the checkpoint fields");
+static_assert(sizeof(Pebbles) == 8 + 29 * 24, "Pebbles changed: update the checkpoint fields");
 static_assert(sizeof(Bedrock) == 8 + 3 * 24, "Bedrock changed: update the checkpoint fields");
 static_assert(sizeof(NeighborList) == 18 * 24 + 4 * 8, "NeighborList changed: update the checkpoint fields");
-static_assert(sizeof(Accumulators) == 7 * 8, "Accumulators changed: update the checkpoint fields");
+static_assert(sizeof(Accumulators) == 8 * 8, "Accumulators changed: update the checkpoint fields");
 static_assert(sizeof(NeighborGrid) == 4 * 8 + 2 * 4 + 2 * 8 + 5 * 24, "NeighborGrid changed: update the checkpoint fields");
 static_assert(sizeof(FlowProfile) == 8 + 8 + 2 * 24 + 6 * 8, "FlowProfile changed: update the checkpoint fields");
-static_assert(sizeof(WindowSeries) == 10 * 24, "WindowSeries changed: update the checkpoint fields");
-static_assert(sizeof(Profiles) == 7 * 24 + 8, "Profiles changed: update the checkpoint fields");
-static_assert(sizeof(Recorder) == sizeof(WindowSeries) + sizeof(Profiles) + 3 * 8 + 8 + 4 * 8 + 2 * 4 + 24,
+static_assert(sizeof(WindowSeries) == 12 * 24, "WindowSeries changed: update the checkpoint fields");
+static_assert(sizeof(Profiles) == 10 * 24 + 8, "Profiles changed: update the checkpoint fields");
+static_assert(sizeof(Recorder) == sizeof(WindowSeries) + sizeof(Profiles) + 4 * 8 + 8 + 4 * 8 + 2 * 4 + 24,
               "Recorder changed: update the checkpoint fields");
 static_assert(sizeof(Snapshots) == 5 * 24, "Snapshots changed: update the checkpoint fields");
+static_assert(sizeof(FluidColumn) == 8 + 4 * 8 + 7 * 24 + 3 * 8 + 2 * 8, "FluidColumn changed: update the checkpoint fields");
 
 template <class A>
 void fields(A& a, State& s) {
   Pebbles& b = s.peb;
   a(b.n);
   for (auto* v : {&b.x, &b.y, &b.z, &b.vx, &b.vy, &b.vz, &b.px, &b.py, &b.pz, &b.wx, &b.wy, &b.wz, &b.pwx,
-                  &b.pwy, &b.pwz, &b.speed, &b.fx, &b.fy, &b.fz, &b.tx, &b.ty, &b.tz, &b.bed_weight})
+                  &b.pwy, &b.pwz, &b.speed, &b.fx, &b.fy, &b.fz, &b.tx, &b.ty, &b.tz, &b.drag_x, &b.drag_c, &b.bed_weight})
     a(*v);
   a(b.on_bed), a(b.was_on_bed), a(b.bed_since), a(b.bed_counts);
   a(s.bed.n), a(s.bed.x), a(s.bed.y), a(s.bed.z);
@@ -95,7 +96,7 @@ void fields(A& a, State& s) {
       a(l.near_bsy), a(l.near_plane), a(l.near_room), a(l.near_room_min), a(l.near_builds);
   Accumulators& c = s.acc;
   a(c.momentum_x_dt), a(c.bed_damping_work), a(c.bed_friction_work), a(c.pair_damping_work),
-      a(c.pair_friction_work), a(c.bed_impacts), a(c.max_overlap);
+      a(c.pair_friction_work), a(c.bed_impacts), a(c.drag_impulse), a(c.max_overlap);
   NeighborGrid& g = s.grid;
   a(g.cutoff), a(g.skin), a(g.margin), a(g.near_skin), a(g.nx), a(g.ny), a(g.cell_x), a(g.cell_y);
   a(g.bed_start), a(g.bed_index), a(g.cell_start), a(g.cell_index), a(g.cell_of);
@@ -105,6 +106,10 @@ void fields(A& a, State& s) {
   a(s.phi), a(s.phi_fixed), a(s.flowing), a(s.phi_moments), a(s.mask_lo), a(s.mask_hi);
   a(s.phi_drift), a(s.phi_path), a(s.phi_valid_drift), a(s.phi_valid_path), a(s.phi_band_lo),
       a(s.phi_band_hi), a(s.phi_band_path), a(s.phi_valid_band_path), a(s.phi_updates), a(s.phi_reach_count);
+  FluidColumn& col = s.column;
+  a(col.slices), a(col.deposit_steps), a(col.solve_deposits), a(col.steps_since_deposit), a(col.deposits);
+  a(col.u), a(col.impulse), a(col.volume), a(col.response), a(col.phi_max_sum), a(col.phi_max_count);
+  a(col.stress), a(col.drag), a(col.phi), a(col.phi_m), a(col.solves), a(col.newton_iterations);
   a(s.step), a(s.time);
 }
 
@@ -112,13 +117,14 @@ template <class A>
 void fields(A& a, Recorder& r) {
   WindowSeries& w = r.series;
   for (auto* v : {&w.t_end, &w.q_s, &w.phi_e, &w.bed_friction, &w.pair_dissipation, &w.impacts, &w.cover,
-                  &w.kinetic, &w.max_overlap, &w.max_speed})
+                  &w.kinetic, &w.max_overlap, &w.max_speed, &w.drag_budget, &w.bed_fluid_stress})
     a(*v);
   Profiles& p = r.profiles;
-  for (auto* v : {&p.z, &p.phi_mobile, &p.phi_fixed, &p.v_fluid, &p.v_pebble, &p.volume_sum, &p.vx_volume_sum})
+  for (auto* v : {&p.z, &p.phi_mobile, &p.phi_fixed, &p.v_fluid, &p.v_pebble, &p.volume_sum, &p.vx_volume_sum,
+                  &p.fluid_u, &p.fluid_stress, &p.fluid_drag})
     a(*v);
   a(p.samples);
-  a(r.cover_sum), a(r.kinetic_sum), a(r.max_speed), a(r.samples_in_window), a(r.next_window_step),
+  a(r.cover_sum), a(r.kinetic_sum), a(r.max_speed), a(r.bed_stress_sum), a(r.samples_in_window), a(r.next_window_step),
       a(r.next_sample_step), a(r.window_steps), a(r.sample_steps), a(r.cover_nx), a(r.cover_ny), a(r.covered);
 }
 

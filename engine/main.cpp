@@ -407,8 +407,9 @@ int main(int argc, char** argv) {
         for (size_t i = 0; i + 2 < b.size(); i += 3) std::printf("%.9g %.9g %.9g\n", b[i], b[i + 1], b[i + 2]);
       } else {
         const Frame f = read_h5_frame(c.manifest, c.frame);
-        std::printf("# %s: frame %lld of %d, step %lld, t = %.9g s, %zu pebbles\n", c.manifest.c_str(), c.frame,
-                    f.frames, f.step, f.time, f.position.size() / 3);
+        const long long index = c.frame < 0 ? f.frames + c.frame : c.frame;  // -1: the last
+        std::printf("# %s: frame %lld of %d (0-based), step %lld, t = %.9g s, %zu pebbles\n", c.manifest.c_str(),
+                    index, f.frames, f.step, f.time, f.position.size() / 3);
         std::printf("# x y z (m)  vx vy vz (m/s)  wx wy wz (rad/s)\n");
         for (size_t i = 0; i + 2 < f.position.size(); i += 3)
           std::printf("%.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", f.position[i], f.position[i + 1],

@@ -33,6 +33,11 @@ Recorder make_recorder(const Model& m, const State& s) {
   p.v_pebble.assign(ns, 0.0);
   p.volume_sum.assign(ns, 0.0);
   p.vx_volume_sum.assign(ns, 0.0);
+  if (m.p.feedback == Feedback::MomentumBalance) {
+    p.fluid_u.assign(ns, 0.0);
+    p.fluid_stress.assign(ns + 1, 0.0);
+    p.fluid_drag.assign(ns, 0.0);
+  }
   return r;
 }
 
@@ -87,6 +92,11 @@ static void sample_profiles(const Model& m, const State& s, Profiles& p) {
     }
   }
   for (int k = 0; k < ns; ++k) p.v_fluid[k] += s.flow.at(p.z[k]);
+  if (!p.fluid_u.empty()) {
+    const FluidColumn& c = s.column;
+    for (int k = 0; k < ns; ++k) p.fluid_u[k] += c.u[k], p.fluid_drag[k] += c.drag[k];
+    for (size_t k = 0; k < p.fluid_stress.size() && k < c.stress.size(); ++k) p.fluid_stress[k] += c.stress[k];
+  }
   ++p.samples;
 }
 
@@ -97,6 +107,7 @@ void record(const Model& m, State& s, Recorder& r) {
     r.cover_sum += static_cover(m, s, r, &vmax);
     r.kinetic_sum += kinetic_energy(m, s);
     r.max_speed = std::max(r.max_speed, vmax);
+    if (!s.column.stress.empty()) r.bed_stress_sum += s.column.stress[0];
     ++r.samples_in_window;
     if (s.time >= m.p.transient) sample_profiles(m, s, r.profiles);
   }
@@ -105,6 +116,15 @@ void record(const Model& m, State& s, Recorder& r) {
     const double span = r.window_steps * m.p.dt, area = m.p.box_x * m.p.box_y;
     const double per = 1.0 / (span * area);
     Accumulators& a = s.acc;
+    if (m.p.feedback != Feedback::MomentumBalance) {
+      // the budget's sums (the momentum balance spreads them over the slices as it goes)
+      double total = 0;
+      for (int i = 0; i < s.peb.n; ++i) total += s.peb.drag_x[i];
+      std::fill(s.peb.drag_x.begin(), s.peb.drag_x.end(), 0.0);
+      std::fill(s.peb.drag_c.begin(), s.peb.drag_c.end(), 0.0);
+      a.drag_impulse += total * m.p.dt;
+    }
+    const double tau_top = m.p.density_fluid * m.d.u_star * m.d.u_star;
     WindowSeries& w = r.series;
     w.t_end.push_back(s.time);
     w.q_s.push_back(a.momentum_x_dt * per);
@@ -118,8 +138,12 @@ void record(const Model& m, State& s, Recorder& r) {
     w.kinetic.push_back(r.samples_in_window ? r.kinetic_sum / ns : kinetic_energy(m, s));
     w.max_overlap.push_back(a.max_overlap);
     w.max_speed.push_back(r.max_speed);
+    w.drag_budget.push_back(tau_top > 0 ? a.drag_impulse * per / tau_top : std::numeric_limits<double>::quiet_NaN());
+    w.bed_fluid_stress.push_back(m.p.feedback == Feedback::MomentumBalance && r.samples_in_window && tau_top > 0
+                                     ? r.bed_stress_sum / ns / tau_top
+                                     : std::numeric_limits<double>::quiet_NaN());
     a = Accumulators{};
-    r.cover_sum = r.kinetic_sum = r.max_speed = 0;
+    r.cover_sum = r.kinetic_sum = r.max_speed = r.bed_stress_sum = 0;
     r.samples_in_window = 0;
   }
 }
@@ -200,7 +224,7 @@ size_t mser_truncation(const std::vector<double>& x, size_t d_min) {
 
 void drop_last_window(WindowSeries& w) {
   for (auto* v : {&w.t_end, &w.q_s, &w.phi_e, &w.bed_friction, &w.pair_dissipation, &w.impacts,
-                  &w.cover, &w.kinetic, &w.max_overlap, &w.max_speed})
+                  &w.cover, &w.kinetic, &w.max_overlap, &w.max_speed, &w.drag_budget, &w.bed_fluid_stress})
     if (!v->empty()) v->pop_back();
 }
 

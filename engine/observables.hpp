@@ -25,6 +25,10 @@ struct WindowSeries {
   std::vector<double> kinetic;       // J, translational + rotational, window mean
   std::vector<double> max_overlap;   // m, largest overlap in the window
   std::vector<double> max_speed;     // m/s, largest pebble speed in the window's samples
+  // the momentum budget: the x drag the pebbles received over rho U*^2 W L (any feedback)
+  std::vector<double> drag_budget;   // -
+  // momentum_balance: the fluid stress on the bedrock (z = 0) over rho U*^2, window mean of the samples (else NaN)
+  std::vector<double> bed_fluid_stress;  // -
 };
 
 struct Profiles {
@@ -35,6 +39,10 @@ struct Profiles {
   std::vector<double> v_pebble;     // (slices) volume-weighted mean pebble v_x, m/s (NaN: none)
   std::vector<double> volume_sum;   // (slices) accumulated pebble volume (weights), m^3
   std::vector<double> vx_volume_sum;  // (slices) accumulated v_x * volume
+  // momentum_balance (summed over samples; empty otherwise): the fluid column
+  std::vector<double> fluid_u;       // (slices) m/s, fluid speed at the slice centres
+  std::vector<double> fluid_stress;  // (slices + 1) Pa, fluid shear stress at the faces z = k h
+  std::vector<double> fluid_drag;    // (slices) N/m^3, momentum the pebbles took from each slice
   long samples = 0;
 };
 
@@ -51,7 +59,7 @@ struct Recorder {
   WindowSeries series;
   Profiles profiles;
   // window-local sample sums
-  double cover_sum = 0, kinetic_sum = 0, max_speed = 0;
+  double cover_sum = 0, kinetic_sum = 0, max_speed = 0, bed_stress_sum = 0;
   long samples_in_window = 0;
   long long next_window_step = 0, next_sample_step = 0;
   long long window_steps = 0, sample_steps = 0;

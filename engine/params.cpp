@@ -46,6 +46,15 @@ double shields_of(double u_star, double rho_w, double rho_s, double g, double ra
 const char* phi_shape_name(PhiShape s) { return s == PhiShape::Column ? "column" : "exact_caps"; }
 const char* log_origin_name(LogOrigin o) { return o == LogOrigin::BedSurface ? "bed_surface" : "bedrock"; }
 
+const char* feedback_name(Feedback f) {
+  switch (f) {
+    case Feedback::None: return "none";
+    case Feedback::TwoRegion: return "two_region";
+    case Feedback::MomentumBalance: return "momentum_balance";
+  }
+  return "?";
+}
+
 const char* impact_energy_name(ImpactEnergy e) {
   return e == ImpactEnergy::MobileImpacts ? "mobile_impacts" : "all_contacts";
 }

@@ -27,6 +27,14 @@ enum class LogOrigin {
   BedSurface  // z measured from the top of the dense region, less a depth (beyond the text)
 };
 
+// How the pebbles act back on the flow (Sect. 2.3).
+enum class Feedback {
+  None,            // the log law of Eq. 11 everywhere, whatever the pebbles
+  TwoRegion,       // the paper's rule: V_f = 0 in slices with phi >= phi_b, the log law elsewhere
+  MomentumBalance  // a 1D fluid on the slices that loses the momentum the pebbles gain
+                   // (Duran et al. 2012, cited by the paper; momentum_balance.cpp)
+};
+
 // What Eqs. 19-20 count as the energy of impacts on the bedrock.
 enum class ImpactEnergy {
   AllContacts,   // damping work of every pebble-bedrock contact, all the time it lasts
@@ -57,7 +65,10 @@ struct Params {
   double shields = 0;              // Theta, Eq. 13
   double kappa = 0;                // von Karman constant
   double z0_over_radius = 0;       // z0 / R
-  bool feedback = true;            // V_f = 0 in slices where phi >= phi_b
+  Feedback feedback = Feedback::TwoRegion;
+  double fluid_interval = 0;       // s, momentum balance: time between two fluid solves
+  bool fluid_inertia = true;       // momentum balance: rho eps du/dt kept (false: the steady balance each solve)
+  double mixing_phi_max = 0;       // phi_m of the mixing length (0: the run's own, a running mean)
   bool feedback_counts_fixed = false;  // roughness spheres count in phi
   double phi_b = 0;                // solid-fraction threshold
   PhiShape phi_shape = PhiShape::ExactCaps;
@@ -141,6 +152,7 @@ const char* damping_mode_name(DampingMode m);
 const char* impact_energy_name(ImpactEnergy e);
 const char* phi_shape_name(PhiShape s);
 const char* log_origin_name(LogOrigin o);
+const char* feedback_name(Feedback f);
 
 // Eq. 18's static rule: slower than threshold x the largest speed, or than the floor.
 inline double static_speed_limit(const Params& p, double max_speed) {

@@ -245,6 +245,15 @@ RunResult run_simulation(const Params& p, const RunOptions& opt) {
   sum["pair_dissipation_power"] = mean_json(block_mean(w.pair_dissipation, first));
   sum["impact_rate"] = mean_json(block_mean(w.impacts, first));
   sum["kinetic_energy"] = mean_json(block_mean(w.kinetic, first));
+  // the momentum budget (every feedback) and, for the momentum balance, the fluid's share at the bed
+  sum["drag_budget"] = mean_json(block_mean(w.drag_budget, first));
+  if (p.feedback == Feedback::MomentumBalance) {
+    sum["bed_fluid_stress"] = mean_json(block_mean(w.bed_fluid_stress, first));
+    sum["fluid"] = {{"phi_m", s.column.phi_m}, {"solves", s.column.solves},
+                    {"newton_iterations_per_solve", s.column.solves ? double(s.column.newton_iterations) / s.column.solves : 0.0},
+                    {"interval_s", s.column.solve_deposits * s.column.deposit_steps * p.dt},
+                    {"deposit_interval_s", s.column.deposit_steps * p.dt}};
+  }
   double max_overlap = 0;
   for (double v : w.max_overlap) max_overlap = std::max(max_overlap, v);
   sum["max_overlap_m"] = max_overlap;
@@ -255,7 +264,9 @@ RunResult run_simulation(const Params& p, const RunOptions& opt) {
   sum["ns_per_particle_step"] = res.ns_per_particle_step;
   sum["units"] = {{"Q_s", "kg/(m s)"}, {"Phi_E", "W/m^2"}, {"cover", "-"},
                   {"bed_friction_power", "W/m^2"}, {"pair_dissipation_power", "W/m^2"},
-                  {"impact_rate", "1/(m^2 s)"}, {"kinetic_energy", "J"}};
+                  {"impact_rate", "1/(m^2 s)"}, {"kinetic_energy", "J"},
+                  {"drag_budget", "x drag on the pebbles / (rho_w U*^2 W L)"},
+                  {"bed_fluid_stress", "fluid shear stress at z = 0 / (rho_w U*^2)"}};
   return res;
 }
 

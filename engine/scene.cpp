@@ -15,7 +15,7 @@ void Pebbles::resize(int count) {
   // store-to-load check stall on false matches (measured: 3 % at sigma = 4)
   int k = 0;
   for (auto* a : {&x, &y, &z, &vx, &vy, &vz, &px, &py, &pz, &wx, &wy, &wz, &pwx, &pwy, &pwz, &fx,
-                  &fy, &fz, &tx, &ty, &tz}) {
+                  &fy, &fz, &tx, &ty, &tz, &drag_x, &drag_c}) {
     std::vector<double> fresh;
     fresh.reserve(count + 8 * (k++ % 8) + 8);
     fresh.assign(count, 0.0);

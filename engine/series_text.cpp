@@ -23,11 +23,13 @@ std::string num(double v) {
 void write_series_text(const std::string& prefix, const RunResult& r, const std::string& provenance) {
   const WindowSeries& w = r.recorder.series;
   std::string s = "# " + provenance + "\n# t_end_s q_s_kg_per_m_s phi_e_W_per_m2 bed_friction_W_per_m2 "
-                  "pair_dissipation_W_per_m2 impact_rate_per_m2_s cover kinetic_J max_overlap_m max_speed_m_per_s\n";
+                  "pair_dissipation_W_per_m2 impact_rate_per_m2_s cover kinetic_J max_overlap_m max_speed_m_per_s "
+                  "drag_budget bed_fluid_stress\n";
   for (size_t i = 0; i < w.t_end.size(); ++i)
     s += num(w.t_end[i]) + " " + num(w.q_s[i]) + " " + num(w.phi_e[i]) + " " + num(w.bed_friction[i]) + " " +
          num(w.pair_dissipation[i]) + " " + num(w.impacts[i]) + " " + num(w.cover[i]) + " " +
-         num(w.kinetic[i]) + " " + num(w.max_overlap[i]) + " " + num(w.max_speed[i]) + "\n";
+         num(w.kinetic[i]) + " " + num(w.max_overlap[i]) + " " + num(w.max_speed[i]) + " " + num(w.drag_budget[i]) +
+         " " + num(w.bed_fluid_stress[i]) + "\n";
   write_atomic(prefix + ".series.dat", s);
 
   const Profiles& p = r.recorder.profiles;

@@ -204,7 +204,7 @@ void set_mask_validity(const Model& m, State& s) {
 }  // namespace
 
 void compute_solid_fraction(const Model& m, State& s) {
-  if (!m.p.feedback) return;  // the profile stays logarithmic everywhere
+  if (m.p.feedback != Feedback::TwoRegion) return;  // no mask: the log law or the momentum balance's table
   const int old_lo = s.mask_lo, old_hi = s.mask_hi;
   if (m.p.phi_shape == PhiShape::Column)
     solid_fraction_by_sweep<true>(m, s);

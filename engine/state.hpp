@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fluid.hpp"
+#include "momentum_balance.hpp"
 
 namespace bedload {
 
@@ -20,6 +21,9 @@ struct Pebbles {
   std::vector<double> speed;           // (n) m/s, |predicted velocity|: bounds each contact's approach speed
   std::vector<double> fx, fy, fz;      // (n) N, total force at the current positions
   std::vector<double> tx, ty, tz;      // (n) N m, total torque
+  std::vector<double> drag_x;          // (n) N, the x drag of every step since the last flush, summed
+                                       // (times dt: the momentum the flow gave the pebble)
+  std::vector<double> drag_c;          // (n) kg/s, the drag factor c (F = c U) of the same steps, summed
   std::vector<std::uint8_t> on_bed;    // (n) touching the bedrock this step (impact counting)
   std::vector<std::uint8_t> was_on_bed;  // (n) ... and the step before
   // Eq. 19 reading (Params::impact_energy): the weight (1 or 0) of this
@@ -70,6 +74,7 @@ struct Accumulators {
   double pair_damping_work = 0;  // J, pebble-pebble normal damping (reported apart)
   double pair_friction_work = 0;  // J
   long long bed_impacts = 0;     // contacts with the bedrock that began in this window
+  double drag_impulse = 0;       // N s, x drag impulse the pebbles received (the momentum budget)
   double max_overlap = 0;        // m, largest overlap seen in the window
 };
 
@@ -92,6 +97,7 @@ struct State {
   Accumulators acc;
   NeighborGrid grid;
   FlowProfile flow;                // V_f(z) table with the current feedback mask
+  FluidColumn column;              // the momentum-balance fluid (flow.feedback = momentum_balance)
   std::vector<double> phi;         // (slices) solid fraction, slice k = [k h, (k+1) h), at the
                                    // last exact update (the mask is always exact; step.cpp)
   std::vector<double> phi_fixed;   // (slices) roughness-sphere part (static)

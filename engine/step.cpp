@@ -65,6 +65,7 @@ void prepare_state(const Model& m, State& s) {
   for (int i = 0; i < b.n; ++i) b.speed[i] = std::sqrt(b.px[i] * b.px[i] + b.py[i] * b.py[i] + b.pz[i] * b.pz[i]);
   build_neighbors(p, s);
   compute_solid_fraction(m, s);
+  if (p.feedback == Feedback::MomentumBalance) setup_fluid_column(m, s);
   body_forces(m, s);
   pair_forces(m, s);
   bedrock_forces(m, s);
@@ -79,6 +80,8 @@ void prepare_state(const Model& m, State& s) {
     }
   }
   s.acc = Accumulators{};
+  std::fill(b.drag_x.begin(), b.drag_x.end(), 0.0);  // the budget counts the steps' drag from here
+  std::fill(b.drag_c.begin(), b.drag_c.end(), 0.0);
 }
 
 // Neighbours, solid fraction and flow, and every force at the new positions.
@@ -91,6 +94,7 @@ void forces(const Model& m, State& s) {
   body_forces(m, s);
   pair_forces(m, s);
   bedrock_forces(m, s);
+  if (m.p.feedback == Feedback::MomentumBalance) couple_fluid(m, s);  // may advance the fluid for the next step
 }
 
 }  // namespace bedload

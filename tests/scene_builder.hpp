@@ -15,7 +15,7 @@ namespace bedload::test {
 inline Params vacuum_params(const nlohmann::json& overrides = nlohmann::json::object()) {
   nlohmann::json in = {{"fluid", {{"density", 0.0}, {"viscosity", 0.0}}},
                        {"gravity", 0.0},
-                       {"flow", {{"shields", 0.0}, {"feedback", false}}},
+                       {"flow", {{"shields", 0.0}, {"feedback", "none"}}},
                        {"bedrock", {{"chi", 0.0}}},
                        {"sediment", {{"count", 0}}},
                        {"output", {{"progress", false}}}};

@@ -218,7 +218,7 @@ TEST(Fluid, SliceVolumesOfOneSphereSumToItsVolume) {
 
 TEST(Fluid, FlowStopsWhereSolidFractionReachesPhiB) {
   // a dense layer of pebbles: 171 in one lattice layer, centres at z = 0.3
-  Params p = vacuum_params({{"flow.feedback", true}, {"flow.shields", 0.083}, {"gravity", 9.8},
+  Params p = vacuum_params({{"flow.feedback", "two_region"}, {"flow.shields", 0.083}, {"gravity", 9.8},
                             {"fluid.density", 1000.0}, {"fluid.viscosity", 1e-3}});
   const Model m = model_of(p);
   std::vector<Body> layer;
@@ -247,7 +247,7 @@ TEST(Fluid, SolidFractionMomentMethodMatchesTheSliceSweep) {
   bodies.push_back({0.5, 0.5, 0.049});
   bodies.push_back({0.5, 0.5, 1.99});
   for (bool fixed : {false, true}) {
-    const json common = {{"flow.feedback", true}, {"flow.feedback_counts_fixed", fixed},
+    const json common = {{"flow.feedback", "two_region"}, {"flow.feedback_counts_fixed", fixed},
                          {"bedrock.chi", 0.36}};
     json a = common, b = common;
     a["flow.solid_fraction_moments"] = true;

@@ -102,7 +102,7 @@ TEST(Fluid, LogOriginFollowsTheTopOfTheDenseRegion) {
   // in a run: a dense monolayer (centres at z = R) stops the flow in its middle
   // slices; the origin sits at the top of the highest of them, less the depth
   for (double depth : {0.0, 0.5}) {
-    Params p = vacuum_params({{"flow.feedback", true}, {"flow.log_origin", "bed_surface"},
+    Params p = vacuum_params({{"flow.feedback", "two_region"}, {"flow.log_origin", "bed_surface"},
                               {"flow.log_origin_depth", depth}, {"flow.shields", 0.05},
                               {"fluid.density", 1000.0}, {"gravity", 9.8}});
     const Model m = model_of(p);
@@ -131,7 +131,7 @@ TEST(Fluid, ColumnSolidFractionSpreadsEachPebbleOverItsHeight) {
   double total[2] = {0, 0}, peak[2] = {0, 0};
   int idx = 0;
   for (const char* shape : {"exact_caps", "column"}) {
-    Params p = vacuum_params({{"flow.feedback", true}, {"flow.solid_fraction_shape", shape}, {"flow.shields", 0.05},
+    Params p = vacuum_params({{"flow.feedback", "two_region"}, {"flow.solid_fraction_shape", shape}, {"flow.shields", 0.05},
                               {"fluid.density", 1000.0}, {"gravity", 9.8}});
     const Model m = model_of(p);
     State s = custom_state(m, layer);
