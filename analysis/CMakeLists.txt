@@ -1,10 +1,10 @@
-add_library(bedload_analysis STATIC fit.cpp laws.cpp summaries.cpp analyze.cpp check.cpp convergence.cpp score.cpp ensemble.cpp markdown_html.cpp regress.cpp)
+add_library(bedload_analysis STATIC fit.cpp laws.cpp summaries.cpp analyze.cpp check.cpp convergence.cpp score.cpp ensemble.cpp markdown_html.cpp regress.cpp longterm.cpp)
 target_include_directories(bedload_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bedload_analysis PUBLIC bedload_io GSL::gsl nlohmann_json::nlohmann_json)
 
 add_executable(bedload-fit bedload_fit.cpp)
 target_include_directories(bedload-fit PRIVATE ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(bedload-fit PRIVATE bedload_analysis)
+target_link_libraries(bedload-fit PRIVATE bedload_analysis bedload_engine)
 add_dependencies(bedload-fit bedload_version)
 
 add_executable(bedload-check bedload_check.cpp)

@@ -7,11 +7,15 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
+#include <tuple>
 #include <string>
 #include <vector>
 
 #include "atomic_file.hpp"
 #include "analyze.hpp"
+#include "longterm.hpp"
+#include "output_h5.hpp"
 #include "convergence.hpp"
 #include "regress.hpp"
 #include "version.hpp"
@@ -31,6 +35,22 @@ usage:
   bedload-fit regress RECORDED_FITS.json NEW_FITS.json [--rtol R]
   bedload-fit convergence SUMMARY_OR_DIR... --knob KEY --reference VALUE [--tied KEY ...]
               [--out F.json] [--table F.dat]
+  bedload-fit longterm FITS.json SUMMARY_OR_DIR... (--conditions F.csv | --theta-lognormal MEDIAN,GSD
+              [--sigma S | --sigma-lognormal MEDIAN,GSD | --sigma-tied A,B]) [--bins N]
+              [--draws N] [--seed S] [--exp-cover-phi PHI] [--out F.json] [--table F.dat] [rock options]
+  bedload-fit incision-table FITS.json SUMMARY_OR_DIR... [--theta FROM:TO:STEP] [--sigma FROM:TO:STEP]
+              [--csv F.csv] [--h5 F.h5] [--draws N] [rock options]
+
+longterm: the mean incision rate over a distribution of flows and supplies
+(beyond the paper, Sect. 4.4): a CSV of duration,theta,sigma rows (a hydrograph
+and a supply record), or Theta lognormal with sigma fixed, lognormal or tied
+to Theta as sigma = A Theta^B. Two routes on the same input, from the Eq. 25
+fits of FITS.json and from the runs' own grid, each with its error by sampling,
+and the linear and exponential cover models calibrated on the same runs. Time
+outside what the runs cover is left out, with a warning giving its share.
+incision-table: I(Theta, sigma) in m/yr with its error on a regular grid
+(law route), for a landscape-evolution model (CSV and HDF5, with units,
+reading and engine).
 
 Directories are searched for *.summary.json. Runs whose status is not
 "completed" are skipped and listed; runs whose engines had different
@@ -64,6 +84,143 @@ double number_arg(const std::vector<std::string>& a, size_t& i) {
   }
   if (used != v.size() || !std::isfinite(x)) throw std::invalid_argument(a[i - 1] + ": '" + v + "' is not a number");
   return x;
+}
+
+// "A,B" -> two numbers
+std::pair<double, double> pair_arg(const std::vector<std::string>& a, size_t& i) {
+  if (i + 1 >= a.size()) throw std::invalid_argument(a[i] + " needs A,B");
+  const std::string v = a[++i];
+  const auto comma = v.find(',');
+  try {
+    if (comma == std::string::npos) throw std::invalid_argument("");
+    size_t u1 = 0, u2 = 0;
+    const double x = std::stod(v.substr(0, comma), &u1), y = std::stod(v.substr(comma + 1), &u2);
+    if (u1 != comma || u2 != v.size() - comma - 1) throw std::invalid_argument("");
+    return {x, y};
+  } catch (...) {
+    throw std::invalid_argument(a[i - 1] + ": expected two numbers A,B, got '" + v + "'");
+  }
+}
+
+// "FROM:TO:STEP" -> the grid
+std::vector<double> range_arg(const std::vector<std::string>& a, size_t& i) {
+  if (i + 1 >= a.size()) throw std::invalid_argument(a[i] + " needs FROM:TO:STEP");
+  const std::string v = a[++i];
+  double x[3];
+  std::stringstream ss(v);
+  std::string part;
+  int k = 0;
+  while (k < 3 && std::getline(ss, part, ':')) x[k++] = std::strtod(part.c_str(), nullptr);
+  if (k != 3 || !(x[2] > 0) || !(x[1] >= x[0]) || (x[1] - x[0]) / x[2] > 1e5)
+    throw std::invalid_argument(a[i - 1] + ": expected FROM:TO:STEP with STEP > 0 and TO >= FROM, got '" + v + "'");
+  std::vector<double> g;
+  for (int n = 0; x[0] + n * x[2] <= x[1] + 1e-9 * x[2]; ++n) g.push_back(x[0] + n * x[2]);
+  return g;
+}
+
+template <class RockArg>
+int longterm_command(const std::vector<std::string>& a, RockArg rock_arg, const laws::Rock& rock) {
+  namespace lt = analysis::longterm;
+  lt::Options opt;
+  lt::Parametric par;
+  std::string conditions_path, out_path, table_path, csv_path, h5_path;
+  bool parametric = false;
+  std::vector<std::string> inputs;
+  size_t first = 0;
+  std::vector<double> theta_grid = range_arg({"--theta", "0:0.11:0.005"}, first);
+  first = 0;
+  std::vector<double> sigma_grid = range_arg({"--sigma", "0.1:4:0.1"}, first);
+  for (size_t i = 1; i < a.size(); ++i) {
+    if (rock_arg(i)) continue;
+    if (a[i] == "--conditions" && i + 1 < a.size()) conditions_path = a[++i];
+    else if (a[i] == "--theta-lognormal") std::tie(par.theta_median, par.theta_gsd) = pair_arg(a, i), parametric = true;
+    else if (a[i] == "--sigma" && a[0] == "longterm") par.sigma_kind = lt::Parametric::Sigma::Fixed, par.sigma_value = number_arg(a, i);
+    else if (a[i] == "--sigma-lognormal") par.sigma_kind = lt::Parametric::Sigma::Lognormal, std::tie(par.sigma_median, par.sigma_gsd) = pair_arg(a, i);
+    else if (a[i] == "--sigma-tied") par.sigma_kind = lt::Parametric::Sigma::Tied, std::tie(par.tie_a, par.tie_b) = pair_arg(a, i);
+    else if (a[i] == "--bins") par.bins = static_cast<int>(number_arg(a, i));
+    else if (a[i] == "--draws") opt.draws = static_cast<int>(number_arg(a, i));
+    else if (a[i] == "--seed") opt.seed = static_cast<std::uint64_t>(number_arg(a, i));
+    else if (a[i] == "--exp-cover-phi") opt.exp_cover_phi = number_arg(a, i);
+    else if (a[i] == "--out" && i + 1 < a.size()) out_path = a[++i];
+    else if (a[i] == "--table" && i + 1 < a.size()) table_path = a[++i];
+    else if (a[i] == "--theta" && a[0] == "incision-table") theta_grid = range_arg(a, i);
+    else if (a[i] == "--sigma" && a[0] == "incision-table") sigma_grid = range_arg(a, i);
+    else if (a[i] == "--csv" && i + 1 < a.size()) csv_path = a[++i];
+    else if (a[i] == "--h5" && i + 1 < a.size()) h5_path = a[++i];
+    else if (!a[i].empty() && a[i][0] == '-') throw std::invalid_argument("unknown option " + a[i]);
+    else inputs.push_back(a[i]);
+  }
+  opt.rock = rock;  // as the rock options set it
+  if (opt.draws < 0 || opt.draws > 1000000) throw std::invalid_argument("--draws must be in [0, 1e6]");
+  if (par.bins < 1 || par.bins > 5000) throw std::invalid_argument("--bins must be in [1, 5000]");
+  if (inputs.size() < 2) throw std::invalid_argument(a[0] + " needs FITS.json and the run summaries (or their directories)");
+  std::ifstream fin(inputs[0]);
+  if (!fin) throw std::invalid_argument(inputs[0] + ": cannot open");
+  const json fits = json::parse(fin);
+  const analysis::Table runs = analysis::read_summaries({inputs.begin() + 1, inputs.end()});
+  if (runs.runs.empty()) throw std::invalid_argument("no usable run summary among the inputs");
+  double theta_max = 0;
+  for (const auto& r : runs.runs) theta_max = std::max(theta_max, r.theta);
+  const lt::Eq25Surface law = lt::eq25_surface(fits, theta_max);
+  // the reading and engines of the runs, for the outputs' provenance
+  std::string readings, engines;
+  const json reading_counts = fits.value("readings", json::object()), engine_counts = fits.value("engines", json::object());
+  for (auto it = reading_counts.begin(); it != reading_counts.end(); ++it) readings += (readings.empty() ? "" : "; ") + it.key();
+  for (auto it = engine_counts.begin(); it != engine_counts.end(); ++it) engines += (engines.empty() ? "" : "; ") + it.key();
+  if (a[0] == "incision-table") {
+    const lt::IncisionTable t = lt::incision_table(law, theta_grid, sigma_grid, opt);
+    const std::string method = "law route of bedload-fit longterm: Eq. 25 fits, linear in sigma between the fitted "
+                               "sigma; I = Phi_E / eps_v (Eq. 34); error: the fits' covariance sampled (" +
+                               std::to_string(opt.draws) + " draws); NaN outside the runs' range";
+    if (!csv_path.empty()) {
+      std::ostringstream c;
+      c << "# I(Theta, sigma) from " << inputs[0] << "; reading: " << readings << "; engine: " << engines << "\n"
+        << "# " << method << "; eps_v = " << laws::eps_v(opt.rock) << " J/m^3\n"
+        << "theta,sigma,phi_e_W_per_m2,incision_m_per_yr,incision_stderr_m_per_yr\n";
+      for (size_t i = 0; i < t.theta.size(); ++i)
+        for (size_t j = 0; j < t.sigma.size(); ++j) {
+          const size_t at = i * t.sigma.size() + j;
+          char row[160];
+          std::snprintf(row, sizeof row, "%.6g,%.6g,%.6g,%.6g,%.6g\n", t.theta[i], t.sigma[j], t.phi_e[at], t.incision[at],
+                        t.incision_err[at]);
+          c << row;
+        }
+      write_atomic(csv_path, c.str());
+    }
+    if (!h5_path.empty()) {
+      const unsigned long long nt = t.theta.size(), ns = t.sigma.size();
+      bedload::write_arrays_h5(h5_path,
+                               {{"theta", {nt}, t.theta, "- (Shields number, Eq. 13)"},
+                                {"sigma", {ns}, t.sigma, "- (sediment supply, Eq. 5)"},
+                                {"phi_e", {nt, ns}, t.phi_e, "W/m^2"},
+                                {"incision", {nt, ns}, t.incision, "m/yr"},
+                                {"incision_stderr", {nt, ns}, t.incision_err, "m/yr"}},
+                               {{"source", inputs[0]}, {"reading", readings}, {"engine", engines},
+                                {"method", method}, {"layout", "incision[i][j] at theta[i], sigma[j]"},
+                                {"eps_v_J_per_m3", std::to_string(laws::eps_v(opt.rock))},
+                                {"program", std::string("bedload-fit ") + BEDLOAD_VERSION + " (" + BEDLOAD_GIT_DESCRIBE + ")"}});
+    }
+    std::cerr << "bedload-fit incision-table: " << t.theta.size() << " x " << t.sigma.size() << " grid"
+              << (csv_path.empty() ? "" : " -> " + csv_path) << (h5_path.empty() ? "" : " -> " + h5_path) << "\n";
+    return 0;
+  }
+  if (conditions_path.empty() == !parametric)
+    throw std::invalid_argument("longterm needs either --conditions F.csv or --theta-lognormal MEDIAN,GSD");
+  const std::vector<lt::Condition> cs = parametric ? lt::discretise(par) : lt::read_conditions(conditions_path);
+  const lt::RunGrid grid = lt::run_grid(runs);
+  const lt::CoverModels cover = lt::cover_models(law.theta_c, grid, runs, opt.exp_cover_phi);
+  std::string table;
+  json j = lt::mean_incision(cs, law, grid, cover, opt, &table);
+  j["input"] = parametric ? json{{"theta_lognormal", {par.theta_median, par.theta_gsd}}, {"bins", par.bins}}
+                          : json{{"conditions", conditions_path}};
+  j["fits"] = inputs[0];
+  j["reading"] = readings;
+  j["engine"] = engines;
+  if (!out_path.empty()) write_atomic(out_path, j.dump(2) + "\n");
+  if (!table_path.empty()) write_atomic(table_path, table);
+  for (const auto& w : j["warnings"]) std::cerr << "bedload-fit longterm: warning: " << w.get<std::string>() << "\n";
+  std::cout << j.dump(2) << "\n";
+  return 0;
 }
 
 }  // namespace
@@ -157,6 +314,7 @@ int main(int argc, char** argv) {
       std::cout << table;
       return 0;
     }
+    if (a[0] == "longterm" || a[0] == "incision-table") return longterm_command(a, rock_arg, rock);
     analysis::Options opt;
     std::string out_path = "fits.json", tables_dir;
     bool keep_going = false;

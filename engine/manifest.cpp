@@ -35,13 +35,15 @@ const std::vector<KeySpec>& manifest_keys() {
       {"pebble.density", KeyType::Number, "2500", 1, 30000, "kg/m^3", "rho_s; doc/model.md Scene", nullptr, NUMBER(density_solid)},
       {"sediment.sigma", KeyType::Number, "0.6", 0, 10, "-", "sediment supply sigma = N pi R^2/(WL), Eq. 5", nullptr, NUMBER(sigma)},
       {"sediment.count", KeyType::Integer, "-1", -1, 1e7, "-", "N directly (-1: from sediment.sigma; give one of the two)", nullptr, INTEGER(pebble_count)},
-      {"sediment.initial_lattice", KeyType::Choice, "\"square\"", 0, 0, "-", "start (Sect. 2.5, 'a regular lattice'): square (every layer above the last) or staggered (odd layers shifted by half a spacing in x and y, over the pockets of the layer below)", "square|staggered", [](Params& p, const json& v) { p.staggered_lattice = v == "staggered"; }},
+      {"sediment.initial_lattice", KeyType::Choice, "\"square\"", 0, 0, "-", "start (Sect. 2.5, 'a regular lattice'): square (every layer above the last), staggered (odd layers shifted by half a spacing in x and y, over the pockets of the layer below) or rained (not a lattice: pebbles at random places, from the seed, in a loose layer of solid fraction 0.2 from the lattice's first height up, falling from rest)", "square|staggered|rained", [](Params& p, const json& v) { p.staggered_lattice = v == "staggered"; p.rained_start = v == "rained"; }},
       {"bedrock.chi", KeyType::Number, "0.36", 0, 0.54, "-", "roughness density chi = N_b pi R^2/(WL), Eq. 4 (RSA below jamming)", nullptr, NUMBER(chi)},
       {"bedrock.height", KeyType::Number, "0.04", 0, 0.1, "m", "h_b, top of the roughness spheres (centres at h_b - R)", nullptr, NUMBER(bedrock_height)},
       {"fluid.density", KeyType::Number, "1000", 0, 30000, "kg/m^3", "rho_w", nullptr, NUMBER(density_fluid)},
       {"fluid.viscosity", KeyType::Number, "1e-3", 0, 1e6, "Pa s", "eta_w", nullptr, NUMBER(viscosity)},
       {"gravity", KeyType::Number, "9.8", 0, 100, "m/s^2", "g", nullptr, NUMBER(gravity)},
       {"flow.shields", KeyType::Number, "0.083", 0, 1, "-", "Shields number Theta, sets U* by Eq. 13", nullptr, NUMBER(shields)},
+      {"flow.start_shields", KeyType::Number, "0", 0, 1, "-", "a bed that starts mobile: Theta at t = 0, falling linearly to flow.shields over flow.start_ramp (0: flow.shields from the start); the transient should cover the ramp", nullptr, NUMBER(start_shields)},
+      {"flow.start_ramp", KeyType::Number, "0", 0, 1e6, "s", "duration of the fall from flow.start_shields to flow.shields", nullptr, NUMBER(start_ramp)},
       {"flow.kappa", KeyType::Number, "0.41", 0.01, 1, "-", "von Karman constant, Eq. 11", nullptr, NUMBER(kappa)},
       {"flow.z0_over_radius", KeyType::Number, "0.0666666666666666667", 1e-6, 1, "-", "z0/R (paper z0 = R/15), Eq. 11", nullptr, NUMBER(z0_over_radius)},
       {"flow.feedback", KeyType::Choice, "\"two_region\"", 0, 0, "-", "how the pebbles act on the flow: two_region (the paper's rule, Sect. 2.3: V_f = 0 in slices where phi >= phi_b, the log law elsewhere), momentum_balance (a 1D fluid on the slices that loses the momentum the pebbles gain, with a mixing length kappa (z - D(z)); Duran et al. 2012, which the paper's rule simplifies; doc/model.md) or none (the log law everywhere)", "two_region|momentum_balance|none", [](Params& p, const json& v) { p.feedback = v == "momentum_balance" ? Feedback::MomentumBalance : v == "none" ? Feedback::None : Feedback::TwoRegion; }},
@@ -272,6 +274,13 @@ void check_consistency(const Params& p, const Derived& d, const std::string& ori
          std::to_string(p.duration) + " s (a run needs at least one window)");
   if (p.window < p.dt) fail("output.window must be at least time.dt");
   if (p.sample_interval < p.dt) fail("output.sample_interval must be at least time.dt");
+  if (p.start_shields > 0 && !(p.start_ramp > 0))
+    fail("flow.start_shields needs flow.start_ramp > 0 (the time over which Theta falls to flow.shields)");
+  if (p.feedback == Feedback::MomentumBalance && d.z0 >= 0.5 * d.slice)
+    fail("flow.feedback = momentum_balance needs z0 below half a slice (the wall law's first node): lower "
+         "flow.z0_over_radius or raise flow.slice_over_radius");
+  if (p.feedback == Feedback::MomentumBalance && p.fluid_interval < p.dt)
+    fail("flow.fluid_interval must be at least time.dt");
   if (p.bedrock_height > 2 * p.radius)
     fail("bedrock.height must be at most 2 pebble.radius (roughness spheres sit on z = 0)");
   // neighbour grid needs 3 cells per periodic direction

@@ -145,7 +145,7 @@ int solve_fluid(const Model& m, State& s, double interval, bool inertia) {
     }
   }
   const double wall = std::pow(m.p.kappa / std::log(0.5 * h / m.d.z0), 2);
-  const double top_stress = rho * m.d.u_star * m.d.u_star;
+  const double top_stress = rho * s.flow.u_star * s.flow.u_star;  // U* now (flow.start_shields ramps it)
   const std::vector<double> u_old = c.u;
   std::vector<double> tau(n + 1), slope(n + 1), res(n), lo(n), di(n), up(n), du(n);
   // stresses and their derivatives d tau / d g at the faces for the current u
@@ -240,7 +240,7 @@ void setup_fluid_column(const Model& m, State& s) {
   c.deposit_steps = std::max(1LL, std::llround(kDepositInterval / dt));
   c.solve_deposits = std::max(1LL, std::llround(m.p.fluid_interval / (c.deposit_steps * dt)));
   c.u.resize(n);
-  for (int k = 0; k < n; ++k) c.u[k] = log_profile((k + 0.5) * h, m.d.u_star, m.p.kappa, m.d.z0);
+  for (int k = 0; k < n; ++k) c.u[k] = log_profile((k + 0.5) * h, s.flow.u_star, m.p.kappa, m.d.z0);
   c.impulse.assign(n, 0.0);
   c.volume.assign(n, 0.0);
   c.response.assign(n, 0.0);

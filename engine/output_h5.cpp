@@ -231,6 +231,8 @@ void write_contents(hid_t file, const RunResult& r, const OutputMeta& meta) {
     series(obs, "kinetic_energy", w.t_end, w.kinetic, "J");
     series(obs, "max_overlap", w.t_end, w.max_overlap, "m");
     series(obs, "max_speed", w.t_end, w.max_speed, "m/s");
+    series(obs, "drag_budget", w.t_end, w.drag_budget, "-");
+    series(obs, "bed_fluid_stress", w.t_end, w.bed_fluid_stress, "-");
     attr_doubles(obs, "window_s", {p.window});
     attr_string(obs, "note", "each value covers the window (time - window_s, time]");
     const Profiles& pr = r.recorder.profiles;
@@ -248,6 +250,16 @@ void write_contents(hid_t file, const RunResult& r, const OutputMeta& meta) {
     doubles(prof, "phi_fixed", pr.phi_fixed);
     doubles(prof, "v_fluid", vf);
     doubles(prof, "v_pebble", vp);
+    if (!pr.fluid_u.empty()) {  // the momentum balance's fluid column
+      std::vector<double> u(pr.z.size()), drag(pr.z.size()), tau(pr.fluid_stress.size());
+      for (size_t k = 0; k < pr.z.size(); ++k) u[k] = pr.fluid_u[k] / ns, drag[k] = pr.fluid_drag[k] / ns;
+      for (size_t k = 0; k < tau.size(); ++k) tau[k] = pr.fluid_stress[k] / ns;
+      doubles(prof, "u_fluid", u);
+      doubles(prof, "fluid_stress_at_faces", tau);
+      doubles(prof, "fluid_drag", drag);
+      attr_string(prof, "fluid_note", "u_fluid (m/s) at slice centres; fluid_stress_at_faces (Pa) at z = k slice, k = 0..slices; "
+                                      "fluid_drag (N/m^3): the momentum the pebbles took from each slice");
+    }
     attr_doubles(prof, "samples", {static_cast<double>(pr.samples)});
     attr_string(prof, "note", "time means after the transient; v_pebble is volume-weighted, NaN where no pebble");
   }
@@ -261,6 +273,32 @@ void write_contents(hid_t file, const RunResult& r, const OutputMeta& meta) {
 }
 
 }  // namespace
+
+void write_arrays_h5(const std::string& path, const std::vector<H5Array>& arrays,
+                     const std::vector<std::pair<std::string, std::string>>& attributes) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const std::string tmp = path + ".tmp." + std::to_string(getpid());
+  Handle fcpl = untimed(H5P_FILE_CREATE);
+  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
+  if (file < 0) throw std::runtime_error("cannot write " + path + ": HDF5 cannot create " + tmp);
+  try {
+    for (const auto& [name, value] : attributes) attr_string(file, name, value);
+    for (const H5Array& a : arrays) {
+      std::vector<hsize_t> dims(a.dims.begin(), a.dims.end());
+      doubles(file, a.name, a.data, dims);
+      Handle set(H5Dopen2(file, a.name.c_str(), H5P_DEFAULT), H5Dclose, "dataset " + a.name);
+      attr_string(set, "unit", a.unit);
+    }
+  } catch (const std::exception& e) {
+    H5Fclose(file);
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + path + ": " + e.what());
+  }
+  if (H5Fclose(file) < 0 || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + path);
+  }
+}
 
 void write_run_h5(const std::string& path, const RunResult& r, const OutputMeta& meta) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // we report errors ourselves

@@ -51,6 +51,7 @@ struct Params {
   double sigma = 0;          // sediment supply, Eq. 5 (used when pebble_count < 0)
   int pebble_count = -1;     // N given directly; -1: derived from sigma
   bool staggered_lattice = false;  // start: odd layers offset by half a spacing (Sect. 2.5 reading)
+  bool rained_start = false;       // start: pebbles at random places in a loose layer above the bed
 
   // bedrock
   double chi = 0;             // roughness surface density, Eq. 4
@@ -63,6 +64,8 @@ struct Params {
 
   // flow
   double shields = 0;              // Theta, Eq. 13
+  double start_shields = 0;        // Theta at t = 0, falling linearly to shields over start_ramp (0: none)
+  double start_ramp = 0;           // s
   double kappa = 0;                // von Karman constant
   double z0_over_radius = 0;       // z0 / R
   Feedback feedback = Feedback::TwoRegion;
@@ -153,6 +156,12 @@ const char* impact_energy_name(ImpactEnergy e);
 const char* phi_shape_name(PhiShape s);
 const char* log_origin_name(LogOrigin o);
 const char* feedback_name(Feedback f);
+
+// Theta at time t: flow.shields, or on the way down from flow.start_shields.
+inline double shields_at(const Params& p, double t) {
+  if (!(p.start_shields > 0) || t >= p.start_ramp) return p.shields;
+  return p.start_shields + (p.shields - p.start_shields) * (t / p.start_ramp);
+}
 
 // Eq. 18's static rule: slower than threshold x the largest speed, or than the floor.
 inline double static_speed_limit(const Params& p, double max_speed) {

@@ -73,7 +73,24 @@ std::string reading_text(const Params& p) {
                     : "",
                 p.cover_threshold, p.cover_speed_floor);
   // the default start is left out, so that default readings read as before
-  return std::string(b) + (p.staggered_lattice ? "; start lattice staggered" : "");
+  // the default start and flow are left out, so that default readings read as before
+  std::string extra = p.staggered_lattice ? "; start lattice staggered" : p.rained_start ? "; rained start" : "";
+  if (p.start_shields > 0) {
+    char r[96];
+    std::snprintf(r, sizeof r, "; Theta from %.3g over %.3g s", p.start_shields, p.start_ramp);
+    extra += r;
+  }
+  if (p.feedback != Feedback::TwoRegion) {
+    char f[160];
+    std::snprintf(f, sizeof f, "; feedback %s", feedback_name(p.feedback));
+    extra += f;
+    if (p.feedback == Feedback::MomentumBalance) {
+      std::snprintf(f, sizeof f, " (%s, every %.3g s, phi_m %s)", p.fluid_inertia ? "with inertia" : "steady",
+                    p.fluid_interval, p.mixing_phi_max > 0 ? std::to_string(p.mixing_phi_max).c_str() : "the run's own");
+      extra += f;
+    }
+  }
+  return std::string(b) + extra;
 }
 
 json derived_json(const Params& p, const Derived& d) {
@@ -168,6 +185,7 @@ RunResult run_simulation(const Params& p, const RunOptions& opt) {
       if (snap_every) next = std::min(next, (s.step / snap_every + 1) * snap_every);
       advance(m, s, std::max(1LL, next - s.step));
       record(m, s, rec);
+      if (p.start_shields > 0 && s.time <= p.start_ramp + rec.sample_steps * p.dt) apply_shields_now(m, s);
       if (snap_every && s.step % snap_every == 0 && s.step < n_steps) take_snapshot(s, res.snapshots);
       if (s.step % rec.window_steps == 0) {  // health and control once per window
         check_finite(s);

@@ -77,6 +77,42 @@ Bedrock place_bedrock(const Params& p, const Derived& d, Rng& rng) {
   return b;
 }
 
+namespace {
+// Random sequential addition in a slab from the lattice's first height up, of
+// solid fraction 0.2 (loose enough for RSA to finish): no two pebbles and no
+// pebble and roughness sphere closer than 2.02 R; they fall from rest.
+Pebbles rain_pebbles(const Params& p, const Derived& d, const Bedrock& bed, Rng& rng) {
+  Pebbles peb;
+  peb.resize(d.n_pebbles);
+  const double r = p.radius, clear2 = (2.02 * r) * (2.02 * r), z_first = 1.6 * r;
+  const double volume = 4.0 / 3.0 * 3.14159265358979323846 * r * r * r;
+  const double thickness = std::max(2.02 * r, d.n_pebbles * volume / (0.2 * p.box_x * p.box_y));
+  if (z_first + thickness + r > p.box_z)
+    throw std::runtime_error("a rained start of " + std::to_string(d.n_pebbles) + " pebbles needs a layer up to z = " +
+                             std::to_string(z_first + thickness + r) + " m; raise box.height_z");
+  const long long max_attempts = 20000LL * std::max(1, d.n_pebbles) + 100000;
+  long long attempts = 0;
+  for (int placed = 0; placed < d.n_pebbles;) {
+    if (++attempts > max_attempts)
+      throw std::runtime_error("a rained start placed only " + std::to_string(placed) + " pebbles");
+    const double x = rng.uniform() * p.box_x, y = rng.uniform() * p.box_y, z = z_first + rng.uniform() * thickness;
+    bool ok = true;
+    for (int k = 0; k < placed && ok; ++k) {
+      const double dz = z - peb.z[k];
+      ok = dz * dz >= clear2 || periodic_dist2(x, y, peb.x[k], peb.y[k], p.box_x, p.box_y) + dz * dz >= clear2;
+    }
+    for (int k = 0; k < bed.n && ok; ++k) {
+      const double dz = z - bed.z[k];
+      ok = periodic_dist2(x, y, bed.x[k], bed.y[k], p.box_x, p.box_y) + dz * dz >= clear2;
+    }
+    if (!ok) continue;
+    peb.x[placed] = x, peb.y[placed] = y, peb.z[placed] = z;
+    ++placed;
+  }
+  return peb;
+}
+}  // namespace
+
 Pebbles place_pebbles(const Params& p, const Derived& d, const Bedrock& bed) {
   Pebbles peb;
   peb.resize(d.n_pebbles);
@@ -118,7 +154,7 @@ State make_initial_state(const Params& p, const Derived& d) {
   State s;
   Rng rng(p.seed);
   s.bed = place_bedrock(p, d, rng);
-  s.peb = place_pebbles(p, d, s.bed);
+  s.peb = p.rained_start ? rain_pebbles(p, d, s.bed, rng) : place_pebbles(p, d, s.bed);
   return s;
 }
 

@@ -57,6 +57,7 @@ void prepare_state(const Model& m, State& s) {
   const double slab = p.box_x * p.box_y * m.d.slice;
   for (double& v : s.phi_fixed) v /= slab;
   s.flow.setup(p.box_z, m.d.slice, m.d.u_star, p.kappa, m.d.z0);
+  if (p.start_shields > 0) apply_shields_now(m, s);
   // forces at t = 0 use predicted = current velocities; the near lists size
   // each pebble's allowance from its speed
   Pebbles& b = s.peb;
@@ -82,6 +83,15 @@ void prepare_state(const Model& m, State& s) {
   s.acc = Accumulators{};
   std::fill(b.drag_x.begin(), b.drag_x.end(), 0.0);  // the budget counts the steps' drag from here
   std::fill(b.drag_c.begin(), b.drag_c.end(), 0.0);
+}
+
+void apply_shields_now(const Model& m, State& s) {
+  const Params& p = m.p;
+  const double u_star = u_star_of(shields_at(p, s.time), p.density_fluid, p.density_solid, p.gravity, p.radius);
+  if (u_star == s.flow.u_star) return;
+  s.flow.u_star = u_star;
+  // the log law with the new U* (the momentum balance reads it at its next solve)
+  if (p.feedback != Feedback::MomentumBalance) s.flow.set_origin(s.flow.origin, s.flowing);
 }
 
 // Neighbours, solid fraction and flow, and every force at the new positions.

@@ -33,6 +33,10 @@ Model make_model(const Params& p);
 // Eq. 18's static rule applied to the predicted speeds now: a pebble slower than this is static.
 double static_speed_limit_now(const Params& p, const Pebbles& b);
 
+// Sets the flow to Theta = shields_at(p, s.time) (a bed that starts mobile):
+// the shear velocity of the log law or of the momentum balance's top stress.
+void apply_shields_now(const Model& m, State& s);
+
 // Builds neighbour structures, the static solid fraction and the initial forces.
 void prepare_state(const Model& m, State& s);
 

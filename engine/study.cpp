@@ -2,6 +2,7 @@
 #include "study.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -16,7 +17,7 @@ namespace bedload {
 using nlohmann::json;
 
 const std::vector<std::string>& study_keys() {
-  static const std::vector<std::string> keys = {"base", "sweep", "zip", "seeds"};
+  static const std::vector<std::string> keys = {"base", "sweep", "zip", "seeds", "seed_per_point"};
   return keys;
 }
 
@@ -43,7 +44,7 @@ std::vector<StudyPoint> expand_study(const json& study, const std::string& origi
   for (auto it = study.begin(); it != study.end(); ++it)
     if (std::find(study_keys().begin(), study_keys().end(), it.key()) == study_keys().end() &&
         (it.key().empty() || it.key()[0] != '_'))
-      throw ManifestError(origin + ": unknown study key '" + it.key() + "' (allowed: base, sweep, zip, seeds)");
+      throw ManifestError(origin + ": unknown study key '" + it.key() + "' (allowed: base, sweep, zip, seeds, seed_per_point)");
   const json base = study.value("base", json::object());
   const json sweep = study.value("sweep", json::object());
   if (!base.is_object()) throw ManifestError(origin + ": 'base' must be an object of manifest keys");
@@ -52,6 +53,13 @@ std::vector<StudyPoint> expand_study(const json& study, const std::string& origi
     throw ManifestError(origin + ": '__overrides__' in 'base' is reserved for --set and must be an object of keys");
   if (study.contains("zip") && !study["zip"].is_boolean()) throw ManifestError(origin + ": 'zip' must be true or false");
   const bool zip = study.value("zip", false);
+  if (study.contains("seed_per_point") && !study["seed_per_point"].is_boolean())
+    throw ManifestError(origin + ": 'seed_per_point' must be true or false");
+  // every point its own bed and start: the seed mixes the listed seed with the
+  // study's name and the point's swept values (adding a point changes no other's)
+  const bool seed_per_point = study.value("seed_per_point", false);
+  std::string study_name = origin.substr(origin.find_last_of('/') + 1);
+  study_name = study_name.substr(0, study_name.find('.'));
   const json seeds = study.value("seeds", json::array({1}));
   std::vector<std::string> keys;
   std::vector<std::vector<json>> values;
@@ -96,7 +104,16 @@ std::vector<StudyPoint> expand_study(const json& study, const std::string& origi
         }
         m["__overrides__"][keys[k]] = values[k][idx];
       }
-      m["__overrides__"]["seed"] = seed;
+      if (seed_per_point) {
+        if (!seed.is_number_unsigned()) throw ManifestError(origin + ": with seed_per_point, 'seeds' must be non-negative integers");
+        std::string text = study_name + " " + seed.dump();
+        for (size_t k = 0; k < keys.size(); ++k) text += " " + keys[k] + "=" + m["__overrides__"][keys[k]].dump();
+        std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64
+        for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ull;
+        m["__overrides__"]["seed"] = 1 + h % 1000000000ull;
+      } else {
+        m["__overrides__"]["seed"] = seed;
+      }
       for (const auto& a : sets) apply_override(m, a);
       char name[32];
       std::snprintf(name, sizeof name, "p%04zu", points.size());

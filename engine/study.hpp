@@ -5,7 +5,9 @@
 //   { "base":  { ...manifest keys... },
 //     "sweep": { "flow.shields": [0.027, 0.043], "sediment.sigma": [0.5, 1.0] },
 //     "zip":   false,      // true: sweep lists are paired, not crossed
-//     "seeds": [1] }       // every point once per seed
+//     "seeds": [1],        // every point once per seed
+//     "seed_per_point": false }  // true: each point's seed mixes the listed one with the
+//                                // study's name and the point's swept values (its own bed)
 #pragma once
 
 #include <nlohmann/json.hpp>

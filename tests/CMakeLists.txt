@@ -23,6 +23,10 @@ target_compile_definitions(test_reliability PRIVATE BEDLOAD_EXE="$<TARGET_FILE:b
                            BEDLOAD_FIT_EXE="$<TARGET_FILE:bedload-fit>")
 add_dependencies(test_reliability bedload bedload-fit)
 
+add_executable(test_longterm test_longterm.cpp)
+target_link_libraries(test_longterm PRIVATE bedload_analysis GTest::gtest GTest::gtest_main)
+gtest_discover_tests(test_longterm PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+
 add_executable(test_fits test_fits.cpp)
 target_link_libraries(test_fits PRIVATE bedload_analysis bedload_engine GTest::gtest GTest::gtest_main)
 gtest_discover_tests(test_fits PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
