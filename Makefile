@@ -41,7 +41,10 @@ ASAN_BUILD ?= build-asan
 FUZZ_SECONDS ?= 20
 BENCH_STEPS ?= 20000
 BENCH_PASSES ?= 5
-OUT ?= out
+# a reading of the model for the whole pipeline (make all READING=NAME, pipeline/readings/NAME.sets)
+# writes a tree of its own
+READING ?=
+OUT ?= $(if $(READING),out/readings/$(READING),out)
 
 .PHONY: all test test-all test-sanitize test-slurm test-browser build deps bench deps-bench clean regen-determinism regen-baselines keys-table help
 
@@ -127,7 +130,7 @@ test-sanitize:
 regen-determinism: build
 	BEDLOAD_WRITE_FINGERPRINT=$(CURDIR)/tests/reference/determinism.txt \
 	  $(BUILD)/tests/test_scene_run --gtest_filter='Determinism.*' || true
-	@echo "new fingerprint: $$(cat tests/reference/determinism.txt) (review and commit)"
+	@echo "new fingerprints: $$(tr "\n" " " < tests/reference/determinism.txt)(review and commit)"
 
 # Speed: Google Benchmark stages, then both engines on the same settled scenes.
 # Installs Google Benchmark and LAMMPS on demand (never in make test).

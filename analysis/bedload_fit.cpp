@@ -220,6 +220,18 @@ int longterm_command(const std::vector<std::string>& a, RockArg rock_arg, const 
   if (!table_path.empty()) write_atomic(table_path, table);
   for (const auto& w : j["warnings"]) std::cerr << "bedload-fit longterm: warning: " << w.get<std::string>() << "\n";
   std::cout << j.dump(2) << "\n";
+  // the answer in one line
+  auto mm = [](const json& route) { return route.value("mean_mm_per_yr", std::nan("")); };
+  auto err = [](const json& route) { return 1e3 * route.value("stderr_m_per_yr", std::nan("")); };
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "bedload-fit longterm: mean incision %.4g +- %.2g mm/yr (Eq. 25 law), %.4g +- %.2g mm/yr (run grid); "
+                "linear cover %.4g, exponential cover %.4g mm/yr; %.0f %% of the time below the threshold\n",
+                mm(j["law"]), err(j["law"]), mm(j["grid"]), err(j["grid"]),
+                j["cover_models"].contains("linear") ? mm(j["cover_models"]["linear"]) : std::nan(""),
+                j["cover_models"].contains("exponential") ? mm(j["cover_models"]["exponential"]) : std::nan(""),
+                100 * j["time_below_threshold_fraction"].get<double>());
+  std::cerr << line;
   return 0;
 }
 

@@ -68,7 +68,7 @@ struct Params {
   double start_ramp = 0;           // s
   double kappa = 0;                // von Karman constant
   double z0_over_radius = 0;       // z0 / R
-  Feedback feedback = Feedback::TwoRegion;
+  Feedback feedback = Feedback::MomentumBalance;
   double fluid_interval = 0;       // s, momentum balance: time between two fluid solves
   bool fluid_inertia = true;       // momentum balance: rho eps du/dt kept (false: the steady balance each solve)
   double mixing_phi_max = 0;       // phi_m of the mixing length (0: the run's own, a running mean)

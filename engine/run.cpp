@@ -85,8 +85,11 @@ std::string reading_text(const Params& p) {
     std::snprintf(f, sizeof f, "; feedback %s", feedback_name(p.feedback));
     extra += f;
     if (p.feedback == Feedback::MomentumBalance) {
+      char phi_m[32];
+      if (p.mixing_phi_max > 0) std::snprintf(phi_m, sizeof phi_m, "%.3g", p.mixing_phi_max);
+      else std::snprintf(phi_m, sizeof phi_m, "the run's own");
       std::snprintf(f, sizeof f, " (%s, every %.3g s, phi_m %s)", p.fluid_inertia ? "with inertia" : "steady",
-                    p.fluid_interval, p.mixing_phi_max > 0 ? std::to_string(p.mixing_phi_max).c_str() : "the run's own");
+                    p.fluid_interval, phi_m);
       extra += f;
     }
   }

@@ -13,7 +13,6 @@
 READINGS ?= $(sort $(basename $(notdir $(wildcard pipeline/readings/*.sets))))
 CAL_OUT  := $(OUT)/calibration
 SCORE    := $(BUILD)/analysis/bedload-score
-reading_sets = $(addprefix --set ,$(shell grep -v '^\s*\#' pipeline/readings/$(1).sets))
 
 .PHONY: calibration $(addprefix cal-,$(READINGS))
 

@@ -270,7 +270,7 @@ TEST(Fluid, SkippedSolidFractionUpdatesNeverMissAMaskFlip) {
   // update of the same positions gives, while most updates are skipped and
   // slices do flip.
   const json in = {{"sediment", {{"sigma", 4.0}}}, {"box", {{"length_x", 0.6}, {"width_y", 0.6}}},
-                   {"flow", {{"shields", 0.083}}}, {"time", {{"dt", 1e-5}}}};
+                   {"flow", {{"shields", 0.083}, {"feedback", "two_region"}}}, {"time", {{"dt", 1e-5}}}};
   const Params p = params_from_resolved(resolve_manifest(in, "test"), "test");
   const Model m = make_model(p);
   State s = make_initial_state(p, m.d);

@@ -1,6 +1,10 @@
 // Scene construction, hard bed states, determinism, observables.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
+#include <map>
+
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -33,7 +37,7 @@ std::uint64_t hash_state(const State& s) {
     }
   };
   for (auto* v : {&s.peb.x, &s.peb.y, &s.peb.z, &s.peb.vx, &s.peb.vy, &s.peb.vz, &s.peb.wx,
-                  &s.peb.wy, &s.peb.wz})
+                  &s.peb.wy, &s.peb.wz, &s.column.u})  // (the fluid column is empty under the two-region rule)
     mix(*v);
   return h;
 }
@@ -175,28 +179,35 @@ TEST(Stability, DenseStaticBedNeverGainsEnergy) {
 TEST(Determinism, SameManifestAndSeedGiveTheSameBits) {
   // 50 pebbles in a 0.4 m x 0.4 m box (sigma = 2.45, three lattice layers)
   // falling onto the roughness and each other, in the flow: every kind of
-  // contact, the feedback and the drag take part
-  const json in = {{"sediment", {{"count", 50}}},
-                   {"box", {{"length_x", 0.4}, {"width_y", 0.4}}},
-                   {"time", {{"dt", 1e-5}, {"duration", 0.3}, {"transient", 0.1}}},
-                   {"output", {{"progress", false}}}};
-  const Params p = params_of(in);
-  const RunResult a = run_simulation(p, {}), b = run_simulation(p, {});
-  ASSERT_GT(a.summary["pair_dissipation_power"]["mean"].get<double>(), 0.0);
-  ASSERT_GT(a.summary["Phi_E"]["mean"].get<double>(), 0.0);
-  const std::uint64_t ha = hash_state(a.state), hb = hash_state(b.state);
-  EXPECT_EQ(ha, hb);
-  // and against the stored fingerprint (tests/reference/determinism.txt);
-  // regenerate only on purpose: make regen-determinism
-  std::ifstream ref(BEDLOAD_SOURCE_DIR "/tests/reference/determinism.txt");
-  std::uint64_t stored = 0;
-  ASSERT_TRUE(ref >> std::hex >> stored) << "missing reference fingerprint";
-  EXPECT_EQ(ha, stored) << "state fingerprint changed: " << std::hex << ha
-                        << " (an intended physics change? make regen-determinism)";
-  if (const char* out = std::getenv("BEDLOAD_WRITE_FINGERPRINT")) {
-    std::ofstream o(out);
-    o << std::hex << ha << "\n";
+  // contact, the feedback and the drag take part; once for every feedback of
+  // the flow (the default momentum balance and the paper's two-region rule)
+  std::map<std::string, std::uint64_t> stored;
+  {
+    std::ifstream ref(BEDLOAD_SOURCE_DIR "/tests/reference/determinism.txt");
+    std::string name, hex;
+    while (ref >> name >> hex) stored[name] = std::stoull(hex, nullptr, 16);
   }
+  std::ostringstream fresh;
+  for (const char* feedback : {"momentum_balance", "two_region"}) {
+    const json in = {{"sediment", {{"count", 50}}},
+                     {"box", {{"length_x", 0.4}, {"width_y", 0.4}}},
+                     {"time", {{"dt", 1e-5}, {"duration", 0.3}, {"transient", 0.1}}},
+                     {"flow", {{"feedback", feedback}}},
+                     {"output", {{"progress", false}}}};
+    const Params p = params_of(in);
+    const RunResult a = run_simulation(p, {}), b = run_simulation(p, {});
+    ASSERT_GT(a.summary["pair_dissipation_power"]["mean"].get<double>(), 0.0);
+    ASSERT_GT(a.summary["Phi_E"]["mean"].get<double>(), 0.0);
+    const std::uint64_t ha = hash_state(a.state), hb = hash_state(b.state);
+    EXPECT_EQ(ha, hb) << feedback;
+    // against the stored fingerprint (tests/reference/determinism.txt);
+    // regenerate only on purpose: make regen-determinism
+    ASSERT_TRUE(stored.count(feedback)) << "no reference fingerprint for " << feedback;
+    EXPECT_EQ(ha, stored[feedback]) << feedback << ": state fingerprint changed: " << std::hex << ha
+                                    << " (an intended physics change? make regen-determinism)";
+    fresh << feedback << " " << std::hex << ha << "\n";
+  }
+  if (const char* out = std::getenv("BEDLOAD_WRITE_FINGERPRINT")) std::ofstream(out) << fresh.str();
 }
 
 TEST(Determinism, AdvanceEqualsSteppingOneStepAtATime) {
