@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <sstream>
 
 #include "atomic_file.hpp"
 #include "score.hpp"
@@ -13,7 +15,8 @@ using nlohmann::json;
 int main(int argc, char** argv) {
   std::vector<std::string> a(argv + 1, argv + argc);
   if (a.empty() || a[0] == "--help") {
-    std::cout << "usage: bedload-score --findings FINDINGS.json [--md SCORE.md] [--title T] [--dat DIR] NAME=DIR[,DIR...] ...\n"
+    std::cout << "usage: bedload-score --findings FINDINGS.json [--md SCORE.md] [--title T] [--dat DIR] [--budget-md B.md] NAME=DIR[,DIR...] ...\n"
+                 "--budget-md: the momentum budget of every scene and reading (drag on the pebbles / rho U*^2 W L).\n"
                  "Scores each reading's calibration runs (NAME=directory of *.summary.json) against the\n"
                  "findings; prints the table (Markdown), writes it to --md, and with --dat writes\n"
                  "DIR/NAME.dat (Theta sigma Q_s err Phi_E err C err) for figures/calibration.gp.\n"
@@ -21,7 +24,7 @@ int main(int argc, char** argv) {
     return a.empty() ? 2 : 0;
   }
   try {
-    std::string findings_path, md, dat, title = "Calibration: readings of the model against the paper's findings";
+    std::string findings_path, md, dat, budget_md, title = "Calibration: readings of the model against the paper's findings";
     std::vector<std::pair<std::string, std::string>> readings;
     bool strict = false;
     for (size_t i = 0; i < a.size(); ++i) {
@@ -32,6 +35,7 @@ int main(int argc, char** argv) {
       if (a[i] == "--findings") findings_path = next();
       else if (a[i] == "--md") md = next();
       else if (a[i] == "--dat") dat = next();
+      else if (a[i] == "--budget-md") budget_md = next();
       else if (a[i] == "--title") title = next();
       else if (a[i] == "--strict") strict = true;
       else {
@@ -46,6 +50,7 @@ int main(int argc, char** argv) {
     if (!fin) throw std::invalid_argument(findings_path + ": cannot open");
     const json findings = json::parse(fin);
     std::vector<analysis::ReadingScore> scores;
+    std::vector<analysis::Table> tables;
     for (const auto& [name, dir] : readings) {
       std::vector<std::string> dirs;  // NAME=DIR1,DIR2: one reading's runs from several folders
       for (size_t a0 = 0, c; a0 <= dir.size(); a0 = c + 1) {
@@ -54,6 +59,7 @@ int main(int argc, char** argv) {
         if (c > a0) dirs.push_back(dir.substr(a0, c - a0));
       }
       const analysis::Table t = analysis::read_summaries(dirs);
+      tables.push_back(t);
       for (const auto& s : t.skipped) std::cerr << "bedload-score: " << name << ": skipped " << s << "\n";
       scores.push_back(analysis::summarise(name, analysis::score_reading(findings, t)));
       if (!dat.empty()) {
@@ -85,6 +91,36 @@ int main(int argc, char** argv) {
         }
         bedload::write_file_atomic(dat + "/" + name + ".dat", o.str());
       }
+    }
+    if (!budget_md.empty()) {
+      // scene by scene: the drag the pebbles receive over what the flow has (rho U*^2 W L),
+      // and under the momentum balance the fluid's share on the bedrock beside it
+      std::map<std::pair<double, double>, std::vector<std::string>> rows;
+      for (size_t k = 0; k < tables.size(); ++k)
+        for (const auto& r : tables[k].runs) {
+          auto& row = rows[{r.theta, r.sigma_nominal}];
+          row.resize(tables.size(), "-");
+          char cell[96];
+          if (std::isnan(r.drag_budget)) std::snprintf(cell, sizeof cell, "not recorded");
+          else if (std::isnan(r.bed_fluid_stress)) std::snprintf(cell, sizeof cell, "%.3g ± %.2g", r.drag_budget, r.drag_budget_err);
+          else std::snprintf(cell, sizeof cell, "%.3g ± %.2g (+ %.2g on the bedrock)", r.drag_budget, r.drag_budget_err, r.bed_fluid_stress);
+          row[k] = cell;
+        }
+      std::ostringstream b;
+      b << "Drag the pebbles receive over the flow's momentum, Σ F_x / (ρ_w U*² W L), per scene (mean ± standard "
+           "error). The flow has ρ_w U*² per unit area to give: a value above 1 is momentum the fluid does not have. "
+           "Under the momentum balance the grains and the fluid's stress on the bedrock share it (their sum is 1 in "
+           "a steady state).\n\n| Θ | σ |";
+      for (const auto& [name, dir] : readings) b << " " << name << " |";
+      b << "\n|---|---|";
+      for (size_t k = 0; k < readings.size(); ++k) b << "---|";
+      b << "\n";
+      for (const auto& [key, cells] : rows) {
+        b << "| " << key.first << " | " << key.second << " |";
+        for (const auto& c : cells) b << " " << c << " |";
+        b << "\n";
+      }
+      bedload::write_file_atomic(budget_md, "# The momentum budget\n\n" + b.str());
     }
     const std::string table = analysis::score_markdown(scores, findings);
     std::cout << table;

@@ -64,6 +64,13 @@ Run run_from_summary(const json& j, const std::string& file) {
   mean_of(j, "Q_s", file, r.q_s, r.q_s_err);
   mean_of(j, "Phi_E", file, r.phi_e, r.phi_e_err);
   mean_of(j, "cover", file, r.cover, r.cover_err);
+  auto optional_mean = [&](const char* key, double& v, double* e) {
+    if (!j.contains(key) || !j[key].is_object() || !j[key]["mean"].is_number()) return;
+    v = j[key]["mean"].get<double>();
+    if (e && j[key]["stderr"].is_number()) *e = j[key]["stderr"].get<double>();
+  };
+  optional_mean("drag_budget", r.drag_budget, &r.drag_budget_err);
+  optional_mean("bed_fluid_stress", r.bed_fluid_stress, nullptr);
   return r;
 }
 

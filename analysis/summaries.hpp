@@ -1,6 +1,7 @@
 // Reading the engine's run summaries into a table of runs.
 #pragma once
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -15,6 +16,9 @@ struct Run {
   double q_s = 0, q_s_err = 0;                   // kg/(m s)
   double phi_e = 0, phi_e_err = 0;               // W/m^2
   double cover = 0, cover_err = 0;
+  // the momentum budget: drag on the pebbles / (rho_w U*^2 W L), and (momentum balance) the fluid's
+  // stress on the bedrock / rho_w U*^2; NaN where the summary has none (older engines, other feedbacks)
+  double drag_budget = NAN, drag_budget_err = NAN, bed_fluid_stress = NAN;
   double g = 9.8, rho_s = 2500, rho_w = 1000, radius = 0.05;
   long long seed = 0;   // the run's random seed (ensembles group by it)
   std::string reading;  // the model reading the run used (derived.reading), "" for older engines
