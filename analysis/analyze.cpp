@@ -35,6 +35,7 @@ struct DatTable {
   // every block carries one undefined row so that gnuplot's `index` counts
   // it even when a fit failed and the block has no other data
   void block(const std::string& title) { s << "\n\n# " << title << "\nNaN NaN NaN\n"; }
+  void comment(const std::string& text) { s << "# " << text << "\n"; }
   void row(const std::vector<double>& v) {
     for (size_t i = 0; i < v.size(); ++i) s << (i ? " " : "") << (std::isfinite(v[i]) ? fmt("%.10g", v[i]) : "NaN");
     s << "\n";
@@ -51,10 +52,41 @@ double par(const fit::Result& r, const std::string& name, double* err = nullptr)
   throw std::logic_error("no parameter " + name);
 }
 
+// A family: the runs that share every parameter but Theta, sigma and the seed.
+// The roughness (chi, h_b) always names it; any other parameter that differs
+// among the runs (e.g. contact.restitution in a restitution study) joins its
+// name as ",key=value".
 struct Family {
   double chi, h_b;
+  std::string extra;  // ",key=value..." of the other parameters that vary
   std::vector<Run> runs;
 };
+
+// the keys, besides the swept ones and the roughness, whose values differ among the runs
+std::vector<std::string> varying_keys(const Table& t) {
+  static const std::vector<std::string> not_family = {"flow.shields", "sediment.sigma", "sediment.count", "seed",
+                                                      "bedrock.chi", "bedrock.height"};
+  std::vector<std::string> keys;
+  if (t.runs.empty() || !t.runs[0].parameters.is_object()) return keys;
+  for (auto it = t.runs[0].parameters.begin(); it != t.runs[0].parameters.end(); ++it) {
+    if (std::find(not_family.begin(), not_family.end(), it.key()) != not_family.end()) continue;
+    for (const Run& r : t.runs)
+      if (!r.parameters.contains(it.key()) || r.parameters[it.key()] != it.value()) {
+        keys.push_back(it.key());
+        break;
+      }
+  }
+  return keys;
+}
+
+std::string family_extra(const Run& r, const std::vector<std::string>& keys) {
+  std::string s;
+  for (const auto& k : keys) {
+    const json v = r.parameters.value(k, json());
+    s += "," + k + "=" + (v.is_number() ? fmt("%g", v.get<double>()) : v.is_string() ? v.get<std::string>() : v.dump());
+  }
+  return s;
+}
 
 }  // namespace
 
@@ -105,15 +137,20 @@ Output analyze(const Table& t, const Options& opt) {
     }
   };
 
-  // roughness families
+  // families: the roughness, and any other parameter that differs among the runs
+  const std::vector<std::string> extra_keys = varying_keys(t);
   std::vector<Family> fams;
   for (const Run& r : t.runs) {
+    const std::string extra = family_extra(r, extra_keys);
     auto it = std::find_if(fams.begin(), fams.end(), [&](const Family& f) {
-      return std::fabs(f.chi - r.chi) < 1e-9 && std::fabs(f.h_b - r.h_b) < 1e-9;
+      return std::fabs(f.chi - r.chi) < 1e-9 && std::fabs(f.h_b - r.h_b) < 1e-9 && f.extra == extra;
     });
-    if (it == fams.end()) fams.push_back({r.chi, r.h_b, {r}});
+    if (it == fams.end()) fams.push_back({r.chi, r.h_b, extra, {r}});
     else it->runs.push_back(r);
   }
+  // Eq. 27 by the first extra key (a restitution study: p, gamma and sigma_m against e)
+  DatTable eq27_by_family((extra_keys.empty() ? std::string("family") : extra_keys[0]) +
+                          " theta p p_err gamma gamma_err sigma_m sigma_m_err   (Eq. 27 per family; written when a parameter besides Theta and sigma varies)");
 
   DatTable runs_dat("theta excess sigma chi h_b Q_s Q_s_err Phi_E Phi_E_err cover cover_err F F_err incision_m_per_yr incision_err");
   DatTable mpm_dat("theta Q_mpm_0.047 Q_mpm_theta_c Q_mpm_0.012 theta_c   (Eq. 21, kg/(m s); 0.012: the paper's Theta_c, Sect. 4.1)");
@@ -143,8 +180,13 @@ Output analyze(const Table& t, const Options& opt) {
   };
 
   for (const Family& fam : fams) {
-    const std::string tag = "chi=" + fmt("%g", fam.chi) + ",h_b=" + fmt("%g", fam.h_b);
+    const std::string tag = "chi=" + fmt("%g", fam.chi) + ",h_b=" + fmt("%g", fam.h_b) + fam.extra;
     json fj = {{"chi", fam.chi}, {"h_b", fam.h_b}, {"runs", fam.runs.size()}};
+    if (!extra_keys.empty()) {
+      fj["family"] = tag;
+      for (const auto& k : extra_keys) fj["parameters"][k] = fam.runs[0].parameters.value(k, json());
+      table2.comment("family: " + tag);
+    }
     const laws::Scene scene{fam.runs[0].rho_s, fam.runs[0].rho_w, fam.runs[0].g, fam.runs[0].radius};
 
     // groups
@@ -353,6 +395,11 @@ Output analyze(const Table& t, const Options& opt) {
         }
         table2.row({th, ex, psi, psie, p, pe, g, ge, p * g, std::sqrt(std::max(0.0, var)),
                     tool->reduced_chi2(), tool1 ? tool1->reduced_chi2() : std::nan("")});
+        if (!extra_keys.empty()) {
+          const json v = fam.runs[0].parameters.value(extra_keys[0], json());
+          eq27_by_family.row({v.is_number() ? v.get<double>() : std::nan(""), th, p, pe, g, ge, p * g,
+                              std::sqrt(std::max(0.0, var))});
+        }
       }
       if (std::isfinite(sigma0)) {
         if (auto r = attempt([&] { return laws::fit_cover_tail(f, sigma0, opt.tail_sigma_min, sub); },
@@ -414,6 +461,7 @@ Output analyze(const Table& t, const Options& opt) {
   out.tables["phie_vs_sigma.dat"] = phi_sigma.s.str();
   out.tables["fig11_max_phie.dat"] = max_dat.s.str();
   out.tables["table2.dat"] = table2.s.str();
+  if (!extra_keys.empty()) out.tables["eq27_by_family.dat"] = eq27_by_family.s.str();
   out.tables["cover_function.dat"] = cover_dat.s.str();
   out.tables["table3.dat"] = table3.s.str();
   out.tables["fig14_cover_models.dat"] = fig14.s.str();

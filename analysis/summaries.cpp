@@ -44,6 +44,7 @@ Run run_from_summary(const json& j, const std::string& file) {
   Run r;
   r.file = file;
   const json& p = j.at("parameters");
+  r.parameters = p;
   r.theta = number(p, "flow.shields", file);
   r.sigma_nominal = number(p, "sediment.sigma", file);
   r.chi = number(p, "bedrock.chi", file);

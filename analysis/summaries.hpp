@@ -24,6 +24,7 @@ struct Run {
   std::string reading;  // the model reading the run used (derived.reading), "" for older engines
   std::string engine;   // the engine's version and git describe
   std::string physics;  // the engine's physics version (hash of its physics sources), "" if not recorded
+  nlohmann::json parameters;  // the run's resolved manifest (families: analyze.cpp)
 };
 
 struct Table {

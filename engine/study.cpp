@@ -105,7 +105,8 @@ std::vector<StudyPoint> expand_study(const json& study, const std::string& origi
         m["__overrides__"][keys[k]] = values[k][idx];
       }
       if (seed_per_point) {
-        if (!seed.is_number_unsigned()) throw ManifestError(origin + ": with seed_per_point, 'seeds' must be non-negative integers");
+        if (!seed.is_number_integer() || seed.get<long long>() < 0)
+          throw ManifestError(origin + ": with seed_per_point, 'seeds' must be non-negative integers");
         std::string text = study_name + " " + seed.dump();
         for (size_t k = 0; k < keys.size(); ++k) text += " " + keys[k] + "=" + m["__overrides__"][keys[k]].dump();
         std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64

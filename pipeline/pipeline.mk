@@ -33,7 +33,7 @@ SPEED_STUDIES := dt_scan k_scan k_scan_dense run_length transient_scan box_scan
 # the standard preset against the paper preset, all its knobs at once (make preset-check)
 PRESET_STUDIES := preset_check preset_check_paper
 ALL_STUDIES := $(PAPER_STUDIES) quick $(SPEED_STUDIES) $(PRESET_STUDIES)
-.PHONY: all quick figures report $(addprefix study-,$(ALL_STUDIES)) $(FIGURES) clean-out
+.PHONY: all quick figures report $(addprefix study-,$(STUDY_NAMES)) $(FIGURES) clean-out
 
 # STRICT=1: exit non-zero (after writing the report) when a paper finding is out of its band
 all: build report $(INCISION_TABLE) longterm-example $(if $(filter 1,$(STRICT)),check)
@@ -50,8 +50,16 @@ ifneq ($(filter all,$(MAKECMDGOALS)),)
 endif
 .PHONY: progress-start check
 
-$(addprefix study-,$(ALL_STUDIES)): study-%: build | progress-start
+# any study (pipeline/studies/NAME.json): its runs and fits; and its figure when
+# figures/NAME.gp exists (a new study needs no other line)
+STUDY_NAMES := $(basename $(notdir $(wildcard pipeline/studies/*.json)))
+$(addprefix study-,$(STUDY_NAMES)): study-%: build | progress-start
 	+$(STUDY_MAKE) STUDY=$*
+	@if [ -f figures/$*.gp ]; then mkdir -p $(OUT)/figures; \
+	  echo "$(GNUPLOT) -e \"out='$(OUT)'; tables='$(OUT)/$*/tables'\" figures/$*.gp"; \
+	  $(GNUPLOT) -e "out='$(OUT)'; tables='$(OUT)/$*/tables'" figures/$*.gp && \
+	  $(GNUPLOT) -e "out='$(OUT)'; tables='$(OUT)/$*/tables'; pdf=1" figures/$*.gp && \
+	  echo "wrote $(OUT)/figures/$*.png and .pdf"; fi
 
 # the paper's laws use both sweeps together: Theta laws from theta_sweep's
 # sigma groups, sigma laws from sigma_sweep's Theta groups

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "manifest.hpp"
@@ -142,4 +143,35 @@ TEST(Manifest, EveryKeyButTheFidelityPresetSetsAParamsField) {
     k.store(p, v);
     EXPECT_NE(std::memcmp(&p, &base, sizeof(Params)), 0) << k.name << " = " << v.dump() << " changes no field";
   }
+}
+
+TEST(Study, SeedPerPointGivesEveryPointItsOwnStableSeed) {
+  const json study = {{"base", {{"time.duration", 1.0}, {"time.transient", 0.5}}},
+                      {"seed_per_point", true},
+                      {"sweep", {{"flow.shields", {0.03, 0.06}}, {"sediment.sigma", {0.3, 0.6}}}}};
+  const auto points = expand_study(study, "studies/a.json");
+  ASSERT_EQ(points.size(), 4u);
+  std::set<long long> seeds;
+  for (const auto& p : points) seeds.insert(p.manifest["seed"].get<long long>());
+  EXPECT_EQ(seeds.size(), 4u) << "every point its own bed";
+  // the same again, and a point added elsewhere in the sweep changes no other point's seed
+  EXPECT_EQ(expand_study(study, "studies/a.json")[1].manifest["seed"], points[1].manifest["seed"]);
+  json wider = study;
+  wider["sweep"]["sediment.sigma"] = {0.3, 0.6, 1.0};
+  auto seed_of = [](const std::vector<StudyPoint>& ps, double theta, double sigma) {
+    for (const auto& p : ps)
+      if (p.manifest["flow.shields"] == theta && p.manifest["sediment.sigma"] == sigma) return p.manifest["seed"].get<long long>();
+    return -1LL;
+  };
+  const auto more = expand_study(wider, "studies/a.json");
+  for (double th : {0.03, 0.06})
+    for (double sg : {0.3, 0.6}) EXPECT_EQ(seed_of(more, th, sg), seed_of(points, th, sg)) << th << " " << sg;
+  // another study's points get other seeds; without the key every point has seed 1
+  EXPECT_NE(expand_study(study, "studies/b.json")[0].manifest["seed"], points[0].manifest["seed"]);
+  json shared = study;
+  shared.erase("seed_per_point");
+  for (const auto& p : expand_study(shared, "studies/a.json")) EXPECT_EQ(p.manifest["seed"], 1);
+  json bad = study;
+  bad["seeds"] = {-3};
+  EXPECT_THROW(expand_study(bad, "studies/a.json"), ManifestError);
 }
