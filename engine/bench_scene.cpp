@@ -1,5 +1,6 @@
 // make bench: settle a scene, time it, export it (see bench_scene.hpp).
 #include "bench_scene.hpp"
+#include "isa.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -173,7 +174,7 @@ json bench_scene(const Params& p, const BenchOptions& opt) {
           {"steps_per_list_build", 3.0 * chunk / std::max(1LL, s.nl.builds - builds0)},
           {"steps_per_near_build", 3.0 * chunk / std::max(1LL, s.nl.near_builds - near0)},
           {"steps_per_solid_fraction_update", 3.0 * chunk / std::max(1LL, s.phi_updates - phi0)},
-          {"feedback", feedback_name(p.feedback)}, {"dt", p.dt}};
+          {"feedback", feedback_name(p.feedback)}, {"dt", p.dt}, {"isa", compiled_isa()}};
 }
 
 }  // namespace bedload

@@ -74,7 +74,7 @@ static_assert(sizeof(NeighborList) == 18 * 24 + 4 * 8, "NeighborList changed: up
 static_assert(sizeof(Accumulators) == 8 * 8, "Accumulators changed: update the checkpoint fields");
 static_assert(sizeof(NeighborGrid) == 4 * 8 + 2 * 4 + 2 * 8 + 5 * 24, "NeighborGrid changed: update the checkpoint fields");
 static_assert(sizeof(FlowProfile) == 8 + 8 + 2 * 24 + 6 * 8, "FlowProfile changed: update the checkpoint fields");
-static_assert(sizeof(WindowSeries) == 12 * 24, "WindowSeries changed: update the checkpoint fields");
+static_assert(sizeof(WindowSeries) == 14 * 24, "WindowSeries changed: update the checkpoint fields");
 static_assert(sizeof(Profiles) == 10 * 24 + 8, "Profiles changed: update the checkpoint fields");
 static_assert(sizeof(Recorder) == sizeof(WindowSeries) + sizeof(Profiles) + 4 * 8 + 8 + 4 * 8 + 2 * 4 + 24,
               "Recorder changed: update the checkpoint fields");
@@ -117,7 +117,8 @@ template <class A>
 void fields(A& a, Recorder& r) {
   WindowSeries& w = r.series;
   for (auto* v : {&w.t_end, &w.q_s, &w.phi_e, &w.bed_friction, &w.pair_dissipation, &w.impacts, &w.cover,
-                  &w.kinetic, &w.max_overlap, &w.max_speed, &w.drag_budget, &w.bed_fluid_stress})
+                  &w.kinetic, &w.max_overlap, &w.max_speed, &w.drag_budget, &w.bed_fluid_stress, &w.fluid_u,
+                  &w.fluid_stress})
     a(*v);
   Profiles& p = r.profiles;
   for (auto* v : {&p.z, &p.phi_mobile, &p.phi_fixed, &p.v_fluid, &p.v_pebble, &p.volume_sum, &p.vx_volume_sum,

@@ -22,6 +22,7 @@
 #include "bench_scene.hpp"
 #include "checkpoint.hpp"
 #include "input_h5.hpp"
+#include "isa.hpp"
 #include "manifest.hpp"
 #include "output_h5.hpp"
 #include "output_xdmf.hpp"
@@ -198,7 +199,7 @@ json provenance(const Cli& c, const Params& p) {
   for (const auto& s : c.sets) sets += (sets.empty() ? "" : " ") + s;
   return {{"program", "bedload"},     {"version", BEDLOAD_VERSION},
           {"git_describe", BEDLOAD_GIT_DESCRIBE}, {"physics", BEDLOAD_PHYSICS},
-          {"compiler", __VERSION__},
+          {"compiler", __VERSION__},     {"isa", compiled_isa()},
           {"host", host},              {"user", user ? user : "unknown"},
           {"started_utc", iso_now()},  {"manifest_path", c.manifest},
           {"overrides", sets},         {"seed", p.seed}};
@@ -374,6 +375,7 @@ int run_command(const Cli& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  require_compiled_isa();
   try {
     if (argc >= 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
                       std::string(argv[1]) == "help")) {
@@ -382,7 +384,7 @@ int main(int argc, char** argv) {
     }
     if (argc >= 2 && std::string(argv[1]) == "--version") {
       std::cout << "bedload " << BEDLOAD_VERSION << " (" << BEDLOAD_GIT_DESCRIBE << ", physics "
-                << BEDLOAD_PHYSICS << ")\n";
+                << BEDLOAD_PHYSICS << ", built for " << compiled_isa() << ")\n";
       return 0;
     }
     const Cli c = parse(argc, argv);

@@ -142,6 +142,12 @@ void record(const Model& m, State& s, Recorder& r) {
     w.bed_fluid_stress.push_back(m.p.feedback == Feedback::MomentumBalance && r.samples_in_window && tau_top > 0
                                      ? r.bed_stress_sum / ns / tau_top
                                      : std::numeric_limits<double>::quiet_NaN());
+    if (m.p.feedback == Feedback::MomentumBalance) {
+      w.fluid_u.insert(w.fluid_u.end(), s.column.u.begin(), s.column.u.end());
+      std::vector<double> tau = s.column.stress;
+      tau.resize(s.column.u.size() + 1, std::numeric_limits<double>::quiet_NaN());  // (before the first solve)
+      w.fluid_stress.insert(w.fluid_stress.end(), tau.begin(), tau.end());
+    }
     a = Accumulators{};
     r.cover_sum = r.kinetic_sum = r.max_speed = r.bed_stress_sum = 0;
     r.samples_in_window = 0;
@@ -223,9 +229,13 @@ size_t mser_truncation(const std::vector<double>& x, size_t d_min) {
 }
 
 void drop_last_window(WindowSeries& w) {
+  const size_t windows = w.t_end.size();
   for (auto* v : {&w.t_end, &w.q_s, &w.phi_e, &w.bed_friction, &w.pair_dissipation, &w.impacts,
                   &w.cover, &w.kinetic, &w.max_overlap, &w.max_speed, &w.drag_budget, &w.bed_fluid_stress})
     if (!v->empty()) v->pop_back();
+  // the fluid column's rows of the last window
+  for (auto* v : {&w.fluid_u, &w.fluid_stress})
+    if (windows > 0 && !v->empty()) v->resize(v->size() - v->size() / windows);
 }
 
 size_t first_window_after(const WindowSeries& w, double window, double t0) {

@@ -29,6 +29,10 @@ struct WindowSeries {
   std::vector<double> drag_budget;   // -
   // momentum_balance: the fluid stress on the bedrock (z = 0) over rho U*^2, window mean of the samples (else NaN)
   std::vector<double> bed_fluid_stress;  // -
+  // momentum_balance: the fluid column at each window's end, (windows x slices) and
+  // (windows x (slices + 1)), flattened; empty under other feedbacks
+  std::vector<double> fluid_u;       // m/s at slice centres
+  std::vector<double> fluid_stress;  // Pa at the faces
 };
 
 struct Profiles {

@@ -233,6 +233,15 @@ void write_contents(hid_t file, const RunResult& r, const OutputMeta& meta) {
     series(obs, "max_speed", w.t_end, w.max_speed, "m/s");
     series(obs, "drag_budget", w.t_end, w.drag_budget, "-");
     series(obs, "bed_fluid_stress", w.t_end, w.bed_fluid_stress, "-");
+    if (!w.fluid_u.empty() && !w.t_end.empty()) {  // the momentum balance's column at each window's end
+      Handle col = group(obs, "fluid_column");
+      const hsize_t windows = w.t_end.size(), slices = w.fluid_u.size() / windows;
+      doubles(col, "time", w.t_end);
+      doubles(col, "u", w.fluid_u, {windows, slices});
+      doubles(col, "stress", w.fluid_stress, {windows, slices + 1});
+      attr_string(col, "note", "u (m/s) at the slice centres (k + 0.5) slice, stress (Pa) at the faces k slice, "
+                               "k = 0..slices, at the end of each window (rows: time)");
+    }
     attr_doubles(obs, "window_s", {p.window});
     attr_string(obs, "note", "each value covers the window (time - window_s, time]");
     const Profiles& pr = r.recorder.profiles;

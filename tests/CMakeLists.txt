@@ -115,3 +115,9 @@ set_tests_properties(Browser.BrokenPageIsRefused PROPERTIES LABELS browser
 # nothing configures before the install ends, goals given together run one after another
 add_test(NAME Make.OrderOnAMachineWithoutThePackages COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/make_order.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(Make.OrderOnAMachineWithoutThePackages PROPERTIES LABELS pipeline TIMEOUT 300 PASS_REGULAR_EXPRESSION "PASS")
+
+# the recorded summaries (reference_data/summaries) were made by the engine in the tree: every
+# one carries its physics stamp (re-record after a physics change: make all, make record-summaries)
+add_test(NAME Fits.RecordedSummariesCarryTheEnginesPhysics COMMAND sh -c
+  "stamp=$($<TARGET_FILE:bedload> --version | sed -E 's/.*physics ([0-9a-f]+).*/\\1/'); n=0; bad=0; for f in ${CMAKE_SOURCE_DIR}/reference_data/summaries/*/*.summary.json; do n=$((n+1)); grep -q \"\\\"physics\\\": \\\"$stamp\\\"\" $f || bad=$((bad+1)); done; echo \"$n recorded summaries, $bad not of physics $stamp\"; [ $n -gt 0 ] && [ $bad -eq 0 ]")
+set_tests_properties(Fits.RecordedSummariesCarryTheEnginesPhysics PROPERTIES LABELS unit)

@@ -1,6 +1,7 @@
 // The manifest boundary: defaults, documented errors, README agreement.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <regex>
@@ -174,4 +175,53 @@ TEST(Study, SeedPerPointGivesEveryPointItsOwnStableSeed) {
   json bad = study;
   bad["seeds"] = {-3};
   EXPECT_THROW(expand_study(bad, "studies/a.json"), ManifestError);
+}
+
+// What the docs call a key's default is the key table's default: "Default (`key = v`",
+// "`key = v` (default", "`choice` (default" and "`choice` (**the default" are checked
+// in every Markdown file a user reads.
+TEST(Docs, TheDefaultsTheDocsNameAreTheKeyTables) {
+  auto default_of = [](const std::string& name) -> const KeySpec* {
+    for (const KeySpec& k : manifest_keys())
+      if (name == k.name) return &k;
+    return nullptr;
+  };
+  auto same = [](const KeySpec& k, std::string v) {
+    const json def = json::parse(k.fallback);
+    if (def.is_string()) return v == def.get<std::string>();
+    try {
+      return json::parse(v) == def || (def.is_number() && json::parse(v).is_number() &&
+                                       std::fabs(json::parse(v).get<double>() - def.get<double>()) < 1e-12);
+    } catch (...) {
+      return false;
+    }
+  };
+  const std::regex key_then_default(R"(`([a-z_]+(?:\.[a-z_]+)*) = ([^`]+)`\)?\s+\(\**(?:the )?default)");
+  const std::regex default_then_key(R"([Dd]efault\**:?\s+\(`([a-z_]+(?:\.[a-z_]+)*) = ([^`]+)`)");
+  const std::regex choice_then_default(R"(`([a-z_]+)`\s+\(\**(?:the )?default)");
+  int checked = 0;
+  for (const char* doc : {"README.md", "doc/model.md", "doc/manifest.md", "doc/numerics.md", "doc/speed.md",
+                          "doc/fitting.md", "doc/tests.md", "pipeline/README.md", "bench/lammps/README.md",
+                          "reference_data/README.md"}) {
+    const std::string text = source_file(doc);
+    for (const std::regex* re : {&key_then_default, &default_then_key})
+      for (std::sregex_iterator it(text.begin(), text.end(), *re), end; it != end; ++it) {
+        const KeySpec* k = default_of((*it)[1]);
+        if (!k) continue;
+        ++checked;
+        EXPECT_TRUE(same(*k, (*it)[2])) << doc << " calls `" << (*it)[1] << " = " << (*it)[2]
+                                        << "` the default; the key table says " << k->fallback;
+      }
+    for (std::sregex_iterator it(text.begin(), text.end(), choice_then_default), end; it != end; ++it) {
+      const std::string value = (*it)[1];
+      for (const KeySpec& k : manifest_keys()) {
+        if (k.type != KeyType::Choice || ("|" + std::string(k.choices) + "|").find("|" + value + "|") == std::string::npos)
+          continue;
+        ++checked;
+        EXPECT_EQ(json::parse(k.fallback).get<std::string>(), value)
+            << doc << " calls `" << value << "` the default of " << k.name;
+      }
+    }
+  }
+  EXPECT_GT(checked, 3) << "the patterns found too few claims to be checking anything";
 }

@@ -226,6 +226,9 @@ TEST(MomentumBalance, AThickMovingBedKeepsItsFluidBoundedAndItsStressBalanced) {
     }
     const auto& w = r.recorder.series;
     for (size_t i = 0; i < w.t_end.size(); ++i) EXPECT_GT(w.bed_fluid_stress[i], -0.01) << "window " << i;
+    // the column is recorded at every window's end
+    EXPECT_EQ(w.fluid_u.size(), w.t_end.size() * r.state.column.u.size());
+    EXPECT_EQ(w.fluid_stress.size(), w.t_end.size() * (r.state.column.u.size() + 1));
     if (!inertia) {
       // the steady balance: grains and wall carry rho U*^2 (window means of a statistically steady bed)
       double sum = 0;

@@ -103,8 +103,10 @@ json untimed_summary(const std::string& path) {
 
 // A scene with every cache in play: moving pebbles, feedback, near lists,
 // snapshots; long enough to be killed at several points.
-void write_scene(const std::string& path, double duration, bool adaptive = false) {
+void write_scene(const std::string& path, double duration, bool adaptive = false,
+                 const std::string& feedback = "momentum_balance") {
   std::ofstream(path) << json{{"sediment.sigma", 1.0},        {"flow.shields", 0.06},
+                              {"flow.feedback", feedback},
                               {"time.duration", duration},      {"time.transient", 0.2},
                               {"time.dt", 2e-5},                {"output.window", 0.05},
                               {"output.snapshot_interval", 0.25}, {"time.adaptive", adaptive},
@@ -153,6 +155,17 @@ TEST(Resume, KillsHalfwayThroughCheckpointWritesResumeBitForBit) {
     ASSERT_EQ(exit_code(run_cli(args)), 0) << "checkpoint " << k;
     expect_same_run(s, "ref", name);
   }
+}
+
+TEST(Resume, TheTwoRegionRuleResumesBitForBitToo) {
+  Scratch s("ckpt-two-region");
+  const std::string m = s / "m.json";
+  write_scene(m, 0.8, false, "two_region");
+  ASSERT_EQ(exit_code(run_cli({"run", m, "--out", s / "ref.h5", "--checkpoint-every", "0.1"})), 0);
+  const std::vector<std::string> args = {"run", m, "--out", s / "a.h5", "--checkpoint-every", "0.1", "--resume"};
+  ASSERT_TRUE(WIFSIGNALED(run_cli(args, -1, 0, {"BEDLOAD_FAULT_KILL_IN_CHECKPOINT=4"})));
+  ASSERT_EQ(exit_code(run_cli(args)), 0);
+  expect_same_run(s, "ref", "a");
 }
 
 TEST(Resume, AdaptiveRunKilledInACheckpointResumesBitForBit) {
