@@ -20,12 +20,27 @@ add_compile_options(-fopenmp-simd)
 # on every instruction set, so a build with AVX-512 gives the same numbers as
 # a baseline x86-64 build (the determinism test checks a fingerprint).
 add_compile_options(-ffp-contract=off)
-# The hot loops are written to vectorise; the widest vectors of this machine
-# pay (about 25 % at sigma = 4). OFF for a binary that must run elsewhere.
-option(BEDLOAD_NATIVE "Compile for this machine's instruction set (-march=native)" ON)
+# Instruction sets. The hot loops are written to vectorise and the widest
+# vectors pay (about 25 % at sigma = 4), but a binary built for this machine
+# (BEDLOAD_NATIVE) stops on an older one. By default the build is portable:
+# everything for x86-64-v2, and on x86-64 the engine again as kernels for AVX2
+# (x86-64-v3) and AVX-512 (x86-64-v4) that the bedload launcher picks from at
+# start-up (engine/kernel_dispatch.hpp). The tests and tools link the portable
+# engine; every kernel gives the same bits (no contraction, above).
+option(BEDLOAD_NATIVE "Compile everything for this machine's instruction set (-march=native), no kernels" OFF)
 if(BEDLOAD_NATIVE)
   add_compile_options(-march=native)
+elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_compile_options(-march=x86-64-v2)
 endif()
+if(NOT BEDLOAD_NATIVE AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT BEDLOAD_SANITIZE AND NOT BEDLOAD_FUZZ)
+  set(kernels_default ON)
+else()
+  set(kernels_default OFF)
+endif()
+option(BEDLOAD_KERNELS "Build the AVX2 and AVX-512 kernels the launcher loads" ${kernels_default})
+set(BEDLOAD_KERNEL_NAMES avx2 avx512)
+set(BEDLOAD_KERNEL_ARCHS x86-64-v3 x86-64-v4)
 
 # The sanitizer build (make test-sanitize): AddressSanitizer and
 # UndefinedBehaviorSanitizer, any report fatal; with BEDLOAD_FUZZ (clang) the

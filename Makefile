@@ -137,7 +137,7 @@ regen-determinism: build
 BENCH_BUILD ?= build-bench
 bench: deps-bench
 	$(call ensure_packages,lammps time)
-	cmake -S . -B $(BENCH_BUILD) -DCMAKE_BUILD_TYPE=Release -DBEDLOAD_BUILD_BENCH=ON -DBEDLOAD_BUILD_TESTS=OFF
+	cmake -S . -B $(BENCH_BUILD) -DCMAKE_BUILD_TYPE=Release -DBEDLOAD_BUILD_BENCH=ON -DBEDLOAD_BUILD_TESTS=OFF -DBEDLOAD_NATIVE=ON
 	cmake --build $(BENCH_BUILD) -j $(JOBS)
 	@mkdir -p $(OUT)/bench
 	$(BENCH_BUILD)/bench/bench_stages --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \

@@ -17,7 +17,8 @@ cpu=$(( $(nproc) - 1 ))
 pin=""; command -v taskset > /dev/null && pin="taskset -c $cpu"
 manifest="$out/bench_scene.json"
 echo '{"flow.shields": 0.083, "time.dt": 1e-6, "output.progress": false}' > "$manifest"
-host="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//') ($(nproc) cores)"
+kernel=$($bedload --version | sed -E 's/.*kernel ([a-z0-9]+).*/\1/')
+host="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//') ($(nproc) cores), kernel $kernel"
 echo "bench: $host; $steps timed steps per engine and scene, $passes passes; settled 1 s at dt = 5e-6 first; ${pin:-unpinned}" >&2
 have_lmp=1; command -v lmp > /dev/null || { have_lmp=0; echo "bench: lmp not found, LAMMPS columns are nan" >&2; }
 records="$out/bench_passes.tsv"

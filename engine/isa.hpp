@@ -15,7 +15,7 @@ inline const char* compiled_isa() {
 #elif defined(__AVX2__) && defined(__FMA__)
   return "avx2";
 #else
-  return "x86-64 baseline";
+  return "baseline";
 #endif
 }
 

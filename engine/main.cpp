@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <ctime>
 #include <fstream>
+#include <optional>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -23,6 +24,7 @@
 #include "checkpoint.hpp"
 #include "input_h5.hpp"
 #include "isa.hpp"
+#include "kernel_dispatch.hpp"
 #include "manifest.hpp"
 #include "output_h5.hpp"
 #include "output_xdmf.hpp"
@@ -374,8 +376,8 @@ int run_command(const Cli& c) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  require_compiled_isa();
+namespace {
+int run_main(int argc, char** argv) {
   try {
     if (argc >= 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
                       std::string(argv[1]) == "help")) {
@@ -384,7 +386,7 @@ int main(int argc, char** argv) {
     }
     if (argc >= 2 && std::string(argv[1]) == "--version") {
       std::cout << "bedload " << BEDLOAD_VERSION << " (" << BEDLOAD_GIT_DESCRIBE << ", physics "
-                << BEDLOAD_PHYSICS << ", built for " << compiled_isa() << ")\n";
+                << BEDLOAD_PHYSICS << ", kernel " << compiled_isa() << ")\n";
       return 0;
     }
     const Cli c = parse(argc, argv);
@@ -485,3 +487,16 @@ int main(int argc, char** argv) {
     return 1;
   }
 }
+}  // namespace
+
+#ifdef BEDLOAD_KERNEL_LIBRARY
+// The engine built for one instruction set, loaded by the bedload launcher (kernel_dispatch.hpp).
+extern "C" int bedload_main(int argc, char** argv) { return run_main(argc, argv); }
+#else
+int main(int argc, char** argv) {
+  require_compiled_isa();
+  // the widest kernel this CPU runs, or BEDLOAD_KERNEL; this build's own code when that is it
+  if (const std::optional<int> code = run_in_kernel(argc, argv)) return *code;
+  return run_main(argc, argv);
+}
+#endif

@@ -410,3 +410,44 @@ TEST(Output, XdmfPointsOnlyAtDatasetsThatExistWithTheShapesItStates) {
   EXPECT_EQ(slabs, static_cast<int>(3 * t.size())) << "position, velocity, angular velocity per frame";
   EXPECT_EQ(items, static_cast<int>(4 * t.size()) + 2) << "three slabs and the radius per frame, bedrock position and radius";
 }
+
+// One binary, a kernel per instruction set (engine/kernel_dispatch.hpp): every kernel this CPU
+// runs gives the bits of the baseline one, under both feedbacks of the flow
+TEST(Kernels, EveryKernelGivesTheSameBits) {
+  Scratch s("kernels");
+  const std::string m = s / "m.json";
+  std::ofstream(m) << json{{"sediment.count", 50}, {"box.length_x", 0.4}, {"box.width_y", 0.4},
+                           {"time.dt", 1e-5},       {"time.duration", 0.3}, {"time.transient", 0.1},
+                           {"output.progress", false}}
+                          .dump();
+  auto without_kernel = [&](const std::string& name) {
+    json j = untimed_summary(s / (name + ".summary.json"));
+    EXPECT_TRUE(j["provenance"].contains("isa"));
+    j["provenance"].erase("isa");
+    return j;
+  };
+  int compared = 0;
+  for (const std::string feedback : {"momentum_balance", "two_region"}) {
+    const std::string base = "baseline_" + feedback;
+    ASSERT_EQ(exit_code(run_cli({"run", m, "--out", s / (base + ".h5"), "--quiet", "--set", "flow.feedback=" + feedback}, -1, 0,
+                                {"BEDLOAD_KERNEL=baseline"})), 0);
+    EXPECT_EQ(json::parse(slurp(s / (base + ".summary.json")))["provenance"]["isa"], "baseline");
+    for (const std::string kernel : {"avx2", "avx512"}) {
+      const std::string name = kernel + "_" + feedback;
+      const int st = run_cli({"run", m, "--out", s / (name + ".h5"), "--quiet", "--set", "flow.feedback=" + feedback}, -1, 0,
+                             {"BEDLOAD_KERNEL=" + kernel});
+      if (exit_code(st) != 0) {
+        std::printf("kernel %s: not run here (this CPU or build lacks it)\n", kernel.c_str());
+        continue;
+      }
+      EXPECT_EQ(json::parse(slurp(s / (name + ".summary.json")))["provenance"]["isa"], kernel);
+      EXPECT_EQ(without_kernel(name), without_kernel(base)) << kernel << ", " << feedback;
+      EXPECT_EQ(slurp(s / (name + ".series.dat")), slurp(s / (base + ".series.dat"))) << kernel << ", " << feedback;
+      EXPECT_EQ(slurp(s / (name + ".profiles.dat")), slurp(s / (base + ".profiles.dat"))) << kernel << ", " << feedback;
+      ++compared;
+    }
+  }
+  std::printf("%d kernel runs compared with the baseline\n", compared);
+  // a kernel that is not one is refused with its name
+  EXPECT_EQ(exit_code(run_cli({"--version"}, -1, 0, {"BEDLOAD_KERNEL=sse9"})), 1);
+}
