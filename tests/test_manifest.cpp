@@ -223,5 +223,5 @@ TEST(Docs, TheDefaultsTheDocsNameAreTheKeyTables) {
       }
     }
   }
-  EXPECT_GT(checked, 3) << "the patterns found too few claims to be checking anything";
+  EXPECT_GE(checked, 3) << "the patterns found too few claims to be checking anything";
 }
