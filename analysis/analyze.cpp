@@ -104,105 +104,156 @@ json result_json(const fit::Result& r) {
           {"notes", r.notes}};
 }
 
-Output analyze(const Table& t, const Options& opt) {
-  Output out;
-  json& doc = out.fits;
-  json inputs = json::array();
-  for (const auto& r : t.runs) inputs.push_back({{"file", r.file}, {"fnv1a64", r.hash}});
-  doc["inputs"] = inputs;
-  {
-    std::map<std::string, int> readings, engines;
-    for (const auto& r : t.runs) {
-      ++readings[r.reading.empty() ? "(not recorded)" : r.reading];
-      ++engines[r.engine.empty() ? "(not recorded)" : r.engine];
-    }
-    doc["readings"] = readings;  // reading -> number of runs
-    doc["engines"] = engines;    // engine version -> number of runs
-  }
-  doc["skipped_inputs"] = t.skipped;
-  doc["fits"] = json::array();
-  doc["families"] = json::array();
+namespace {
 
-  // try a fit; record it (ok or not) and return it if ok
-  auto attempt = [&](const std::function<fit::Result()>& f, const std::string& law,
-                     const std::string& subset) -> std::optional<fit::Result> {
-    try {
-      fit::Result r = f();
-      doc["fits"].push_back(result_json(r));
-      return r;
-    } catch (const fit::FitError& e) {
-      doc["fits"].push_back({{"law", law}, {"subset", subset}, {"ok", false}, {"problem", e.what()}});
-      ++out.failures;
-      return std::nullopt;
-    }
-  };
-
-  // families: the roughness, and any other parameter that differs among the runs
-  const std::vector<std::string> extra_keys = varying_keys(t);
-  std::vector<Family> fams;
-  for (const Run& r : t.runs) {
-    const std::string extra = family_extra(r, extra_keys);
-    auto it = std::find_if(fams.begin(), fams.end(), [&](const Family& f) {
-      return std::fabs(f.chi - r.chi) < 1e-9 && std::fabs(f.h_b - r.h_b) < 1e-9 && f.extra == extra;
-    });
-    if (it == fams.end()) fams.push_back({r.chi, r.h_b, extra, {r}});
-    else it->runs.push_back(r);
-  }
-  // Eq. 27 by the first extra key (a restitution study: p, gamma and sigma_m against e)
-  DatTable eq27_by_family((extra_keys.empty() ? std::string("family") : extra_keys[0]) +
-                          " theta p p_err gamma gamma_err sigma_m sigma_m_err   (Eq. 27 per family; written when a parameter besides Theta and sigma varies)");
-
-  DatTable runs_dat("theta excess sigma chi h_b Q_s Q_s_err Phi_E Phi_E_err cover cover_err F F_err incision_m_per_yr incision_err");
-  DatTable mpm_dat("theta Q_mpm_0.047 Q_mpm_theta_c Q_mpm_0.012 theta_c   (Eq. 21, kg/(m s); 0.012: the paper's Theta_c, Sect. 4.1)");
-  DatTable n_dat("sigma f f_err n n_err   (Eq. 22, Fig. 6 inset / 7b)");
-  DatTable qs_theta("excess Q_s Q_s_err theta   blocks: sigma");
-  DatTable qs_sigma("sigma Q_s Q_s_err   blocks: theta (data); then eq23 curves");
-  DatTable sigma0_dat("excess sigma0 sigma0_err Q_t Q_t_err   (Eqs. 23-24, Fig. 8)");
-  DatTable m_dat("sigma Phi1 Phi1_err m m_err   (Eq. 25)");
-  DatTable phi_theta("excess Phi_E Phi_E_err theta   blocks: sigma");
-  DatTable phi_sigma("sigma Phi_E Phi_E_err   blocks: theta; then eq27 curves");
-  DatTable max_dat("excess max_Phi_E err sigma_at_max   (Fig. 11 inset)");
-  DatTable c11("excess Phi_E   affine fit of the Fig. 11 inset, from its zero (Theta_i) up");
-  DatTable table2("theta excess Psi Psi_err p p_err gamma gamma_err sigma_m sigma_m_err reduced_chi2 reduced_chi2_p1   (Table 2)");
-  DatTable cover_dat("sigma F F_err C C_err   blocks: theta (Eq. 32, Fig. 15); then eq33 curves");
-  DatTable table3("theta excess A A_err phi_prime phi_prime_err sigma0   (Table 3)");
-  DatTable fig14("sigma F_linear F_exponential F_eq33   blocks: theta (Eqs. 2, 3, 33)");
+// The tables the chain writes for the figures (one DatTable each).
+struct Tables {
+  DatTable runs{"theta excess sigma chi h_b Q_s Q_s_err Phi_E Phi_E_err cover cover_err F F_err incision_m_per_yr incision_err"};
+  DatTable mpm{"theta Q_mpm_0.047 Q_mpm_theta_c Q_mpm_0.012 theta_c   (Eq. 21, kg/(m s); 0.012: the paper's Theta_c, Sect. 4.1)"};
+  DatTable n_of_sigma{"sigma f f_err n n_err   (Eq. 22, Fig. 6 inset / 7b)"};
+  DatTable qs_theta{"excess Q_s Q_s_err theta   blocks: sigma"};
+  DatTable qs_sigma{"sigma Q_s Q_s_err   blocks: theta (data); then eq23 curves"};
+  DatTable sigma0{"excess sigma0 sigma0_err Q_t Q_t_err   (Eqs. 23-24, Fig. 8)"};
+  DatTable m_of_sigma{"sigma Phi1 Phi1_err m m_err   (Eq. 25)"};
+  DatTable phi_theta{"excess Phi_E Phi_E_err theta   blocks: sigma"};
+  DatTable phi_sigma{"sigma Phi_E Phi_E_err   blocks: theta; then eq27 curves"};
+  DatTable max_phi{"excess max_Phi_E err sigma_at_max   (Fig. 11 inset)"};
+  DatTable c11{"excess Phi_E   affine fit of the Fig. 11 inset, from its zero (Theta_i) up"};
+  DatTable table2{"theta excess Psi Psi_err p p_err gamma gamma_err sigma_m sigma_m_err reduced_chi2 reduced_chi2_p1   (Table 2)"};
+  DatTable cover{"sigma F F_err C C_err   blocks: theta (Eq. 32, Fig. 15); then eq33 curves"};
+  DatTable table3{"theta excess A A_err phi_prime phi_prime_err sigma0   (Table 3)"};
+  DatTable fig14{"sigma F_linear F_exponential F_eq33   blocks: theta (Eqs. 2, 3, 33)"};
   // fitted curves, one block per group in the order of the data blocks (empty if the fit failed)
-  DatTable c22("excess Q_s   Eq. 22 fit, blocks: sigma");
-  DatTable c25("excess Phi_E   Eq. 25 fit, blocks: sigma");
-  DatTable c23("sigma Q_s   Eq. 23 fit, blocks: theta");
-  DatTable c27("sigma Phi_E Phi_E_p1   Eq. 27 fit (free p, p = 1), blocks: theta");
-  DatTable c33("sigma F   Eq. 33 fit, blocks: theta");
-  auto log_grid = [](double a, double b, int n) {
-    std::vector<double> v;
-    for (int i = 0; i < n; ++i) v.push_back(a * std::pow(b / a, i / (n - 1.0)));
-    return v;
-  };
+  DatTable c22{"excess Q_s   Eq. 22 fit, blocks: sigma"};
+  DatTable c25{"excess Phi_E   Eq. 25 fit, blocks: sigma"};
+  DatTable c23{"sigma Q_s   Eq. 23 fit, blocks: theta"};
+  DatTable c27{"sigma Phi_E Phi_E_p1   Eq. 27 fit (free p, p = 1), blocks: theta"};
+  DatTable c33{"sigma F   Eq. 33 fit, blocks: theta"};
+  DatTable eq27_by_family;
+  explicit Tables(const std::string& first_extra_key)
+      : eq27_by_family((first_extra_key.empty() ? std::string("family") : first_extra_key) +
+                       " theta p p_err gamma gamma_err sigma_m sigma_m_err   (Eq. 27 per family; written when a "
+                       "parameter besides Theta and sigma varies)") {}
+};
 
-  for (const Family& fam : fams) {
-    const std::string tag = "chi=" + fmt("%g", fam.chi) + ",h_b=" + fmt("%g", fam.h_b) + fam.extra;
-    json fj = {{"chi", fam.chi}, {"h_b", fam.h_b}, {"runs", fam.runs.size()}};
-    if (!extra_keys.empty()) {
-      fj["family"] = tag;
-      for (const auto& k : extra_keys) fj["parameters"][k] = fam.runs[0].parameters.value(k, json());
-      table2.comment("family: " + tag);
-    }
-    const laws::Scene scene{fam.runs[0].rho_s, fam.runs[0].rho_w, fam.runs[0].g, fam.runs[0].radius};
+std::vector<double> log_grid(double a, double b, int n) {
+  std::vector<double> v;
+  for (int i = 0; i < n; ++i) v.push_back(a * std::pow(b / a, i / (n - 1.0)));
+  return v;
+}
 
-    // groups
-    std::map<double, std::vector<Run>> by_sigma, by_theta;
+// One family's runs, grouped for the laws in Theta (by sigma) and in sigma (by Theta).
+struct Groups {
+  std::map<double, std::vector<Run>> by_sigma, by_theta;
+  explicit Groups(const Family& fam) {
     for (const Run& r : fam.runs) {
       by_sigma[round_to(r.sigma_nominal, 1e-4)].push_back(r);
       by_theta[round_to(r.theta, 1e-6)].push_back(r);
     }
     for (auto& [k, v] : by_sigma) std::sort(v.begin(), v.end(), [](auto& a, auto& b) { return a.theta < b.theta; });
     for (auto& [k, v] : by_theta) std::sort(v.begin(), v.end(), [](auto& a, auto& b) { return a.sigma < b.sigma; });
+  }
+};
 
-    // ---- threshold of motion ------------------------------------------------
+// What the laws in sigma hand to the laws across Theta (Eq. 24, Fig. 8, Fig. 11 inset).
+struct AcrossTheta {
+  laws::Points sigma0, q_t, max_phi_e;
+};
+
+// The chain for one table of runs: every fit is recorded (converged or not)
+// in the fits document, in the order the steps below make them.
+class Chain {
+ public:
+  Chain(const Table& t, const Options& opt)
+      : t_(t), opt_(opt), extra_keys_(varying_keys(t)), tables_(extra_keys_.empty() ? "" : extra_keys_[0]) {}
+
+  Output run() {
+    describe_inputs();
+    for (const Family& fam : families()) fit_family(fam);
+    finish();
+    return std::move(out_);
+  }
+
+ private:
+  const Table& t_;
+  const Options& opt_;
+  const std::vector<std::string> extra_keys_;
+  Tables tables_;
+  Output out_;
+  json& doc() { return out_.fits; }
+
+  // try a fit; record it (ok or not) and return it if ok
+  std::optional<fit::Result> attempt(const std::function<fit::Result()>& f, const std::string& law,
+                                     const std::string& subset) {
+    try {
+      fit::Result r = f();
+      doc()["fits"].push_back(result_json(r));
+      return r;
+    } catch (const fit::FitError& e) {
+      doc()["fits"].push_back({{"law", law}, {"subset", subset}, {"ok", false}, {"problem", e.what()}});
+      ++out_.failures;
+      return std::nullopt;
+    }
+  }
+
+  void describe_inputs() {
+    json inputs = json::array();
+    for (const auto& r : t_.runs) inputs.push_back({{"file", r.file}, {"fnv1a64", r.hash}});
+    doc()["inputs"] = inputs;
+    std::map<std::string, int> readings, engines;
+    for (const auto& r : t_.runs) {
+      ++readings[r.reading.empty() ? "(not recorded)" : r.reading];
+      ++engines[r.engine.empty() ? "(not recorded)" : r.engine];
+    }
+    doc()["readings"] = readings;  // reading -> number of runs
+    doc()["engines"] = engines;    // engine version -> number of runs
+    doc()["skipped_inputs"] = t_.skipped;
+    doc()["fits"] = json::array();
+    doc()["families"] = json::array();
+  }
+
+  // families: the roughness, and any other parameter that differs among the runs
+  std::vector<Family> families() const {
+    std::vector<Family> fams;
+    for (const Run& r : t_.runs) {
+      const std::string extra = family_extra(r, extra_keys_);
+      auto it = std::find_if(fams.begin(), fams.end(), [&](const Family& f) {
+        return std::fabs(f.chi - r.chi) < 1e-9 && std::fabs(f.h_b - r.h_b) < 1e-9 && f.extra == extra;
+      });
+      if (it == fams.end()) fams.push_back({r.chi, r.h_b, extra, {r}});
+      else it->runs.push_back(r);
+    }
+    return fams;
+  }
+
+  void fit_family(const Family& fam) {
+    const std::string tag = "chi=" + fmt("%g", fam.chi) + ",h_b=" + fmt("%g", fam.h_b) + fam.extra;
+    json fj = {{"chi", fam.chi}, {"h_b", fam.h_b}, {"runs", fam.runs.size()}};
+    if (!extra_keys_.empty()) {
+      fj["family"] = tag;
+      for (const auto& k : extra_keys_) fj["parameters"][k] = fam.runs[0].parameters.value(k, json());
+      tables_.table2.comment("family: " + tag);
+    }
+    const Groups g(fam);
     double theta_c = 0, theta_c_err = 0;
+    if (!threshold_of_motion(tag, g, fj, theta_c, theta_c_err)) {
+      doc()["families"].push_back(fj);
+      ++out_.failures;
+      return;
+    }
+    run_tables(fam, g, theta_c);
+    const laws::Points m = laws_in_theta(tag, g, theta_c);
+    attempt([&] { return laws::fit_affine(m, "eq25_m_linear_in_sigma", tag); }, "eq25_m_linear_in_sigma", tag);
+    const AcrossTheta across = laws_in_sigma(fam, tag, g, theta_c);
+    laws_across_theta(tag, across, theta_c, theta_c_err, fj);
+    doc()["families"].push_back(fj);
+  }
+
+  // Theta_c: per sigma, Q = a (Theta - Theta_c)^n near onset, then combined over sigma
+  bool threshold_of_motion(const std::string& tag, const Groups& g, json& fj, double& theta_c, double& theta_c_err) {
     json tc = {{"per_sigma", json::array()}};
     std::vector<double> tc_values, tc_errors;
-    for (const auto& [s, rs] : by_sigma) {
+    for (const auto& [s, rs] : g.by_sigma) {
       // near onset only: every point up to the 4th with sustained transport
       // (Q_s > 3 standard errors); far above threshold Eq. 22 is only approximate
       // and would pull Theta_c (FitsChain test)
@@ -259,8 +310,8 @@ Output analyze(const Table& t, const Options& opt) {
       combined = mean;
       combined_err = std::max(1 / std::sqrt(wsum), err_scatter);
     }
-    if (opt.theta_c) {
-      theta_c = *opt.theta_c;
+    if (opt_.theta_c) {
+      theta_c = *opt_.theta_c;
       theta_c_err = 0;
       tc["method"] = "given on the command line (--theta-c)";
     } else if (!tc_values.empty()) {
@@ -274,15 +325,17 @@ Output analyze(const Table& t, const Options& opt) {
     } else {
       fj["problem"] = "no threshold: no sigma has 4 or more Theta points with a converged fit; "
                       "give --theta-c";
-      doc["families"].push_back(fj);
-      ++out.failures;
-      continue;
+      return false;
     }
     tc["value"] = theta_c;
     tc["stderr"] = theta_c_err;
     fj["theta_c"] = tc;
+    return true;
+  }
 
-    // ---- per-run table (Eq. 32 F, Eq. 34 incision) ----------------------------
+  // per run: Eq. 32's F and Eq. 34's incision; MPM (Eq. 21) per Theta
+  void run_tables(const Family& fam, const Groups& g, double theta_c) {
+    const laws::Scene scene{fam.runs[0].rho_s, fam.runs[0].rho_w, fam.runs[0].g, fam.runs[0].radius};
     for (const Run& r : fam.runs) {
       const double ex = r.theta - theta_c;
       double F = std::nan(""), Fe = std::nan("");
@@ -290,188 +343,217 @@ Output analyze(const Table& t, const Options& opt) {
         F = laws::cover_function(r.phi_e, r.q_s, ex, r.g);
         Fe = F * std::sqrt(std::pow(r.phi_e_err / r.phi_e, 2) + std::pow(r.q_s_err / r.q_s, 2));
       }
-      const double inc = laws::incision_rate(r.phi_e, opt.rock) * laws::kSecondsPerYear;
-      const double inc_e = laws::incision_rate(r.phi_e_err, opt.rock) * laws::kSecondsPerYear;
-      runs_dat.row({r.theta, ex, r.sigma, r.chi, r.h_b, r.q_s, r.q_s_err, r.phi_e, r.phi_e_err,
-                    r.cover, r.cover_err, F, Fe, inc, inc_e});
+      const double inc = laws::incision_rate(r.phi_e, opt_.rock) * laws::kSecondsPerYear;
+      const double inc_e = laws::incision_rate(r.phi_e_err, opt_.rock) * laws::kSecondsPerYear;
+      tables_.runs.row({r.theta, ex, r.sigma, r.chi, r.h_b, r.q_s, r.q_s_err, r.phi_e, r.phi_e_err,
+                        r.cover, r.cover_err, F, Fe, inc, inc_e});
     }
-    for (const auto& [th, rs] : by_theta)
-      mpm_dat.row({th, laws::mpm(th, 0.047, scene), laws::mpm(th, theta_c, scene), laws::mpm(th, 0.012, scene), theta_c});
+    for (const auto& [th, rs] : g.by_theta)
+      tables_.mpm.row({th, laws::mpm(th, 0.047, scene), laws::mpm(th, theta_c, scene), laws::mpm(th, 0.012, scene), theta_c});
+  }
 
-    // ---- Eq. 22 and Eq. 25: per sigma, laws in Theta - Theta_c --------------
+  // Eq. 22 and Eq. 25 per sigma, in Theta - Theta_c; returns m(sigma) for its affine fit
+  laws::Points laws_in_theta(const std::string& tag, const Groups& g, double theta_c) {
     laws::Points m_of_sigma;
-    for (const auto& [s, rs] : by_sigma) {
+    for (const auto& [s, rs] : g.by_sigma) {
       const std::string sub = tag + ",sigma=" + fmt("%g", s);
       laws::Points q, e;
-      qs_theta.block(tag + " sigma = " + fmt("%g", s));
-      phi_theta.block(tag + " sigma = " + fmt("%g", s));
+      tables_.qs_theta.block(tag + " sigma = " + fmt("%g", s));
+      tables_.phi_theta.block(tag + " sigma = " + fmt("%g", s));
       for (const Run& r : rs) {
         q.x.push_back(r.theta - theta_c); q.y.push_back(r.q_s); q.sigma.push_back(r.q_s_err);
         e.x.push_back(r.theta - theta_c); e.y.push_back(r.phi_e); e.sigma.push_back(r.phi_e_err);
-        qs_theta.row({r.theta - theta_c, r.q_s, r.q_s_err, r.theta});
-        phi_theta.row({r.theta - theta_c, r.phi_e, r.phi_e_err, r.theta});
+        tables_.qs_theta.row({r.theta - theta_c, r.q_s, r.q_s_err, r.theta});
+        tables_.phi_theta.row({r.theta - theta_c, r.phi_e, r.phi_e_err, r.theta});
       }
       double xmax = 0;
       for (double v : q.x) xmax = std::max(xmax, v);
-      c22.block(tag + " sigma = " + fmt("%g", s));
-      c25.block(tag + " sigma = " + fmt("%g", s));
+      tables_.c22.block(tag + " sigma = " + fmt("%g", s));
+      tables_.c25.block(tag + " sigma = " + fmt("%g", s));
       if (auto r = attempt([&] { return laws::fit_power_law(q, "eq22_power_law", sub); }, "eq22_power_law", sub)) {
         double la_e, n_e;
         const double la = par(*r, "ln_a", &la_e), n = par(*r, "n", &n_e);
-        n_dat.row({s, std::exp(la), std::exp(la) * la_e, n, n_e});
+        tables_.n_of_sigma.row({s, std::exp(la), std::exp(la) * la_e, n, n_e});
         if (xmax > 0)
-          for (double x : log_grid(1e-3, xmax, 40)) c22.row({x, laws::power_law(x, std::exp(la), n)});
+          for (double x : log_grid(1e-3, xmax, 40)) tables_.c22.row({x, laws::power_law(x, std::exp(la), n)});
       }
       if (auto r = attempt([&] { return laws::fit_power_law(e, "eq25_power_law", sub); }, "eq25_power_law", sub)) {
         double la_e, m_e;
         const double la = par(*r, "ln_a", &la_e), m = par(*r, "n", &m_e);
-        m_dat.row({s, std::exp(la), std::exp(la) * la_e, m, m_e});
+        tables_.m_of_sigma.row({s, std::exp(la), std::exp(la) * la_e, m, m_e});
         m_of_sigma.x.push_back(s); m_of_sigma.y.push_back(m); m_of_sigma.sigma.push_back(m_e);
         if (xmax > 0)
-          for (double x : log_grid(1e-3, xmax, 40)) c25.row({x, laws::power_law(x, std::exp(la), m)});
+          for (double x : log_grid(1e-3, xmax, 40)) tables_.c25.row({x, laws::power_law(x, std::exp(la), m)});
       }
     }
-    attempt([&] { return laws::fit_affine(m_of_sigma, "eq25_m_linear_in_sigma", tag); }, "eq25_m_linear_in_sigma", tag);
+    return m_of_sigma;
+  }
 
-    // ---- Eqs. 23, 27, 32-33: per Theta, laws in sigma -------------------------
-    laws::Points s0_pts, qt_pts, max_pts;
-    for (const auto& [th, rs] : by_theta) {
+  // Eqs. 23, 27, 32-33 per Theta, in sigma
+  AcrossTheta laws_in_sigma(const Family& fam, const std::string& tag, const Groups& g, double theta_c) {
+    AcrossTheta across;
+    for (const auto& [th, rs] : g.by_theta) {
       const double ex = th - theta_c;
       const std::string sub = tag + ",theta=" + fmt("%g", th);
       laws::Points q, e, f;
-      qs_sigma.block(tag + " theta = " + fmt("%g", th));
-      phi_sigma.block(tag + " theta = " + fmt("%g", th));
-      cover_dat.block(tag + " theta = " + fmt("%g", th));
+      tables_.qs_sigma.block(tag + " theta = " + fmt("%g", th));
+      tables_.phi_sigma.block(tag + " theta = " + fmt("%g", th));
+      tables_.cover.block(tag + " theta = " + fmt("%g", th));
       double best = -1, best_err = 0, best_sigma = 0;
       for (const Run& r : rs) {
         q.x.push_back(r.sigma); q.y.push_back(r.q_s); q.sigma.push_back(r.q_s_err);
         e.x.push_back(r.sigma); e.y.push_back(r.phi_e); e.sigma.push_back(r.phi_e_err);
-        qs_sigma.row({r.sigma, r.q_s, r.q_s_err});
-        phi_sigma.row({r.sigma, r.phi_e, r.phi_e_err});
+        tables_.qs_sigma.row({r.sigma, r.q_s, r.q_s_err});
+        tables_.phi_sigma.row({r.sigma, r.phi_e, r.phi_e_err});
         if (r.phi_e > best) { best = r.phi_e; best_err = r.phi_e_err; best_sigma = r.sigma; }
         if (ex > 0 && r.q_s > 0) {
           const double F = laws::cover_function(r.phi_e, r.q_s, ex, r.g);
           const double Fe = F * std::sqrt(std::pow(r.phi_e_err / r.phi_e, 2) + std::pow(r.q_s_err / r.q_s, 2));
           f.x.push_back(r.sigma); f.y.push_back(F); f.sigma.push_back(Fe);
-          cover_dat.row({r.sigma, F, Fe, r.cover, r.cover_err});
+          tables_.cover.row({r.sigma, F, Fe, r.cover, r.cover_err});
         }
       }
-      c23.block(tag + " theta = " + fmt("%g", th));
-      c27.block(tag + " theta = " + fmt("%g", th));
-      c33.block(tag + " theta = " + fmt("%g", th));
+      tables_.c23.block(tag + " theta = " + fmt("%g", th));
+      tables_.c27.block(tag + " theta = " + fmt("%g", th));
+      tables_.c33.block(tag + " theta = " + fmt("%g", th));
       double smax = 0;
       for (double v : q.x) smax = std::max(smax, v);
       if (ex <= 0) continue;  // below the threshold: no transport laws
       if (best > 0 && rs.size() >= 2) {
-        max_pts.x.push_back(ex); max_pts.y.push_back(best); max_pts.sigma.push_back(best_err);
-        max_dat.row({ex, best, best_err, best_sigma});
+        across.max_phi_e.x.push_back(ex); across.max_phi_e.y.push_back(best); across.max_phi_e.sigma.push_back(best_err);
+        tables_.max_phi.row({ex, best, best_err, best_sigma});
       }
-      double sigma0 = std::nan("");
-      if (auto r = attempt([&] { return laws::fit_cover_saturation(q, sub); }, "eq23_cover_saturation", sub)) {
-        double s0e, qte;
-        sigma0 = par(*r, "sigma0", &s0e);
-        const double qt = par(*r, "Q_t", &qte);
-        s0_pts.x.push_back(ex); s0_pts.y.push_back(sigma0); s0_pts.sigma.push_back(s0e);
-        qt_pts.x.push_back(ex); qt_pts.y.push_back(qt); qt_pts.sigma.push_back(qte);
-        sigma0_dat.row({ex, sigma0, s0e, qt, qte});
-        for (int i = 0; i <= 80; ++i) c23.row({smax * i / 80.0, laws::cover_saturation(smax * i / 80.0, qt, sigma0)});
-      }
-      auto tool = attempt([&] { return laws::fit_tool_cover(e, sub); }, "eq27_tool_cover", sub);
-      const double one = 1.0;
-      auto tool1 = attempt([&] { return laws::fit_tool_cover(e, sub, &one); }, "eq27_tool_cover_p_fixed", sub);
-      if (tool) {
-        double pe, ge, psie;
-        const double p = par(*tool, "p", &pe), g = par(*tool, "gamma", &ge), psi = par(*tool, "Psi", &psie);
-        const size_t ip = 1, ig = 2;
-        const double var = g * g * pe * pe + p * p * ge * ge + 2 * p * g * tool->covariance[ip][ig];
-        // sigma_m = p gamma, recorded with the fit for the checks
-        for (auto& fj : doc["fits"])
-          if (fj["law"] == "eq27_tool_cover" && fj["subset"] == sub)
-            fj["derived"] = {{"sigma_m", {{"value", p * g}, {"stderr", std::sqrt(std::max(0.0, var))}}}};
-        for (int i = 1; i <= 80; ++i) {
-          const double x = smax * i / 80.0;
-          c27.row({x, laws::tool_cover(x, psi, p, g),
-                   tool1 ? laws::tool_cover(x, tool1->value[0], 1.0, tool1->value[1]) : std::nan("")});
-        }
-        table2.row({th, ex, psi, psie, p, pe, g, ge, p * g, std::sqrt(std::max(0.0, var)),
-                    tool->reduced_chi2(), tool1 ? tool1->reduced_chi2() : std::nan("")});
-        if (!extra_keys.empty()) {
-          const json v = fam.runs[0].parameters.value(extra_keys[0], json());
-          eq27_by_family.row({v.is_number() ? v.get<double>() : std::nan(""), th, p, pe, g, ge, p * g,
-                              std::sqrt(std::max(0.0, var))});
-        }
-      }
-      if (std::isfinite(sigma0)) {
-        if (auto r = attempt([&] { return laws::fit_cover_tail(f, sigma0, opt.tail_sigma_min, sub); },
-                             "eq33_cover_tail", sub)) {
-          double lae, ppe;
-          const double la = par(*r, "ln_A", &lae), pp = par(*r, "phi_prime", &ppe);
-          table3.row({th, ex, std::exp(la), std::exp(la) * lae, pp, ppe, sigma0});
-          for (int i = 0; i <= 40; ++i) {
-            const double x = opt.tail_sigma_min + (smax - opt.tail_sigma_min) * i / 40.0;
-            c33.row({x, laws::cover_tail(x, std::exp(la), pp, sigma0)});
-          }
-          fig14.block(tag + " theta = " + fmt("%g", th));
-          for (double s = 0.02; s <= 4.0001; s += 0.02) {
-            const double ratio = 1 - std::exp(-s / sigma0);
-            fig14.row({s, laws::linear_cover(ratio), laws::exponential_cover(ratio, opt.exp_cover_phi),
-                       laws::cover_tail(s, std::exp(la), pp, sigma0)});
-          }
-        }
-      }
+      const double sigma0 = cover_saturation(sub, q, ex, smax, across);
+      tool_cover(fam, sub, e, th, ex, smax);
+      if (std::isfinite(sigma0)) cover_tail(tag, sub, f, th, ex, smax, sigma0);
     }
-    // Eq. 24, Fig. 8, Fig. 11 inset
-    attempt([&] { return laws::fit_affine(s0_pts, "eq24_sigma0_affine", tag); }, "eq24_sigma0_affine", tag);
-    attempt([&] { return laws::fit_power_law(qt_pts, "fig8_qt_power_law", tag); }, "fig8_qt_power_law", tag);
-    const double beta = 1.5;
-    attempt([&] { return laws::fit_power_law(qt_pts, "fig8_qt_power_law_beta_1.5", tag, &beta); },
-            "fig8_qt_power_law_beta_1.5", tag);
-    if (auto r = attempt([&] { return laws::fit_affine(max_pts, "fig11_max_phi_e_affine", tag); },
-                         "fig11_max_phi_e_affine", tag)) {
-      // zero crossing: Theta_i = Theta_c - intercept / slope, error by propagation
-      double be, ae;
-      const double b = par(*r, "intercept", &be), a = par(*r, "slope", &ae);
-      const double x0 = -b / a;
-      const double var = (be * be) / (a * a) + (b * b) * (ae * ae) / std::pow(a, 4) -
-                         2 * b / std::pow(a, 3) * r->covariance[0][1];
-      double xhi = 0;
-      for (double v : max_pts.x) xhi = std::max(xhi, v);
-      for (int i = 0; i <= 10; ++i) {
-        const double x = x0 + (xhi - x0) * i / 10.0;
-        c11.row({x, b + a * x});
-      }
-      fj["theta_i"] = {{"value", theta_c + x0},
-                       {"stderr", std::sqrt(std::max(0.0, var) + theta_c_err * theta_c_err)},
-                       {"excess", x0},
-                       {"method", "zero of the affine fit of max over sigma of Phi_E against Theta - Theta_c"}};
-    }
-    doc["families"].push_back(fj);
+    return across;
   }
-  doc["rock"] = {{"tensile_strength_Pa", opt.rock.tensile_strength}, {"young_Pa", opt.rock.young},
-                 {"k_v", opt.rock.k_v}, {"eps_v_J_per_m3", laws::eps_v(opt.rock)}};
-  doc["failures"] = out.failures;
-  out.tables["runs.dat"] = runs_dat.s.str();
-  out.tables["mpm.dat"] = mpm_dat.s.str();
-  out.tables["eq22_n_of_sigma.dat"] = n_dat.s.str();
-  out.tables["qs_vs_theta.dat"] = qs_theta.s.str();
-  out.tables["qs_vs_sigma.dat"] = qs_sigma.s.str();
-  out.tables["eq24_sigma0.dat"] = sigma0_dat.s.str();
-  out.tables["eq25_m_of_sigma.dat"] = m_dat.s.str();
-  out.tables["phie_vs_theta.dat"] = phi_theta.s.str();
-  out.tables["phie_vs_sigma.dat"] = phi_sigma.s.str();
-  out.tables["fig11_max_phie.dat"] = max_dat.s.str();
-  out.tables["table2.dat"] = table2.s.str();
-  if (!extra_keys.empty()) out.tables["eq27_by_family.dat"] = eq27_by_family.s.str();
-  out.tables["cover_function.dat"] = cover_dat.s.str();
-  out.tables["table3.dat"] = table3.s.str();
-  out.tables["fig14_cover_models.dat"] = fig14.s.str();
-  out.tables["curves_eq22.dat"] = c22.s.str();
-  out.tables["curves_fig11.dat"] = c11.s.str();
-  out.tables["curves_eq25.dat"] = c25.s.str();
-  out.tables["curves_eq23.dat"] = c23.s.str();
-  out.tables["curves_eq27.dat"] = c27.s.str();
-  out.tables["curves_eq33.dat"] = c33.s.str();
-  return out;
-}
+
+  // Eq. 23 at one Theta; returns sigma0 (NaN when the fit failed)
+  double cover_saturation(const std::string& sub, const laws::Points& q, double ex, double smax, AcrossTheta& across) {
+    auto r = attempt([&] { return laws::fit_cover_saturation(q, sub); }, "eq23_cover_saturation", sub);
+    if (!r) return std::nan("");
+    double s0e, qte;
+    const double sigma0 = par(*r, "sigma0", &s0e);
+    const double qt = par(*r, "Q_t", &qte);
+    across.sigma0.x.push_back(ex); across.sigma0.y.push_back(sigma0); across.sigma0.sigma.push_back(s0e);
+    across.q_t.x.push_back(ex); across.q_t.y.push_back(qt); across.q_t.sigma.push_back(qte);
+    tables_.sigma0.row({ex, sigma0, s0e, qt, qte});
+    for (int i = 0; i <= 80; ++i) tables_.c23.row({smax * i / 80.0, laws::cover_saturation(smax * i / 80.0, qt, sigma0)});
+    return sigma0;
+  }
+
+  // Eq. 27 at one Theta, free p and p = 1; Table 2
+  void tool_cover(const Family& fam, const std::string& sub, const laws::Points& e, double th, double ex, double smax) {
+    auto tool = attempt([&] { return laws::fit_tool_cover(e, sub); }, "eq27_tool_cover", sub);
+    const double one = 1.0;
+    auto tool1 = attempt([&] { return laws::fit_tool_cover(e, sub, &one); }, "eq27_tool_cover_p_fixed", sub);
+    if (!tool) return;
+    double pe, ge, psie;
+    const double p = par(*tool, "p", &pe), g = par(*tool, "gamma", &ge), psi = par(*tool, "Psi", &psie);
+    const size_t ip = 1, ig = 2;
+    const double var = g * g * pe * pe + p * p * ge * ge + 2 * p * g * tool->covariance[ip][ig];
+    // sigma_m = p gamma, recorded with the fit for the checks
+    for (auto& fj : doc()["fits"])
+      if (fj["law"] == "eq27_tool_cover" && fj["subset"] == sub)
+        fj["derived"] = {{"sigma_m", {{"value", p * g}, {"stderr", std::sqrt(std::max(0.0, var))}}}};
+    for (int i = 1; i <= 80; ++i) {
+      const double x = smax * i / 80.0;
+      tables_.c27.row({x, laws::tool_cover(x, psi, p, g),
+                       tool1 ? laws::tool_cover(x, tool1->value[0], 1.0, tool1->value[1]) : std::nan("")});
+    }
+    tables_.table2.row({th, ex, psi, psie, p, pe, g, ge, p * g, std::sqrt(std::max(0.0, var)),
+                        tool->reduced_chi2(), tool1 ? tool1->reduced_chi2() : std::nan("")});
+    if (!extra_keys_.empty()) {
+      const json v = fam.runs[0].parameters.value(extra_keys_[0], json());
+      tables_.eq27_by_family.row({v.is_number() ? v.get<double>() : std::nan(""), th, p, pe, g, ge, p * g,
+                                  std::sqrt(std::max(0.0, var))});
+    }
+  }
+
+  // Eq. 33 at one Theta (Table 3) and the cover models of Fig. 14
+  void cover_tail(const std::string& tag, const std::string& sub, const laws::Points& f, double th, double ex,
+                  double smax, double sigma0) {
+    auto r = attempt([&] { return laws::fit_cover_tail(f, sigma0, opt_.tail_sigma_min, sub); }, "eq33_cover_tail", sub);
+    if (!r) return;
+    double lae, ppe;
+    const double la = par(*r, "ln_A", &lae), pp = par(*r, "phi_prime", &ppe);
+    tables_.table3.row({th, ex, std::exp(la), std::exp(la) * lae, pp, ppe, sigma0});
+    for (int i = 0; i <= 40; ++i) {
+      const double x = opt_.tail_sigma_min + (smax - opt_.tail_sigma_min) * i / 40.0;
+      tables_.c33.row({x, laws::cover_tail(x, std::exp(la), pp, sigma0)});
+    }
+    tables_.fig14.block(tag + " theta = " + fmt("%g", th));
+    for (double s = 0.02; s <= 4.0001; s += 0.02) {
+      const double ratio = 1 - std::exp(-s / sigma0);
+      tables_.fig14.row({s, laws::linear_cover(ratio), laws::exponential_cover(ratio, opt_.exp_cover_phi),
+                         laws::cover_tail(s, std::exp(la), pp, sigma0)});
+    }
+  }
+
+  // Eq. 24, Fig. 8 (free and beta = 1.5) and the Fig. 11 inset with its zero, Theta_i
+  void laws_across_theta(const std::string& tag, const AcrossTheta& a, double theta_c, double theta_c_err, json& fj) {
+    attempt([&] { return laws::fit_affine(a.sigma0, "eq24_sigma0_affine", tag); }, "eq24_sigma0_affine", tag);
+    attempt([&] { return laws::fit_power_law(a.q_t, "fig8_qt_power_law", tag); }, "fig8_qt_power_law", tag);
+    const double beta = 1.5;
+    attempt([&] { return laws::fit_power_law(a.q_t, "fig8_qt_power_law_beta_1.5", tag, &beta); },
+            "fig8_qt_power_law_beta_1.5", tag);
+    auto r = attempt([&] { return laws::fit_affine(a.max_phi_e, "fig11_max_phi_e_affine", tag); },
+                     "fig11_max_phi_e_affine", tag);
+    if (!r) return;
+    // zero crossing: Theta_i = Theta_c - intercept / slope, error by propagation
+    double be, ae;
+    const double b = par(*r, "intercept", &be), s = par(*r, "slope", &ae);
+    const double x0 = -b / s;
+    const double var = (be * be) / (s * s) + (b * b) * (ae * ae) / std::pow(s, 4) -
+                       2 * b / std::pow(s, 3) * r->covariance[0][1];
+    double xhi = 0;
+    for (double v : a.max_phi_e.x) xhi = std::max(xhi, v);
+    for (int i = 0; i <= 10; ++i) {
+      const double x = x0 + (xhi - x0) * i / 10.0;
+      tables_.c11.row({x, b + s * x});
+    }
+    fj["theta_i"] = {{"value", theta_c + x0},
+                     {"stderr", std::sqrt(std::max(0.0, var) + theta_c_err * theta_c_err)},
+                     {"excess", x0},
+                     {"method", "zero of the affine fit of max over sigma of Phi_E against Theta - Theta_c"}};
+  }
+
+  void finish() {
+    doc()["rock"] = {{"tensile_strength_Pa", opt_.rock.tensile_strength}, {"young_Pa", opt_.rock.young},
+                     {"k_v", opt_.rock.k_v}, {"eps_v_J_per_m3", laws::eps_v(opt_.rock)}};
+    doc()["failures"] = out_.failures;
+    auto& out = out_.tables;
+    out["runs.dat"] = tables_.runs.s.str();
+    out["mpm.dat"] = tables_.mpm.s.str();
+    out["eq22_n_of_sigma.dat"] = tables_.n_of_sigma.s.str();
+    out["qs_vs_theta.dat"] = tables_.qs_theta.s.str();
+    out["qs_vs_sigma.dat"] = tables_.qs_sigma.s.str();
+    out["eq24_sigma0.dat"] = tables_.sigma0.s.str();
+    out["eq25_m_of_sigma.dat"] = tables_.m_of_sigma.s.str();
+    out["phie_vs_theta.dat"] = tables_.phi_theta.s.str();
+    out["phie_vs_sigma.dat"] = tables_.phi_sigma.s.str();
+    out["fig11_max_phie.dat"] = tables_.max_phi.s.str();
+    out["table2.dat"] = tables_.table2.s.str();
+    if (!extra_keys_.empty()) out["eq27_by_family.dat"] = tables_.eq27_by_family.s.str();
+    out["cover_function.dat"] = tables_.cover.s.str();
+    out["table3.dat"] = tables_.table3.s.str();
+    out["fig14_cover_models.dat"] = tables_.fig14.s.str();
+    out["curves_eq22.dat"] = tables_.c22.s.str();
+    out["curves_fig11.dat"] = tables_.c11.s.str();
+    out["curves_eq25.dat"] = tables_.c25.s.str();
+    out["curves_eq23.dat"] = tables_.c23.s.str();
+    out["curves_eq27.dat"] = tables_.c27.s.str();
+    out["curves_eq33.dat"] = tables_.c33.s.str();
+  }
+};
+
+}  // namespace
+
+// The steps in order: inputs, then per family the threshold of motion, the
+// per-run tables, the laws in Theta (Eqs. 22, 25), the laws in sigma (Eqs.
+// 23, 27, 32-33) and those across Theta (Eq. 24, Fig. 8, Fig. 11 inset).
+Output analyze(const Table& t, const Options& opt) { return Chain(t, opt).run(); }
 
 }  // namespace analysis
