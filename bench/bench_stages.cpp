@@ -7,6 +7,7 @@
 
 #include "bench_scene.hpp"
 #include "manifest.hpp"
+#include "momentum_balance.hpp"
 #include "neighbors.hpp"
 #include "observables.hpp"
 #include "scene.hpp"
@@ -74,7 +75,20 @@ void BM_PairForces(benchmark::State& st) {
 }
 void BM_BedrockForces(benchmark::State& st) { run_stage(st, bedrock_forces); }
 void BM_FluidAndPlane(benchmark::State& st) { run_stage(st, body_forces); }
-void BM_SolidFraction(benchmark::State& st) { run_stage(st, compute_solid_fraction); }  // the exact update (whole runs skip most)
+// the two-region rule's exact update of phi and its mask (whole runs skip most)
+void BM_SolidFraction(benchmark::State& st) {
+  run_stage(st, [](const Model& m, State& s) {
+    static const Model two_region = [&] {
+      Model t = m;
+      t.p.feedback = Feedback::TwoRegion;
+      return t;
+    }();
+    compute_solid_fraction(two_region, s);
+  });
+}
+// the momentum balance's share of a step: the drag deposits (every 1e-4 s) and the
+// fluid solve with the drag table (every 0.01 s), per step on average
+void BM_MomentumBalance(benchmark::State& st) { run_stage(st, couple_fluid); }
 void BM_Integration(benchmark::State& st) {
   run_stage(st, [](const Model& m, State& s) {
     kick_drift(m, s);
@@ -97,6 +111,7 @@ BENCHMARK(BM_PairForces) SIGMAS;
 BENCHMARK(BM_BedrockForces) SIGMAS;
 BENCHMARK(BM_FluidAndPlane) SIGMAS;
 BENCHMARK(BM_SolidFraction) SIGMAS;
+BENCHMARK(BM_MomentumBalance) SIGMAS;
 BENCHMARK(BM_Integration) SIGMAS;
 BENCHMARK(BM_ObservableSample) SIGMAS;
 
