@@ -101,7 +101,8 @@ int main(int argc, char** argv) {
           auto& row = rows[{r.theta, r.sigma_nominal}];
           row.resize(tables.size(), "-");
           char cell[96];
-          if (std::isnan(r.drag_budget)) std::snprintf(cell, sizeof cell, "not recorded");
+          if (r.theta == 0) std::snprintf(cell, sizeof cell, "no flow");  // rho U*^2 = 0: no budget to share
+          else if (std::isnan(r.drag_budget)) std::snprintf(cell, sizeof cell, "not recorded");
           else if (std::isnan(r.bed_fluid_stress)) std::snprintf(cell, sizeof cell, "%.3g ± %.2g", r.drag_budget, r.drag_budget_err);
           else std::snprintf(cell, sizeof cell, "%.3g ± %.2g (+ %.2g on the bedrock)", r.drag_budget, r.drag_budget_err, r.bed_fluid_stress);
           row[k] = cell;

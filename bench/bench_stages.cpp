@@ -47,17 +47,22 @@ Scene& settled(double sigma) {
   return *slot;
 }
 
+// times one stage on a copy of the settled scene's state (every stage starts from the same
+// state), under the scene's model or a variant of it
 template <class F>
-void run_stage(benchmark::State& st, F stage) {
-  Scene& sc = settled(st.range(0) / 10.0);
-  State s = sc.s;  // a copy: every stage starts from the same state
+void run_stage_under(benchmark::State& st, const Model& m, F stage) {
+  State s = settled(st.range(0) / 10.0).s;
   for (auto _ : st) {
-    stage(sc.m, s);
+    stage(m, s);
     benchmark::ClobberMemory();
   }
   st.SetItemsProcessed(st.iterations() * s.peb.n);
   st.counters["ns_per_particle"] =
       benchmark::Counter(double(st.iterations()) * s.peb.n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+template <class F>
+void run_stage(benchmark::State& st, F stage) {
+  run_stage_under(st, settled(st.range(0) / 10.0).m, stage);
 }
 
 void BM_FullStep(benchmark::State& st) { run_stage(st, [](const Model& m, State& s) { step(m, s); }); }
@@ -77,14 +82,9 @@ void BM_BedrockForces(benchmark::State& st) { run_stage(st, bedrock_forces); }
 void BM_FluidAndPlane(benchmark::State& st) { run_stage(st, body_forces); }
 // the two-region rule's exact update of phi and its mask (whole runs skip most)
 void BM_SolidFraction(benchmark::State& st) {
-  run_stage(st, [](const Model& m, State& s) {
-    static const Model two_region = [&] {
-      Model t = m;
-      t.p.feedback = Feedback::TwoRegion;
-      return t;
-    }();
-    compute_solid_fraction(two_region, s);
-  });
+  Model two_region = settled(st.range(0) / 10.0).m;
+  two_region.p.feedback = Feedback::TwoRegion;
+  run_stage_under(st, two_region, compute_solid_fraction);
 }
 // the momentum balance's share of a step: the drag deposits (every 1e-4 s) and the
 // fluid solve with the drag table (every 0.01 s), per step on average

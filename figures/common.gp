@@ -38,6 +38,6 @@ paper_k(v) = abs(v - 0.027) < 1e-6 ? 1 : abs(v - 0.043) < 1e-6 ? 2 : abs(v - 0.0
 block_max(f, b, c) = system(sprintf("awk -v b=%d -v c=%d '/^# .*(sigma|theta) = /{n++} !/^#/ && NF>=c && n-1==b && $c==$c+0 && (m==\"\" || $c>m) {m=$c} END{print m+0}' %s", b, c, f)) + 0
 # column c of the row of block b whose first column is within 0.01 of x (0 if none; sigma is
 # the realised one, e.g. 1.0014 for a nominal 1)
-block_at(f, b, x, c) = system(sprintf("awk -v b=%d -v x=%g -v c=%d '/^# .*(sigma|theta) = /{n++} !/^#/ && n-1==b && ($1-x)^2 < 1e-4 {print $c; exit}' %s", b, x, c, f)) + 0
+block_at(f, b, x, c) = system(sprintf("awk -v b=%d -v x=%g -v c=%d '/^# .*(sigma|theta) = /{n++} !/^#/ && n-1==b && ($1-x)^2 < 1e-4 {v=$c; found=1; exit} END{print (found ? v : 0)}' %s", b, x, c, f)) + 0
 # 1 when the file exists and is not empty
 file_ok(f) = system("test -s '".f."' && echo 1 || echo 0") + 0

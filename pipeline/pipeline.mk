@@ -39,14 +39,17 @@ ALL_STUDIES := $(PAPER_STUDIES) quick $(SPEED_STUDIES) $(PRESET_STUDIES)
 all: build report $(INCISION_TABLE) longterm-example $(if $(filter 1,$(STRICT)),check)
 	@echo "done: $(OUT)/REPORT.md, figures in $(OUT)/figures/"
 
-# progress of make all: the runs it plans (bedload plan), counted as they finish
-PAPER_STUDY_FILES := $(addprefix pipeline/studies/,$(addsuffix .json,$(PAPER_STUDIES)))
+# progress of a make that runs studies (make all: the paper studies; make study-NAME: that one):
+# the runs it plans (bedload plan), counted as they finish
+PROGRESS_STUDIES := $(if $(filter all,$(MAKECMDGOALS)),$(PAPER_STUDIES),$(patsubst study-%,%,$(filter study-%,$(MAKECMDGOALS))))
 progress-start: build
-ifneq ($(filter all,$(MAKECMDGOALS)),)
-	@mkdir -p $(OUT); total=0; for s in $(PAPER_STUDY_FILES); do \
+ifneq ($(PROGRESS_STUDIES),)
+	@mkdir -p $(OUT); total=0; for s in $(addprefix pipeline/studies/,$(addsuffix .json,$(PROGRESS_STUDIES))); do \
 	  n=$$($(BEDLOAD) plan $$s $(STUDY_SETS) | sed -E 's/.*: ([0-9]+) runs.*/\1/'); total=$$((total + n)); done; \
-	sh pipeline/progress.sh $(OUT) --start $$total; \
-	echo "make all: $$total runs planned ($(if $(FIDELITY),fidelity $(FIDELITY),each study's own fidelity)$(if $(READING), with the reading $(READING))) into $(OUT); progress after each run"
+	sh pipeline/progress.sh $(OUT) --start $$total $(PROGRESS_STUDIES); \
+	echo "make $(MAKECMDGOALS): $$total runs planned ($(if $(FIDELITY),fidelity $(FIDELITY),each study's own fidelity)$(if $(READING), with the reading $(READING))) into $(OUT); progress after each run"
+else
+	@sh pipeline/progress.sh $(OUT) --stop
 endif
 .PHONY: progress-start check
 

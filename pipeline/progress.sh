@@ -1,26 +1,38 @@
 #!/bin/sh
 # One progress line for a long `make all`: runs done of the total planned,
 # elapsed time and a rough ETA (runs differ in cost, so it is a guide).
-# usage: progress.sh OUT --start TOTAL   (make all, once: OUT/.progress := now, TOTAL, runs done now)
-#        progress.sh OUT                 (after each run: one line; nothing without OUT/.progress)
+# usage: progress.sh OUT --start TOTAL STUDY...  (once per make: OUT/.progress := now, TOTAL,
+#                                                 runs of those studies done now, the studies)
+#        progress.sh OUT --stop                  (a make that plans no runs: no progress lines)
+#        progress.sh OUT                         (after each run: one line; nothing without OUT/.progress)
 out=${1:?usage: progress.sh OUT [--start TOTAL]}
 # a run is done when its summary is newer than its manifest (as make decides)
+# (of the studies named, OUT/STUDY/runs)
 count_done() {
   n=0
-  for m in "$out"/*/runs/p*[0-9].json; do
+  for study in $studies; do
+  for m in "$out/$study"/runs/p*[0-9].json; do
     [ -e "$m" ] || continue
     s=${m%.json}.summary.json
     [ "$s" -nt "$m" ] && n=$((n + 1))
   done
+  done
   echo $n
 }
 if [ "${2:-}" = "--start" ]; then
+  total=${3:?--start needs the number of runs planned}
+  shift 3
+  studies="$*"
   mkdir -p "$out"
-  echo "$(date +%s) ${3:?--start needs the number of runs planned} $(count_done)" > "$out/.progress"
+  echo "$(date +%s) $total $(count_done) $studies" > "$out/.progress"
+  exit 0
+fi
+if [ "${2:-}" = "--stop" ]; then
+  rm -f "$out/.progress"
   exit 0
 fi
 [ -f "$out/.progress" ] || exit 0
-read -r start total before < "$out/.progress"
+read -r start total before studies < "$out/.progress"
 done_now=$(count_done)
 now=$(date +%s)
 elapsed=$((now - start))
