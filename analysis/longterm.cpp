@@ -64,8 +64,11 @@ double parameter(const json& fit, const std::string& name) { return fit.at("para
 
 double per_year(double phi_e, const laws::Rock& rock) { return laws::incision_rate(phi_e, rock) * laws::kSecondsPerYear; }
 
+// of the draws: mean, standard deviation, the 95 % and the 68 % central intervals (the
+// intervals are what to quote when a few draws of a nonlinear law go far out: the standard
+// deviation follows those, the percentiles do not)
 struct Moments {
-  double mean = 0, sd = 0, lo = 0, hi = 0;
+  double mean = 0, sd = 0, lo = 0, hi = 0, lo68 = 0, hi68 = 0;
 };
 Moments moments(std::vector<double> v) {
   Moments m;
@@ -80,6 +83,8 @@ Moments moments(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   m.lo = v[static_cast<size_t>(0.025 * (v.size() - 1))];
   m.hi = v[static_cast<size_t>(0.975 * (v.size() - 1))];
+  m.lo68 = v[static_cast<size_t>(0.16 * (v.size() - 1))];
+  m.hi68 = v[static_cast<size_t>(0.84 * (v.size() - 1))];
   return m;
 }
 
@@ -330,7 +335,8 @@ std::pair<double, double> weighted_mean(const std::vector<Condition>& cs, PhiOf 
 
 json route_json(double central, double outside, const Moments& m, const std::string& method) {
   return {{"mean_m_per_yr", central}, {"mean_mm_per_yr", central * 1e3}, {"stderr_m_per_yr", m.sd},
-          {"interval_95_m_per_yr", {m.lo, m.hi}}, {"time_outside_fraction", outside}, {"method", method}};
+          {"interval_95_m_per_yr", {m.lo, m.hi}}, {"interval_68_m_per_yr", {m.lo68, m.hi68}},
+          {"time_outside_fraction", outside}, {"method", method}};
 }
 }  // namespace
 

@@ -10,7 +10,7 @@ set lmargin 12; set rmargin 12
 set xrange [0:365]; set xtics 30
 set ylabel "I (m yr^{-1})"; set key top left
 set format x ""
-set title sprintf("means over the year: law %.0f, run grid %.0f, linear cover %.0f, exponential cover %.0f mm/yr", \
+set title sprintf("means over the year: law %.2g, run grid %.2g, linear cover %.2g, exponential cover %.2g mm/yr", \
                   mean_of("law"), mean_of("grid"), mean_of("linear"), mean_of("exponential"))
 plot f u 0:4 w l ls 1 t "Eq. 25 law route (the paper's cover function)", f u 0:5 w l ls 2 dt 2 t "interpolated runs", \
      f u 0:6 w l ls 3 t "linear cover (Sklar and Dietrich 2004)", f u 0:7 w l ls 4 t "exponential cover (Turowski et al. 2007)"

@@ -100,6 +100,9 @@ TEST(Longterm, AGaussianErrorOfLnAGivesTheLognormalSpread) {
   const double central = per_year(phi_law(0.06, 0.5));
   const double expect = central * std::exp(s * s / 2) * std::sqrt(std::exp(s * s) - 1);
   EXPECT_NEAR(j["law"]["stderr_m_per_yr"].get<double>(), expect, 0.02 * expect);
+  // and its 68 % interval is that of ln a: central e^{-s} to central e^{+s}
+  EXPECT_NEAR(j["law"]["interval_68_m_per_yr"][0].get<double>(), central * std::exp(-s), 0.01 * central);
+  EXPECT_NEAR(j["law"]["interval_68_m_per_yr"][1].get<double>(), central * std::exp(s), 0.01 * central);
 }
 
 TEST(Longterm, TimeOutsideTheRunsIsReportedNotExtrapolated) {
