@@ -236,16 +236,20 @@ class Chain {
     }
     const Groups g(fam);
     double theta_c = 0, theta_c_err = 0;
-    if (!threshold_of_motion(tag, g, fj, theta_c, theta_c_err)) {
-      doc()["families"].push_back(fj);
+    // without a threshold (a study at one or two Theta, say) the laws in Theta - Theta_c and F
+    // are left out, and what needs no threshold is still fitted: the run tables, Eqs. 23 and 27
+    const bool have_threshold = threshold_of_motion(tag, g, fj, theta_c, theta_c_err);
+    if (!have_threshold) {
       ++out_.failures;
-      return;
+      theta_c = theta_c_err = std::nan("");
     }
     run_tables(fam, g, theta_c);
-    const laws::Points m = laws_in_theta(tag, g, theta_c);
-    attempt([&] { return laws::fit_affine(m, "eq25_m_linear_in_sigma", tag); }, "eq25_m_linear_in_sigma", tag);
+    if (have_threshold) {
+      const laws::Points m = laws_in_theta(tag, g, theta_c);
+      attempt([&] { return laws::fit_affine(m, "eq25_m_linear_in_sigma", tag); }, "eq25_m_linear_in_sigma", tag);
+    }
     const AcrossTheta across = laws_in_sigma(fam, tag, g, theta_c);
-    laws_across_theta(tag, across, theta_c, theta_c_err, fj);
+    if (have_threshold) laws_across_theta(tag, across, theta_c, theta_c_err, fj);
     doc()["families"].push_back(fj);
   }
 
@@ -419,13 +423,14 @@ class Chain {
       double smax = 0;
       for (double v : q.x) smax = std::max(smax, v);
       if (ex <= 0) continue;  // below the threshold: no transport laws
-      if (best > 0 && rs.size() >= 2) {
+      const bool excess_known = std::isfinite(ex);  // false without a threshold
+      if (excess_known && best > 0 && rs.size() >= 2) {
         across.max_phi_e.x.push_back(ex); across.max_phi_e.y.push_back(best); across.max_phi_e.sigma.push_back(best_err);
         tables_.max_phi.row({ex, best, best_err, best_sigma});
       }
       const double sigma0 = cover_saturation(sub, q, ex, smax, across);
       tool_cover(fam, sub, e, th, ex, smax);
-      if (std::isfinite(sigma0)) cover_tail(tag, sub, f, th, ex, smax, sigma0);
+      if (excess_known && std::isfinite(sigma0)) cover_tail(tag, sub, f, th, ex, smax, sigma0);
     }
     return across;
   }
