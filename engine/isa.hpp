@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 namespace bedload {
 
@@ -19,25 +20,32 @@ inline const char* compiled_isa() {
 #endif
 }
 
+// Whether this CPU runs a kernel's instruction set: "avx512" (x86-64-v4), "avx2"
+// (x86-64-v3) or "baseline" (what every x86-64 runs).
+inline bool cpu_runs(const char* isa) {
+  const std::string k = isa;
+#if defined(__x86_64__)
+  __builtin_cpu_init();
+  if (k == "avx512")
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+           __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw") &&
+           __builtin_cpu_supports("avx512cd") && cpu_runs("avx2");
+  if (k == "avx2")
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi") &&
+           __builtin_cpu_supports("bmi2");
+#endif
+  return k == "baseline";
+}
+
 // Exits with a message when this CPU lacks what the build uses.
 inline void require_compiled_isa() {
-#if defined(__x86_64__) && (defined(__AVX512F__) || defined(__AVX2__))
-  __builtin_cpu_init();
-  bool ok = true;
-#if defined(__AVX512F__)
-  ok = ok && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq");
-#endif
-#if defined(__AVX2__)
-  ok = ok && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-#endif
-  if (!ok) {
+  if (!cpu_runs(compiled_isa())) {
     std::fprintf(stderr,
                  "bedload: this binary was built for %s (BEDLOAD_NATIVE on another machine) and this CPU lacks it; "
                  "rebuild here (make build) or configure with -DBEDLOAD_NATIVE=OFF for a portable build\n",
                  compiled_isa());
     std::exit(1);
   }
-#endif
 }
 
 }  // namespace bedload

@@ -15,20 +15,6 @@ namespace bedload {
 
 namespace {
 
-bool cpu_runs(const std::string& kernel) {
-#if defined(__x86_64__)
-  __builtin_cpu_init();
-  if (kernel == "avx512")
-    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
-           __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw") &&
-           __builtin_cpu_supports("avx512cd") && cpu_runs("avx2");
-  if (kernel == "avx2")
-    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi") &&
-           __builtin_cpu_supports("bmi2");
-#endif
-  return kernel == "baseline";
-}
-
 // the directory of this executable, where the kernels are built
 std::string own_directory() {
   char path[4096];
@@ -51,7 +37,7 @@ std::optional<int> run_in_kernel(int argc, char** argv) {
       std::fprintf(stderr, "bedload: BEDLOAD_KERNEL = '%s': not a kernel (avx512, avx2 or baseline)\n", asked);
       std::exit(1);
     }
-    if (!cpu_runs(kernel)) {
+    if (!cpu_runs(kernel.c_str())) {
       std::fprintf(stderr, "bedload: BEDLOAD_KERNEL = %s: this CPU does not run it\n", asked);
       std::exit(1);
     }

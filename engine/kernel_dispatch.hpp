@@ -1,6 +1,7 @@
 // One binary for every x86-64 machine: the bedload launcher is built for the
-// baseline instruction set, and beside it the whole engine is built again for
-// AVX2 (x86-64-v3) and AVX-512 (x86-64-v4) as loadable kernels. At start-up
+// baseline instruction set, and beside it the engine's time step (the sources of
+// step.hpp's stages) is built again for AVX2 (x86-64-v3) and AVX-512 (x86-64-v4)
+// as loadable kernels, with the rest of the engine from the portable library. At start-up
 // the launcher picks the widest kernel this CPU runs (or the one named by
 // BEDLOAD_KERNEL = avx512 | avx2 | baseline) and hands it the command line.
 // Every kernel computes the same arithmetic (no contraction into fused

@@ -32,7 +32,8 @@ SCENE_FIGURES := fig01 fig12
 SPEED_STUDIES := dt_scan k_scan k_scan_dense run_length transient_scan box_scan
 # the standard preset against the paper preset, all its knobs at once (make preset-check)
 PRESET_STUDIES := preset_check preset_check_paper
-ALL_STUDIES := $(PAPER_STUDIES) quick $(SPEED_STUDIES) $(PRESET_STUDIES)
+# every study file (pipeline/studies/NAME.json) is a target study-NAME
+STUDY_NAMES := $(basename $(notdir $(wildcard pipeline/studies/*.json)))
 .PHONY: all quick figures report $(addprefix study-,$(STUDY_NAMES)) $(FIGURES) clean-out
 
 # STRICT=1: exit non-zero (after writing the report) when a paper finding is out of its band
@@ -53,16 +54,12 @@ else
 endif
 .PHONY: progress-start check
 
-# any study (pipeline/studies/NAME.json): its runs and fits; and its figure when
-# figures/NAME.gp exists (a new study needs no other line)
-STUDY_NAMES := $(basename $(notdir $(wildcard pipeline/studies/*.json)))
+# any study: its runs and fits; and its figure when figures/NAME.gp exists (a new
+# study needs no other line)
 $(addprefix study-,$(STUDY_NAMES)): study-%: build | progress-start
 	+$(STUDY_MAKE) STUDY=$*
-	@if [ -f figures/$*.gp ]; then mkdir -p $(OUT)/figures; \
-	  echo "$(GNUPLOT) -e \"out='$(OUT)'; tables='$(OUT)/$*/tables'\" figures/$*.gp"; \
-	  $(GNUPLOT) -e "out='$(OUT)'; tables='$(OUT)/$*/tables'" figures/$*.gp && \
-	  $(GNUPLOT) -e "out='$(OUT)'; tables='$(OUT)/$*/tables'; pdf=1" figures/$*.gp && \
-	  echo "wrote $(OUT)/figures/$*.png and .pdf"; fi
+	$(if $(wildcard figures/$*.gp),@mkdir -p $(OUT)/figures)
+	$(if $(wildcard figures/$*.gp),$(call draw_figure,$*,; tables='$(OUT)/$*/tables'))
 
 # the paper's laws use both sweeps together: Theta laws from theta_sweep's
 # sigma groups, sigma laws from sigma_sweep's Theta groups
@@ -76,9 +73,10 @@ $(OUT)/roughness/fits.json: study-roughness_chi study-roughness_hb $(OUT)/paper/
 	  --out $@ --tables $(OUT)/roughness/tables --keep-going
 
 # one figure script, drawn as PNG and as PDF
+# figures/NAME.gp as PNG and PDF: $(call draw_figure,NAME[,; more gnuplot assignments])
 define draw_figure
-	$(GNUPLOT) -e "out='$(OUT)'" figures/$(1).gp
-	@$(GNUPLOT) -e "out='$(OUT)'; pdf=1" figures/$(1).gp
+	$(GNUPLOT) -e "out='$(OUT)'$(2)" figures/$(1).gp
+	@$(GNUPLOT) -e "out='$(OUT)'$(2); pdf=1" figures/$(1).gp
 	@echo "wrote $(OUT)/figures/$(1).png and .pdf"
 endef
 
