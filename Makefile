@@ -135,13 +135,18 @@ regen-determinism: build
 # Speed: Google Benchmark stages, then both engines on the same settled scenes.
 # Installs Google Benchmark and LAMMPS on demand (never in make test).
 BENCH_BUILD ?= build-bench
+# the stages and the core's limits on one core, the last (as bench/run_bench.sh)
+BENCH_PIN ?= $(shell command -v taskset > /dev/null && echo taskset -c $$(( $$(nproc) - 1 )))
 bench: deps-bench
 	$(call ensure_packages,lammps time)
 	cmake -S . -B $(BENCH_BUILD) -DCMAKE_BUILD_TYPE=Release -DBEDLOAD_BUILD_BENCH=ON -DBEDLOAD_BUILD_TESTS=OFF -DBEDLOAD_NATIVE=ON
 	cmake --build $(BENCH_BUILD) -j $(JOBS)
 	@mkdir -p $(OUT)/bench
-	$(BENCH_BUILD)/bench/bench_stages --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+	$(BENCH_PIN) $(BENCH_BUILD)/bench/bench_stages --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
 	  --benchmark_out=$(OUT)/bench/stages.json --benchmark_out_format=json $(BENCH_FLAGS)
+	$(BENCH_PIN) $(BENCH_BUILD)/bench/bench_limits --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+	  --benchmark_out=$(OUT)/bench/limits.json --benchmark_out_format=json
+	python3 bench/roofline.py $(OUT)/bench/stages.json $(OUT)/bench/limits.json $(OUT)/bench
 	bench/run_bench.sh $(BENCH_BUILD) $(OUT)/bench $(BENCH_STEPS) $(BENCH_PASSES)
 	bench/run_scaling.sh $(BENCH_BUILD) $(OUT)/bench
 	@command -v gnuplot > /dev/null && gnuplot -e 'out="$(OUT)"' figures/bench_scaling.gp && echo "figure: $(OUT)/figures/bench_scaling.png" || true

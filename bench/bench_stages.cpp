@@ -2,6 +2,7 @@
 // Each reports ns per mobile particle (items_per_second is particles/s).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 
@@ -24,7 +25,8 @@ struct Scene {
 };
 
 // one settled scene per sigma, built once (settling is the expensive part):
-// settled 0.5 s at dt = 5e-6, then 0.02 s at the whole-run benchmark's dt = 1e-6
+// settled 1 s at dt = 5e-6 as the whole-run benchmark does (bench_scene.cpp),
+// so that the stages time the states it times, then 0.02 s at its dt = 1e-6
 // (bench/run_bench.sh), whose model the stages then run with
 Scene& settled(double sigma) {
   static std::map<double, std::unique_ptr<Scene>> cache;
@@ -37,7 +39,7 @@ Scene& settled(double sigma) {
     const Model settle = make_model(ps);
     slot->s = make_initial_state(ps, settle.d);
     prepare_state(settle, slot->s);
-    for (int i = 0; i < 100000; ++i) step(settle, slot->s);
+    for (int i = 0; i < 200000; ++i) step(settle, slot->s);
     in["time.dt"] = 1e-6;
     slot->m = make_model(params_from_resolved(resolve_manifest(in, "bench"), "bench"));
     prepare_state(slot->m, slot->s);
@@ -72,11 +74,18 @@ void BM_NeighborBuild(benchmark::State& st) {
 void BM_NearLists(benchmark::State& st) {
   run_stage(st, [](const Model& m, State& s) { build_near_lists(m.p, s); });
 }
-void BM_PairForces(benchmark::State& st) {
-  run_stage(st, pair_forces);
+// the scene's contact counts per pebble (what bench/roofline.py multiplies
+// each contact's work by), as counters of the stage
+void count_contacts(benchmark::State& st) {
   const Scene& sc = settled(st.range(0) / 10.0);
   const nlohmann::json counts = pair_counts(sc.m, sc.s);
   for (auto it = counts.begin(); it != counts.end(); ++it) st.counters[it.key() + "_per_particle"] = it->get<double>();
+  st.counters["state_bytes_per_particle"] = state_bytes(sc.s) / std::max(1, sc.s.peb.n);
+  st.counters["pebbles"] = sc.s.peb.n;
+}
+void BM_PairForces(benchmark::State& st) {
+  run_stage(st, pair_forces);
+  count_contacts(st);
 }
 void BM_BedrockForces(benchmark::State& st) { run_stage(st, bedrock_forces); }
 void BM_FluidAndPlane(benchmark::State& st) { run_stage(st, body_forces); }

@@ -89,14 +89,17 @@ double bytes(const std::vector<T>& v) {
   return static_cast<double>(v.capacity() * sizeof(T));
 }
 
+}  // namespace
+
 // Heap bytes held by the run's state (every array the step reads or writes).
 double state_bytes(const State& s) {
   const Pebbles& b = s.peb;
   double sum = 0;
   for (const auto* v : {&b.x, &b.y, &b.z, &b.vx, &b.vy, &b.vz, &b.px, &b.py, &b.pz, &b.wx, &b.wy, &b.wz, &b.pwx,
-                        &b.pwy, &b.pwz, &b.fx, &b.fy, &b.fz, &b.tx, &b.ty, &b.tz, &b.speed})
+                        &b.pwy, &b.pwz, &b.fx, &b.fy, &b.fz, &b.tx, &b.ty, &b.tz, &b.speed, &b.drag_x, &b.drag_c,
+                        &b.bed_weight})
     sum += bytes(*v);
-  sum += bytes(b.on_bed) + bytes(b.was_on_bed);
+  sum += bytes(b.on_bed) + bytes(b.was_on_bed) + bytes(b.bed_since) + bytes(b.bed_counts);
   sum += bytes(s.bed.x) + bytes(s.bed.y) + bytes(s.bed.z);
   const NeighborList& nl = s.nl;
   sum += bytes(nl.pi) + bytes(nl.pj) + bytes(nl.psx) + bytes(nl.psy);
@@ -111,26 +114,56 @@ double state_bytes(const State& s) {
   return sum;
 }
 
+// Whether a contact at centre distance d (vector dx, dy, dz, i to partner)
+// with relative predicted velocity v passes the approach filter
+// (contacts.cpp, gather_approaching): the same arithmetic.
+namespace {
+bool approaching(const ApproachFilter& a, double r, double dx, double dy, double dz, double vx, double vy,
+                 double vz) {
+  const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
+  const double gap = (dist - 2 * r) * dist;
+  const double bound = a.per_speed * std::fabs(vx * dx + vy * dy + vz * dz) + a.floor * dist;
+  return !(gap >= bound);
+}
 }  // namespace
 
-// Pebble-pebble list entries per pebble: in the near list, within reach of the
-// contact law this step (contact_margin), and touching.
+// Contact entries per pebble, for each kind of contact: pebble pairs in the
+// Verlet and near lists, within reach of the contact law this step
+// (contact_margin: what the scan keeps), passing the approach filter (what the
+// law evaluates) and touching; the same for the roughness spheres, and the
+// plane's near list and kept contacts.
 json pair_counts(const Model& m, const State& s) {
   const NeighborList& nl = s.nl;
+  const Pebbles& b = s.peb;
   const double r = m.p.radius;
-  long long within = 0, touching = 0;
+  long long within = 0, evaluated = 0, touching = 0;
   for (size_t q = 0; q < nl.pi.size(); ++q) {
     const int i = nl.pi[q], j = nl.pj[q];
-    const double dx = s.peb.x[j] - s.peb.x[i] + nl.psx[q], dy = s.peb.y[j] - s.peb.y[i] + nl.psy[q],
-                 dz = s.peb.z[j] - s.peb.z[i];
+    const double dx = b.x[j] - b.x[i] + nl.psx[q], dy = b.y[j] - b.y[i] + nl.psy[q], dz = b.z[j] - b.z[i];
     const double d2 = dx * dx + dy * dy + dz * dz;
-    const double reach = 2 * r + contact_margin(m.edge_margin, m.p.dt, s.peb.speed[i] + s.peb.speed[j]);
-    within += d2 < reach * reach;
+    const double reach = 2 * r + contact_margin(m.edge_margin, m.p.dt, b.speed[i] + b.speed[j]);
+    const bool in = d2 < reach * reach;
+    within += in;
+    evaluated += in && approaching(m.approach, r, dx, dy, dz, b.px[i] - b.px[j], b.py[i] - b.py[j], b.pz[i] - b.pz[j]);
     touching += d2 < 4 * r * r;
   }
-  const double n = std::max(1, s.peb.n);
+  long long bed_within = 0, bed_evaluated = 0;
+  for (size_t q = 0; q < nl.near_bi.size(); ++q) {
+    const int i = nl.near_bi[q], k = nl.near_bk[q];
+    const double dx = s.bed.x[k] - b.x[i] + nl.near_bsx[q], dy = s.bed.y[k] - b.y[i] + nl.near_bsy[q],
+                 dz = s.bed.z[k] - b.z[i];
+    const double reach = 2 * r + contact_margin(m.edge_margin, m.p.dt, b.speed[i]);
+    const bool in = dx * dx + dy * dy + dz * dz < reach * reach;
+    bed_within += in;
+    bed_evaluated += in && approaching(m.approach, r, dx, dy, dz, b.px[i], b.py[i], b.pz[i]);
+  }
+  long long plane_kept = 0;
+  for (const int i : nl.near_plane) plane_kept += r - b.z[i] > -m.approach.margin(std::fabs(b.pz[i]), m.edge_margin);
+  const double n = std::max(1, b.n);
   return {{"list", nl.pi.size() / n}, {"near", nl.near_pi.size() / n}, {"within_reach", within / n},
-          {"touching", touching / n}};
+          {"evaluated", evaluated / n}, {"touching", touching / n}, {"bed_near", nl.near_bi.size() / n},
+          {"bed_within_reach", bed_within / n}, {"bed_evaluated", bed_evaluated / n},
+          {"plane_near", nl.near_plane.size() / n}, {"plane_kept", plane_kept / n}};
 }
 
 json bench_scene(const Params& p, const BenchOptions& opt) {

@@ -26,8 +26,12 @@ struct BenchOptions {
 // scene of any size for the cost of settling the small one.
 nlohmann::json bench_scene(const Params& p, const BenchOptions& opt);
 
-// Pebble-pebble list entries per pebble: in the Verlet and near lists, within
-// reach of the contact law this step (contact_margin), and touching.
+// Contact entries per pebble: pebble pairs in the Verlet and near lists,
+// within reach of the contact law this step (contact_margin), passing the
+// approach filter and touching; roughness spheres and the plane likewise.
 nlohmann::json pair_counts(const Model& m, const State& s);
+
+// Heap bytes held by the run's state (every array the step reads or writes).
+double state_bytes(const State& s);
 
 }  // namespace bedload

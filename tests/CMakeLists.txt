@@ -133,3 +133,6 @@ set_tests_properties(Make.OrderOnAMachineWithoutThePackages PROPERTIES LABELS pi
 add_test(NAME Fits.RecordedSummariesCarryTheEnginesPhysics COMMAND sh -c
   "stamp=$($<TARGET_FILE:bedload> --version | sed -E 's/.*physics ([0-9a-f]+).*/\\1/'); n=0; bad=0; for f in ${CMAKE_SOURCE_DIR}/reference_data/summaries/*/*.summary.json; do n=$((n+1)); grep -q \"\\\"physics\\\": \\\"$stamp\\\"\" $f || bad=$((bad+1)); done; echo \"$n recorded summaries, $bad not of physics $stamp\"; [ $n -gt 0 ] && [ $bad -eq 0 ]")
 set_tests_properties(Fits.RecordedSummariesCarryTheEnginesPhysics PROPERTIES LABELS unit)
+# make bench's roofline table: each ceiling is the counted work over its rate (tests/roofline_arithmetic.sh)
+add_test(NAME Bench.RooflineArithmetic COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/roofline_arithmetic.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(Bench.RooflineArithmetic PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "^PASS")

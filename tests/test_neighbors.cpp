@@ -4,6 +4,7 @@
 
 #include <cstring>
 
+#include "bench_scene.hpp"
 #include "scene.hpp"
 #include "scene_builder.hpp"
 
@@ -137,4 +138,30 @@ TEST(Neighbors, NearListsCatchTheHalfStepBeforeAFastContact) {
     touched += s.acc.pair_damping_work > 0 && s.acc.bed_damping_work > 0;
   }
   EXPECT_EQ(touched, phases) << "the approaches did not all reach contact";
+}
+
+TEST(Neighbors, ContactCountsFollowTheReachAndTheApproachFilter) {
+  // The counts make bench's roofline multiplies each contact's work by
+  // (bench_scene.cpp, pair_counts), on three pairs far from each other and
+  // from the plane: one overlapping at rest (touching, evaluated); one a
+  // gap g apart sliding past each other at +-u (within the reach of their
+  // speeds, 0.505 dt 2u, but with no normal approach: dropped by the
+  // approach filter); one the same gap apart closing at 2u (evaluated).
+  const Model m = test::model_of(test::vacuum_params({{"time.dt", 1e-5}}));
+  ASSERT_GT(m.approach.per_speed, 0.0);  // the filter is on (edge correction)
+  const double r = m.p.radius, u = 0.1, dt = m.p.dt;
+  const double gap = 0.5 * kReachPerSpeed * dt * 2 * u;  // half the reach of the speeds
+  const double z = 0.3;
+  const State s = test::custom_state(
+      m, {{0.3, 0.5, z}, {0.3 + 2 * r - 1e-3 * r, 0.5, z},
+          {0.6, 0.5, z, 0, u}, {0.6 + 2 * r + gap, 0.5, z, 0, -u},
+          {0.9, 0.5, z, u}, {0.9 + 2 * r + gap, 0.5, z, -u}});
+  const nlohmann::json c = pair_counts(m, s);
+  const double n = 6;
+  EXPECT_DOUBLE_EQ(c["list"].get<double>(), 3 / n);
+  EXPECT_DOUBLE_EQ(c["within_reach"].get<double>(), 3 / n);
+  EXPECT_DOUBLE_EQ(c["evaluated"].get<double>(), 2 / n);
+  EXPECT_DOUBLE_EQ(c["touching"].get<double>(), 1 / n);
+  EXPECT_DOUBLE_EQ(c["bed_near"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(c["plane_near"].get<double>(), 0.0);
 }
