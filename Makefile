@@ -142,11 +142,9 @@ bench: deps-bench
 	cmake -S . -B $(BENCH_BUILD) -DCMAKE_BUILD_TYPE=Release -DBEDLOAD_BUILD_BENCH=ON -DBEDLOAD_BUILD_TESTS=OFF -DBEDLOAD_NATIVE=ON
 	cmake --build $(BENCH_BUILD) -j $(JOBS)
 	@mkdir -p $(OUT)/bench
-	$(BENCH_PIN) $(BENCH_BUILD)/bench/bench_stages --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
-	  --benchmark_out=$(OUT)/bench/stages.json --benchmark_out_format=json $(BENCH_FLAGS)
-	$(BENCH_PIN) $(BENCH_BUILD)/bench/bench_limits --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
-	  --benchmark_out=$(OUT)/bench/limits.json --benchmark_out_format=json
-	python3 bench/roofline.py $(OUT)/bench/stages.json $(OUT)/bench/limits.json $(OUT)/bench
+	$(BENCH_PIN) $(BENCH_BUILD)/bench/bench_stages --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true \
+	  --benchmark_report_aggregates_only=true --benchmark_out=$(OUT)/bench/stages.json --benchmark_out_format=json $(BENCH_FLAGS)
+	python3 bench/roofline.py $(OUT)/bench/stages.json $(OUT)/bench
 	bench/run_bench.sh $(BENCH_BUILD) $(OUT)/bench $(BENCH_STEPS) $(BENCH_PASSES)
 	bench/run_scaling.sh $(BENCH_BUILD) $(OUT)/bench
 	@command -v gnuplot > /dev/null && gnuplot -e 'out="$(OUT)"' figures/bench_scaling.gp && echo "figure: $(OUT)/figures/bench_scaling.png" || true

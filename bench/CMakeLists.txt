@@ -1,6 +1,5 @@
 find_package(benchmark REQUIRED)
-add_executable(bench_stages bench_stages.cpp)
+# the stages and the core's own limits (bench_limits.cpp) in one binary, for
+# the roofline table (bench/roofline.py)
+add_executable(bench_stages bench_stages.cpp bench_limits.cpp)
 target_link_libraries(bench_stages PRIVATE bedload_engine benchmark::benchmark)
-# the core's own limits, for the roofline table (bench/roofline.py)
-add_executable(bench_limits bench_limits.cpp)
-target_link_libraries(bench_limits PRIVATE benchmark::benchmark)

@@ -1,5 +1,7 @@
-// What this core can do at best, measured in the same `make bench` as the
-// stages (bench/roofline.py divides each stage's work by these rates):
+// What this core can do at best, measured in the same run as the stages
+// (linked into bench_stages; make bench interleaves the repetitions of both
+// at random, so that a slow spell of a shared core hits both alike;
+// bench/roofline.py divides each stage's work by these rates):
 //   clock     a chain of dependent integer adds, one cycle each
 //   stream    a[i] = b[i] + s c[i] over arrays that fit L1, L2, L3 or only DRAM
 //   flops     independent vector multiply-adds (no FMA: the engine has none)
@@ -152,5 +154,3 @@ BENCHMARK(BM_Sqrt);
 BENCHMARK(BM_Div);
 BENCHMARK(BM_ScatterAdd);
 BENCHMARK(BM_GatherLoad);
-
-BENCHMARK_MAIN();

@@ -1,14 +1,14 @@
 #!/usr/bin/env python3
 """Each stage of a step against the limits of the core it ran on (make bench).
 
-    bench/roofline.py STAGES_JSON LIMITS_JSON OUT_DIR
+    bench/roofline.py STAGES_JSON OUT_DIR
 
-STAGES_JSON is bench_stages' Google Benchmark output (ns per pebble-step of
-each stage, and the scene's contact counts per pebble as counters of
-BM_PairForces), LIMITS_JSON is bench_limits' (this core's clock, stream
+STAGES_JSON is bench_stages' Google Benchmark output: ns per pebble-step of
+each stage, the scene's contact counts per pebble as counters of
+BM_PairForces, and this core's limits (bench_limits.cpp: clock, stream
 bandwidth at each cache level, vector flops, square roots and divisions,
-scattered adds and indexed loads). Writes OUT_DIR/roofline.md and
-OUT_DIR/roofline.json.
+scattered adds and indexed loads), their repetitions interleaved at random in
+one run. Writes OUT_DIR/roofline.md and OUT_DIR/roofline.json.
 
 The work of each stage is counted from the source, per pebble and per
 contact entry (WORK below, each with the loop it counts), times the scene's
@@ -38,6 +38,16 @@ def getconf(name, default):
         return int(subprocess.run(["getconf", name], capture_output=True, text=True).stdout.strip()) or default
     except (OSError, ValueError):
         return default
+
+
+def cpu_name():
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                return "%s (%d cores)" % (line.split(":", 1)[1].strip(), os.cpu_count() or 0)
+    except OSError:
+        pass
+    return "unknown CPU"
 
 
 def medians(path):
@@ -109,9 +119,9 @@ STAGES = [("integration (two half kicks, drift, step sums)", "BM_Integration", i
 
 
 def main():
-    stages_path, limits_path, out = sys.argv[1:4]
-    ctx, st = medians(stages_path)
-    _, lim = medians(limits_path)
+    stages_path, out = sys.argv[1:3]
+    _, st = medians(stages_path)
+    lim = st
     rate = {"clock": lim["BM_Clock"]["cycles_per_s"], "flops": lim["BM_Flops"]["flops_per_s"],
             "sqrt": lim["BM_Sqrt"]["per_s"], "div": lim["BM_Div"]["per_s"],
             "rmw": lim["BM_ScatterAdd"]["per_s"], "loads": lim["BM_GatherLoad"]["per_s"]}
@@ -147,13 +157,14 @@ def main():
         totals.append({"sigma": s10 / 10, "pebbles": pf["pebbles"], "full_step_ns": full,
                        "stages_ns": sum_measured, "stages_at_limit_ns": sum_limit})
     clock = rate["clock"] / 1e9
+    reps = st["BM_Clock"].get("repetitions", "?")
     head = ["Stages against this core's limits (bench/roofline.py): %s; clock %.2f GHz (a chain of dependent adds);"
             " stream %s GB/s (L1 / L2 / L3 / DRAM); %.0f Gflop/s vector multiply-add; %.2f G square roots/s, "
             "%.2f G divisions/s; %.2f G scattered adds/s, %.2f G indexed loads/s. Work per pebble-step counted "
             "from the source times the scene's contact counts; memory at the bandwidth of the level the state "
-            "fits in." % (ctx.get("host_name", "?"), clock, " / ".join("%.0f" % (bw[k] / 1e9) for k in bw),
+            "fits in; medians of %s interleaved repetitions." % (cpu_name(), clock, " / ".join("%.0f" % (bw[k] / 1e9) for k in bw),
                            rate["flops"] / 1e9, rate["sqrt"] / 1e9, rate["div"] / 1e9, rate["rmw"] / 1e9,
-                           rate["loads"] / 1e9), "",
+                           rate["loads"] / 1e9, reps), "",
             "| σ | stage | ns measured | bytes | flops | sqrt + div | indexed loads + adds | ns memory | ns flops "
             "| ns divider | ns indexed | binding | measured / limit |",
             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]

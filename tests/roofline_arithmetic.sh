@@ -28,9 +28,9 @@ limits = {"benchmarks": [
     bm("BM_Div", per_s=4e9), bm("BM_ScatterAdd", per_s=12e9), bm("BM_GatherLoad", per_s=14e9),
     bm("BM_Stream/KiB:24", bytes_per_s=462e9), bm("BM_Stream/KiB:384", bytes_per_s=100e9),
     bm("BM_Stream/KiB:8192", bytes_per_s=50e9), bm("BM_Stream/KiB:786432", bytes_per_s=10e9)]}
+stages["benchmarks"] += limits["benchmarks"]  # one binary, one output
 json.dump(stages, open(d + "/stages.json", "w"))
-json.dump(limits, open(d + "/limits.json", "w"))
-subprocess.run([sys.executable, src + "/bench/roofline.py", d + "/stages.json", d + "/limits.json", d],
+subprocess.run([sys.executable, src + "/bench/roofline.py", d + "/stages.json", d],
                check=True, stdout=subprocess.DEVNULL)
 rec = {r["benchmark"]: r for r in json.load(open(d + "/roofline.json"))["stages"]}
 fail = []
