@@ -76,8 +76,9 @@ void BM_Flops(benchmark::State& st) {
       benchmark::Counter(2.0 * 64 * kChains * kLanes * st.iterations(), benchmark::Counter::kIsRate);
 }
 
-// y = sqrt(x) and y = a / x over arrays that stay in L1
-void BM_Sqrt(benchmark::State& st) {
+// y = op(x) over arrays that stay in L1, vectorised: results per second
+template <class Op>
+void elementwise_rate(benchmark::State& st, Op op) {
   constexpr int n = 1024;
   std::vector<double> x(n), y(n);
   for (int i = 0; i < n; ++i) x[i] = 1.0 + i;
@@ -85,27 +86,14 @@ void BM_Sqrt(benchmark::State& st) {
   double* __restrict py = y.data();
   for (auto _ : st) {
 #pragma omp simd
-    for (int i = 0; i < n; ++i) py[i] = std::sqrt(px[i]);
+    for (int i = 0; i < n; ++i) py[i] = op(px[i]);
     benchmark::DoNotOptimize(py);
     benchmark::ClobberMemory();
   }
   st.counters["per_s"] = benchmark::Counter(double(n) * st.iterations(), benchmark::Counter::kIsRate);
 }
-
-void BM_Div(benchmark::State& st) {
-  constexpr int n = 1024;
-  std::vector<double> x(n), y(n);
-  for (int i = 0; i < n; ++i) x[i] = 1.0 + i;
-  const double* __restrict px = x.data();
-  double* __restrict py = y.data();
-  for (auto _ : st) {
-#pragma omp simd
-    for (int i = 0; i < n; ++i) py[i] = 3.0 / px[i];
-    benchmark::DoNotOptimize(py);
-    benchmark::ClobberMemory();
-  }
-  st.counters["per_s"] = benchmark::Counter(double(n) * st.iterations(), benchmark::Counter::kIsRate);
-}
+void BM_Sqrt(benchmark::State& st) { elementwise_rate(st, [](double x) { return std::sqrt(x); }); }
+void BM_Div(benchmark::State& st) { elementwise_rate(st, [](double x) { return 3.0 / x; }); }
 
 // x[idx[k]] += v[k] for 4096 random indices into 1024 doubles: each add is a
 // load, an add and a store at an address known only at run time
