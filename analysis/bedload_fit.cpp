@@ -224,17 +224,17 @@ int longterm_command(const std::vector<std::string>& a, RockArg rock_arg, const 
   auto mm = [](const json& route) { return route.value("mean_mm_per_yr", std::nan("")); };
   // the 68 % interval of the draws (a heavy tail of the law's draws makes their standard
   // deviation a poor summary; it is in the JSON)
-  auto bound = [](const json& route, int k) {
-    return route.contains("interval_68_m_per_yr") ? 1e3 * route["interval_68_m_per_yr"][k].get<double>() : std::nan("");
+  auto bound_mm = [](const json& route, int end) {
+    return route.contains("interval_68_m_per_yr") ? 1e3 * route["interval_68_m_per_yr"][end].get<double>()
+                                                  : std::nan("");
   };
-  auto lo = [&](const json& route) { return bound(route, 0); };
-  auto hi = [&](const json& route) { return bound(route, 1); };
   char line[512];
   std::snprintf(line, sizeof line,
                 "bedload-fit longterm: mean incision %.3g mm/yr (Eq. 25 law; 68 %% of draws in %.3g-%.3g), "
                 "%.3g mm/yr (run grid; %.3g-%.3g); linear cover %.3g, exponential cover %.3g mm/yr; "
                 "%.0f %% of the time below the threshold\n",
-                mm(j["law"]), lo(j["law"]), hi(j["law"]), mm(j["grid"]), lo(j["grid"]), hi(j["grid"]),
+                mm(j["law"]), bound_mm(j["law"], 0), bound_mm(j["law"], 1), mm(j["grid"]), bound_mm(j["grid"], 0),
+                bound_mm(j["grid"], 1),
                 j["cover_models"].contains("linear") ? mm(j["cover_models"]["linear"]) : std::nan(""),
                 j["cover_models"].contains("exponential") ? mm(j["cover_models"]["exponential"]) : std::nan(""),
                 100 * j["time_below_threshold_fraction"].get<double>());

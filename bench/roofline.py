@@ -56,7 +56,7 @@ def medians(path):
     for b in data["benchmarks"]:
         if b.get("aggregate_name") == "median":
             out[b["run_name"]] = b
-    return data.get("context", {}), out
+    return out
 
 
 # Work per pebble-step of each stage: (bytes, flops, sqrt, div, indexed loads, scattered adds),
@@ -120,12 +120,11 @@ STAGES = [("integration (two half kicks, drift, step sums)", "BM_Integration", i
 
 def main():
     stages_path, out = sys.argv[1:3]
-    _, st = medians(stages_path)
-    lim = st
-    rate = {"clock": lim["BM_Clock"]["cycles_per_s"], "flops": lim["BM_Flops"]["flops_per_s"],
-            "sqrt": lim["BM_Sqrt"]["per_s"], "div": lim["BM_Div"]["per_s"],
-            "rmw": lim["BM_ScatterAdd"]["per_s"], "loads": lim["BM_GatherLoad"]["per_s"]}
-    bw = {k: lim["BM_Stream/KiB:%d" % kib]["bytes_per_s"] for k, kib in
+    st = medians(stages_path)  # the stages and the limits (one binary)
+    rate = {"clock": st["BM_Clock"]["cycles_per_s"], "flops": st["BM_Flops"]["flops_per_s"],
+            "sqrt": st["BM_Sqrt"]["per_s"], "div": st["BM_Div"]["per_s"],
+            "rmw": st["BM_ScatterAdd"]["per_s"], "loads": st["BM_GatherLoad"]["per_s"]}
+    bw = {k: st["BM_Stream/KiB:%d" % kib]["bytes_per_s"] for k, kib in
           (("L1", 24), ("L2", 384), ("L3", 8192), ("DRAM", 786432))}
     cache = {"L1": getconf("LEVEL1_DCACHE_SIZE", 32 << 10), "L2": getconf("LEVEL2_CACHE_SIZE", 1 << 20),
              "L3": getconf("LEVEL3_CACHE_SIZE", 32 << 20)}

@@ -72,7 +72,6 @@ $(OUT)/roughness/fits.json: study-roughness_chi study-roughness_hb $(OUT)/paper/
 	$(FIT) $(OUT)/roughness_chi/runs $(OUT)/roughness_hb/runs --theta-c-from $(OUT)/paper/fits.json \
 	  --out $@ --tables $(OUT)/roughness/tables --keep-going
 
-# one figure script, drawn as PNG and as PDF
 # figures/NAME.gp as PNG and PDF: $(call draw_figure,NAME[,; more gnuplot assignments])
 define draw_figure
 	$(GNUPLOT) -e "out='$(OUT)'$(2)" figures/$(1).gp

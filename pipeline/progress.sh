@@ -5,17 +5,17 @@
 #                                                 runs of those studies done now, the studies)
 #        progress.sh OUT --stop                  (a make that plans no runs: no progress lines)
 #        progress.sh OUT                         (after each run: one line; nothing without OUT/.progress)
-out=${1:?usage: progress.sh OUT [--start TOTAL]}
-# a run is done when its summary is newer than its manifest (as make decides)
-# (of the studies named, OUT/STUDY/runs)
+out=${1:?usage: progress.sh OUT [--start TOTAL STUDY... | --stop]}
+# runs done in the studies named (OUT/STUDY/runs): a run is done when its
+# summary is newer than its manifest (as make decides)
 count_done() {
   n=0
   for study in $studies; do
-  for m in "$out/$study"/runs/p*[0-9].json; do
-    [ -e "$m" ] || continue
-    s=${m%.json}.summary.json
-    [ "$s" -nt "$m" ] && n=$((n + 1))
-  done
+    for m in "$out/$study"/runs/p*[0-9].json; do
+      [ -e "$m" ] || continue
+      s=${m%.json}.summary.json
+      [ "$s" -nt "$m" ] && n=$((n + 1))
+    done
   done
   echo $n
 }

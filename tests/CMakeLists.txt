@@ -120,11 +120,11 @@ set_tests_properties(Browser.BrokenPageIsRefused PROPERTIES LABELS browser
                      PASS_REGULAR_EXPRESSION "console error: an error on purpose.*image truncated does not decode"
                      ENVIRONMENT "NODE_PATH=${CMAKE_CURRENT_SOURCE_DIR}/browser/node_modules")
 
-# the Makefile's order on a machine without the packages (shimmed apt-get, cmake, ctest):
-# nothing configures before the install ends, goals given together run one after another
 # the progress line counts the runs of the studies its make plans (tests/progress_count.sh)
 add_test(NAME Pipeline.ProgressCountsThePlannedStudiesOnly COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/progress_count.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(Pipeline.ProgressCountsThePlannedStudiesOnly PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "PASS")
+# the Makefile's order on a machine without the packages (shimmed apt-get, cmake, ctest):
+# nothing configures before the install ends, goals given together run one after another
 add_test(NAME Make.OrderOnAMachineWithoutThePackages COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/make_order.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(Make.OrderOnAMachineWithoutThePackages PROPERTIES LABELS pipeline TIMEOUT 300 PASS_REGULAR_EXPRESSION "PASS")
 
