@@ -73,7 +73,7 @@ find_package(GSL REQUIRED)
 add_custom_target(bedload_version
   COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/version.hpp
           -DVERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
-  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/version.hpp)
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/version.hpp ${CMAKE_BINARY_DIR}/generated/fingerprints.hpp)
 
 add_subdirectory(engine)
 add_subdirectory(analysis)
@@ -82,6 +82,5 @@ if(BEDLOAD_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(BEDLOAD_BUILD_BENCH)
-  add_subdirectory(bench)
-endif()
+# the settled scenes of `bedload bench` always; the micro-benchmarks with BEDLOAD_BUILD_BENCH
+add_subdirectory(bench)

@@ -128,9 +128,9 @@ test-sanitize:
 	cd $(ASAN_BUILD) && $(CTEST) -j $(JOBS) -L 'unit|physics|fuzz'
 
 regen-determinism: build
-	BEDLOAD_WRITE_FINGERPRINT=$(CURDIR)/tests/reference/determinism.txt \
+	BEDLOAD_WRITE_FINGERPRINT=$(CURDIR)/reference_data/physics_fingerprints.txt \
 	  $(BUILD)/tests/test_scene_run --gtest_filter='Determinism.*' || true
-	@echo "new fingerprints: $$(tr "\n" " " < tests/reference/determinism.txt)(review and commit)"
+	@echo "new fingerprints: $$(tr "\n" " " < reference_data/physics_fingerprints.txt)(review and commit)"
 
 # Speed: Google Benchmark stages, then both engines on the same settled scenes.
 # Installs Google Benchmark and LAMMPS on demand (never in make test).

@@ -4,7 +4,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "atomic_file.hpp"
+#include "core/atomic_file.hpp"
 #include "check.hpp"
 #include "summaries.hpp"
 

@@ -3,7 +3,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "atomic_file.hpp"
+#include "core/atomic_file.hpp"
 #include "ensemble.hpp"
 
 using nlohmann::json;

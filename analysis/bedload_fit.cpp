@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "atomic_file.hpp"
+#include "core/atomic_file.hpp"
 #include "analyze.hpp"
 #include "longterm.hpp"
-#include "output_h5.hpp"
+#include "io/output_h5.hpp"
 #include "convergence.hpp"
 #include "regress.hpp"
 #include "version.hpp"

@@ -3,7 +3,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "atomic_file.hpp"
+#include "core/atomic_file.hpp"
 #include "markdown_html.hpp"
 
 int main(int argc, char** argv) {

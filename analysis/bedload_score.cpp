@@ -7,7 +7,7 @@
 #include <map>
 #include <sstream>
 
-#include "atomic_file.hpp"
+#include "core/atomic_file.hpp"
 #include "score.hpp"
 
 using nlohmann::json;

@@ -1,7 +1,7 @@
 // Markdown -> self-contained HTML (see markdown_html.hpp).
 #include "markdown_html.hpp"
 
-#include "atomic_file.hpp"
+#include "core/atomic_file.hpp"
 
 #include <fstream>
 #include <sstream>

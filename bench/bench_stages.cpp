@@ -7,12 +7,17 @@
 #include <memory>
 
 #include "bench_scene.hpp"
-#include "manifest.hpp"
-#include "momentum_balance.hpp"
-#include "neighbors.hpp"
-#include "observables.hpp"
-#include "scene.hpp"
-#include "step.hpp"
+#include "setup/manifest.hpp"
+#include "physics/body_forces.hpp"
+#include "physics/contacts.hpp"
+#include "physics/fluid_models/fluid_model.hpp"
+#include "physics/fluid_models/momentum_balance.hpp"
+#include "physics/integrate.hpp"
+#include "physics/solid_fraction.hpp"
+#include "physics/neighbors.hpp"
+#include "run/observables.hpp"
+#include "setup/scene.hpp"
+#include "physics/step.hpp"
 
 using namespace bedload;
 
@@ -92,7 +97,7 @@ void BM_FluidAndPlane(benchmark::State& st) { run_stage(st, body_forces); }
 // the two-region rule's exact update of phi and its mask (whole runs skip most)
 void BM_SolidFraction(benchmark::State& st) {
   Model two_region = settled(st.range(0) / 10.0).m;
-  two_region.p.feedback = Feedback::TwoRegion;
+  two_region.p.fluid_model = find_fluid_model("two_region");
   run_stage_under(st, two_region, compute_solid_fraction);
 }
 // the momentum balance's share of a step: the drag deposits (every 1e-4 s) and the

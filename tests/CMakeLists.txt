@@ -15,6 +15,7 @@ bedload_test(test_momentum_balance physics test_momentum_balance.cpp)
 bedload_test(test_friction_periodic physics test_friction_periodic.cpp)
 bedload_test(test_scene_run physics test_scene_run.cpp)
 bedload_test(test_neighbors physics test_neighbors.cpp)
+target_link_libraries(test_neighbors PRIVATE bedload_bench_scene)  # pair_counts
 bedload_test(test_simd unit test_simd.cpp)
 # the same for the AVX-512 kernel's helpers (the portable build above skips them), where this CPU has AVX-512
 if(BEDLOAD_KERNELS)

@@ -4,10 +4,10 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "manifest.hpp"
-#include "neighbors.hpp"
-#include "observables.hpp"
-#include "step.hpp"
+#include "setup/manifest.hpp"
+#include "physics/neighbors.hpp"
+#include "run/observables.hpp"
+#include "physics/step.hpp"
 
 namespace bedload::test {
 

@@ -7,8 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "scene.hpp"
+#include "setup/scene.hpp"
 #include "scene_builder.hpp"
+#include "physics/body_forces.hpp"
+#include "physics/contacts.hpp"
 
 using namespace bedload;
 using namespace bedload::test;

@@ -7,7 +7,7 @@
 #include "analyze.hpp"
 #include "ensemble.hpp"
 #include "laws.hpp"
-#include "scene.hpp"  // bedload::Rng, a portable generator
+#include "setup/scene.hpp"  // bedload::Rng, a portable generator
 
 using laws::Points;
 

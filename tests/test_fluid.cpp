@@ -6,8 +6,10 @@
 #include <cstring>
 #include <limits>
 
-#include "scene.hpp"
+#include "setup/scene.hpp"
 #include "scene_builder.hpp"
+#include "physics/body_forces.hpp"
+#include "physics/solid_fraction.hpp"
 
 using namespace bedload;
 using namespace bedload::test;

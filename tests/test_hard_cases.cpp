@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "run.hpp"
-#include "scene.hpp"
+#include "run/run.hpp"
+#include "setup/scene.hpp"
 #include "scene_builder.hpp"
 
 using namespace bedload;

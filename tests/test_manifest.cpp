@@ -8,8 +8,8 @@
 #include <set>
 #include <sstream>
 
-#include "manifest.hpp"
-#include "study.hpp"
+#include "setup/manifest.hpp"
+#include "setup/study.hpp"
 
 using namespace bedload;
 using nlohmann::json;
@@ -132,7 +132,7 @@ TEST(Manifest, EveryKeyButTheFidelityPresetSetsAParamsField) {
     switch (k.type) {
       case KeyType::Boolean: v = !def.get<bool>(); break;
       case KeyType::Choice: {
-        std::stringstream ss(k.choices);
+        std::stringstream ss(choices_of(k));
         for (std::string c; std::getline(ss, c, '|');)
           if (c != def.get<std::string>()) { v = c; break; }
         break;
@@ -215,7 +215,7 @@ TEST(Docs, TheDefaultsTheDocsNameAreTheKeyTables) {
     for (std::sregex_iterator it(text.begin(), text.end(), choice_then_default), end; it != end; ++it) {
       const std::string value = (*it)[1];
       for (const KeySpec& k : manifest_keys()) {
-        if (k.type != KeyType::Choice || ("|" + std::string(k.choices) + "|").find("|" + value + "|") == std::string::npos)
+        if (k.type != KeyType::Choice || ("|" + choices_of(k) + "|").find("|" + value + "|") == std::string::npos)
           continue;
         ++checked;
         EXPECT_EQ(json::parse(k.fallback).get<std::string>(), value)

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <random>
 
-#include "momentum_balance.hpp"
-#include "run.hpp"
+#include "physics/fluid_models/momentum_balance.hpp"
+#include "run/run.hpp"
 #include "scene_builder.hpp"
 
 using namespace bedload;

@@ -5,7 +5,7 @@
 #include <cstring>
 
 #include "bench_scene.hpp"
-#include "scene.hpp"
+#include "setup/scene.hpp"
 #include "scene_builder.hpp"
 
 using namespace bedload;

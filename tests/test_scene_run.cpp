@@ -10,8 +10,10 @@
 #include <cstring>
 #include <fstream>
 
-#include "run.hpp"
-#include "scene.hpp"
+#include "run/reference_scenes.hpp"
+#include "run/run.hpp"
+#include "setup/physics_stamp.hpp"
+#include "setup/scene.hpp"
 #include "scene_builder.hpp"
 
 using namespace bedload;
@@ -24,23 +26,7 @@ Params params_of(const json& in) {
 }
 double periodic_dist(double dx, double l) { return dx - l * std::round(dx / l); }
 
-std::uint64_t hash_state(const State& s) {
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the bytes of the state
-  auto mix = [&](const std::vector<double>& v) {
-    for (double x : v) {
-      std::uint64_t b;
-      std::memcpy(&b, &x, sizeof b);
-      for (int k = 0; k < 8; ++k) {
-        h ^= (b >> (8 * k)) & 0xff;
-        h *= 1099511628211ull;
-      }
-    }
-  };
-  for (auto* v : {&s.peb.x, &s.peb.y, &s.peb.z, &s.peb.vx, &s.peb.vy, &s.peb.vz, &s.peb.wx,
-                  &s.peb.wy, &s.peb.wz, &s.column.u})  // (the fluid column is empty under the two-region rule)
-    mix(*v);
-  return h;
-}
+std::uint64_t hash_state(const State& s) { return state_fingerprint(s); }
 }  // namespace
 
 TEST(Scene, RoughnessPlacementHitsChiWithoutOverlaps) {
@@ -177,37 +163,49 @@ TEST(Stability, DenseStaticBedNeverGainsEnergy) {
 }
 
 TEST(Determinism, SameManifestAndSeedGiveTheSameBits) {
-  // 50 pebbles in a 0.4 m x 0.4 m box (sigma = 2.45, three lattice layers)
-  // falling onto the roughness and each other, in the flow: every kind of
-  // contact, the feedback and the drag take part; once for every feedback of
-  // the flow (the default momentum balance and the paper's two-region rule)
-  std::map<std::string, std::uint64_t> stored;
-  {
-    std::ifstream ref(BEDLOAD_SOURCE_DIR "/tests/reference/determinism.txt");
-    std::string name, hex;
-    while (ref >> name >> hex) stored[name] = std::stoull(hex, nullptr, 16);
-  }
-  std::ostringstream fresh;
-  for (const char* feedback : {"momentum_balance", "two_region"}) {
-    const json in = {{"sediment", {{"count", 50}}},
-                     {"box", {{"length_x", 0.4}, {"width_y", 0.4}}},
-                     {"time", {{"dt", 1e-5}, {"duration", 0.3}, {"transient", 0.1}}},
-                     {"flow", {{"feedback", feedback}}},
-                     {"output", {{"progress", false}}}};
-    const Params p = params_of(in);
-    const RunResult a = run_simulation(p, {}), b = run_simulation(p, {});
-    ASSERT_GT(a.summary["pair_dissipation_power"]["mean"].get<double>(), 0.0);
-    ASSERT_GT(a.summary["Phi_E"]["mean"].get<double>(), 0.0);
-    const std::uint64_t ha = hash_state(a.state), hb = hash_state(b.state);
-    EXPECT_EQ(ha, hb) << feedback;
-    // against the stored fingerprint (tests/reference/determinism.txt);
-    // regenerate only on purpose: make regen-determinism
-    ASSERT_TRUE(stored.count(feedback)) << "no reference fingerprint for " << feedback;
-    EXPECT_EQ(ha, stored[feedback]) << feedback << ": state fingerprint changed: " << std::hex << ha
+  // the reference scenes (run/reference_scenes.cpp: both fluid models and the
+  // recorded campaign's keys), twice, against the stored fingerprints
+  // (reference_data/physics_fingerprints.txt, compiled into the engine's stamp);
+  // regenerate only on purpose: make regen-determinism
+  const std::string fresh = fingerprints_now(), again = fingerprints_now();
+  if (const char* out = std::getenv("BEDLOAD_WRITE_FINGERPRINT")) std::ofstream(out) << fresh;
+  EXPECT_EQ(fresh, again) << "the same manifests and seeds gave other bits";
+  auto lines = [](const std::string& text) {
+    std::map<std::string, std::string> by_name;
+    std::istringstream in(text);
+    for (std::string name, hex; in >> name >> hex;) by_name[name] = hex;
+    return by_name;
+  };
+  const auto stored = lines(stored_fingerprints()), now = lines(fresh);
+  EXPECT_EQ(now.size(), 2 * reference_scenes().size());
+  for (const auto& [name, hex] : now) {
+    ASSERT_TRUE(stored.count(name)) << "no reference fingerprint for " << name;
+    EXPECT_EQ(hex, stored.at(name)) << name << ": fingerprint changed"
                                     << " (an intended physics change? make regen-determinism)";
-    fresh << feedback << " " << std::hex << ha << "\n";
   }
-  if (const char* out = std::getenv("BEDLOAD_WRITE_FINGERPRINT")) std::ofstream(out) << fresh.str();
+  EXPECT_EQ(stored.size(), now.size()) << "the stored file names scenes the engine no longer runs";
+}
+
+TEST(PhysicsStamp, IsTheHashOfWhatTheEngineDoes) {
+  // the stamp comes from behaviour alone: recomputed from the fingerprints
+  // the engine gives now, it is the engine's; so a rewrite that keeps every
+  // bit keeps the stamp (no source text enters it)
+  EXPECT_EQ(physics_stamp_of(fingerprints_now(), physics_keys_text()), physics_stamp());
+  EXPECT_EQ(physics_stamp().size(), 12u);
+}
+
+TEST(PhysicsStamp, MovesWithAPhysicalConstant) {
+  const std::string keys = physics_keys_text();
+  // one constant of the physics changed for the reference scenes: other bits, another stamp
+  const std::string fp = stored_fingerprints(), changed = fingerprints_now({"contact.friction=0.5"});
+  EXPECT_NE(changed, fp);
+  EXPECT_NE(physics_stamp_of(changed, keys), physics_stamp());
+  // one key's default changed, even where the reference scenes would not feel it
+  std::string other_keys = keys;
+  const size_t at = other_keys.find("output.cover_threshold=0.1\n");
+  ASSERT_NE(at, std::string::npos) << keys;
+  other_keys.replace(at, std::string("output.cover_threshold=0.1").size(), "output.cover_threshold=0.2");
+  EXPECT_NE(physics_stamp_of(fp, other_keys), physics_stamp());
 }
 
 TEST(Determinism, AdvanceEqualsSteppingOneStepAtATime) {

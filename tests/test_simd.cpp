@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "simd.hpp"
+#include "physics/simd.hpp"
 
 namespace {
 

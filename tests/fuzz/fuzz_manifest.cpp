@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "manifest.hpp"
-#include "study.hpp"
+#include "setup/manifest.hpp"
+#include "setup/study.hpp"
 
 using namespace bedload;
 using nlohmann::json;

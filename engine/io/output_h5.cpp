@@ -1,0 +1,337 @@
+// HDF5 through its C API, with small RAII handles.
+#include "io/output_h5.hpp"
+
+#include <hdf5.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <stdexcept>
+#include <vector>
+
+namespace bedload {
+
+using nlohmann::json;
+
+namespace {
+
+struct Handle {
+  hid_t id;
+  herr_t (*close)(hid_t);
+  Handle(hid_t i, herr_t (*c)(hid_t), const std::string& what) : id(i), close(c) {
+    if (id < 0) throw std::runtime_error("HDF5: cannot create " + what);
+  }
+  ~Handle() { if (id >= 0) close(id); }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  Handle(Handle&& o) noexcept : id(o.id), close(o.close) { o.id = -1; }
+  operator hid_t() const { return id; }
+};
+
+// HDF5 stamps every object with its creation time unless told not to; a file
+// must be a function of the manifest, the seed and the build only
+Handle untimed(hid_t list_class) {
+  Handle p(H5Pcreate(list_class), H5Pclose, "property list");
+  if (H5Pset_obj_track_times(p, 0) < 0) throw std::runtime_error("HDF5: cannot turn off object times");
+  return p;
+}
+
+Handle group(hid_t parent, const std::string& name) {
+  Handle gcpl = untimed(H5P_GROUP_CREATE);
+  return Handle(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT), H5Gclose,
+                "group " + name);
+}
+
+void check(herr_t e, const std::string& what) {
+  if (e < 0) throw std::runtime_error("HDF5: cannot write " + what);
+}
+
+void dataset(hid_t parent, const std::string& name, const std::vector<hsize_t>& dims,
+             hid_t mem_type, hid_t file_type, const void* data) {
+  Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose,
+               "dataspace " + name);
+  Handle dcpl = untimed(H5P_DATASET_CREATE);
+  Handle set(H5Dcreate2(parent, name.c_str(), file_type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
+             H5Dclose, "dataset " + name);
+  hsize_t total = 1;
+  for (auto d : dims) total *= d;
+  if (total > 0) check(H5Dwrite(set, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), name);
+}
+
+void doubles(hid_t parent, const std::string& name, const std::vector<double>& v,
+             std::vector<hsize_t> dims = {}) {
+  if (dims.empty()) dims = {v.size()};
+  dataset(parent, name, dims, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, v.data());
+}
+
+void int64s(hid_t parent, const std::string& name, const std::vector<long long>& v) {
+  dataset(parent, name, {v.size()}, H5T_NATIVE_LLONG, H5T_STD_I64LE, v.data());
+}
+
+Handle string_type(size_t n) {
+  Handle t(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
+  H5Tset_size(t, n > 0 ? n : 1);
+  H5Tset_strpad(t, H5T_STR_NULLTERM);
+  H5Tset_cset(t, H5T_CSET_UTF8);
+  return t;
+}
+
+void text(hid_t parent, const std::string& name, const std::string& s) {
+  Handle t = string_type(s.size() + 1);
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
+  Handle dcpl = untimed(H5P_DATASET_CREATE);
+  Handle set(H5Dcreate2(parent, name.c_str(), t, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
+             H5Dclose, "dataset " + name);
+  check(H5Dwrite(set, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, s.c_str()), name);
+}
+
+// a fixed-size string dataset: its bytes sit at the same place in every file
+void fixed_text(hid_t parent, const std::string& name, std::string s, size_t size) {
+  s.resize(size - 1, ' ');
+  text(parent, name, s);
+}
+
+void attr_string(hid_t obj, const std::string& name, const std::string& s) {
+  Handle t = string_type(s.size() + 1);
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
+  Handle a(H5Acreate2(obj, name.c_str(), t, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+           "attribute " + name);
+  check(H5Awrite(a, t, s.c_str()), name);
+}
+
+void attr_doubles(hid_t obj, const std::string& name, const std::vector<double>& v) {
+  hsize_t n = v.size();
+  Handle space(n == 1 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, nullptr), H5Sclose,
+               "attribute space");
+  Handle a(H5Acreate2(obj, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT),
+           H5Aclose, "attribute " + name);
+  check(H5Awrite(a, H5T_NATIVE_DOUBLE, v.data()), name);
+}
+
+void attr_ints(hid_t obj, const std::string& name, const std::vector<int>& v) {
+  hsize_t n = v.size();
+  Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose, "attribute space");
+  Handle a(H5Acreate2(obj, name.c_str(), H5T_STD_I32LE, space, H5P_DEFAULT, H5P_DEFAULT),
+           H5Aclose, "attribute " + name);
+  check(H5Awrite(a, H5T_NATIVE_INT, v.data()), name);
+}
+
+// a time series as an H5MD element: {step?, time, value} with a unit attribute
+void series(hid_t parent, const std::string& name, const std::vector<double>& t,
+            const std::vector<double>& v, const std::string& unit) {
+  Handle g = group(parent, name);
+  doubles(g, "time", t);
+  doubles(g, "value", v);
+  attr_string(g, "unit", unit);
+}
+
+void frames(hid_t parent, const std::string& name, const Snapshots& s, const std::vector<double>& v,
+            hsize_t n, const std::string& unit) {
+  Handle g = group(parent, name);
+  int64s(g, "step", s.step);
+  doubles(g, "time", s.time);
+  doubles(g, "value", v, {s.step.size(), n, 3});
+  attr_string(g, "unit", unit);
+}
+
+}  // namespace
+
+// The wall-clock fields of a summary or a provenance record, which differ
+// between two runs of the same manifest, seed and build.
+const std::vector<std::string>& timing_keys() {
+  static const std::vector<std::string> k = {"wall_s", "ns_per_particle_step", "started_utc", "finished_utc",
+                                             "resumed_from_step"};
+  return k;
+}
+
+nlohmann::json without_timing(nlohmann::json j) {
+  for (const auto& k : timing_keys()) j.erase(k);
+  if (j.contains("provenance") && j["provenance"].is_object())
+    for (const auto& k : timing_keys()) j["provenance"].erase(k);
+  return j;
+}
+
+namespace {
+
+// /provenance/timing: the wall-clock fields, each in a dataset of fixed size,
+// so that two files of the same run differ only in those datasets' bytes
+void timing_group(hid_t prov, const json& provenance, const json& summary) {
+  Handle g = group(prov, "timing");
+  fixed_text(g, "started_utc", provenance.value("started_utc", ""), 24);
+  fixed_text(g, "finished_utc", provenance.value("finished_utc", ""), 24);
+  doubles(g, "wall_s", {summary.value("wall_s", 0.0)});
+  doubles(g, "ns_per_particle_step", {summary.value("ns_per_particle_step", 0.0)});
+  int64s(g, "resumed_from_step", {provenance.value("resumed_from_step", -1LL)});
+  attr_string(g, "note", "wall-clock values: the only bytes that differ between two runs of one manifest, seed and build");
+}
+
+void write_contents(hid_t file, const RunResult& r, const OutputMeta& meta) {
+  const Params& p = r.model.p;
+  {
+    Handle h5md = group(file, "h5md");
+    attr_ints(h5md, "version", {1, 1});
+    Handle creator = group(h5md, "creator");
+    attr_string(creator, "name", "bedload");
+    attr_string(creator, "version", meta.provenance.value("version", "?"));
+    Handle author = group(h5md, "author");
+    attr_string(author, "name", meta.provenance.value("user", "unknown"));
+  }
+  {
+    Handle par = group(file, "parameters");
+    text(par, "manifest", meta.manifest_text);
+    text(par, "resolved", meta.resolved.dump(2));
+    text(par, "derived", derived_json(p, r.model.d).dump(2));
+    for (auto it = meta.resolved.begin(); it != meta.resolved.end(); ++it) {
+      if (it.value().is_number()) attr_doubles(par, it.key(), {it.value().get<double>()});
+      else if (it.value().is_boolean()) attr_doubles(par, it.key(), {it.value().get<bool>() ? 1.0 : 0.0});
+      else if (it.value().is_string()) attr_string(par, it.key(), it.value().get<std::string>());
+    }
+  }
+  {
+    Handle prov = group(file, "provenance");
+    const json untimed_prov = without_timing(meta.provenance);
+    text(prov, "json", untimed_prov.dump(2));
+    timing_group(prov, meta.provenance, r.summary);
+    for (auto it = untimed_prov.begin(); it != untimed_prov.end(); ++it)
+      attr_string(prov, it.key(), it.value().is_string() ? it.value().get<std::string>()
+                                                           : it.value().dump());
+  }
+  {
+    Handle particles = group(file, "particles");
+    Handle peb = group(particles, "pebbles");
+    {
+      Handle box = group(peb, "box");
+      attr_ints(box, "dimension", {3});
+      attr_string(box, "boundary", "periodic periodic none");
+      attr_doubles(box, "edges", {p.box_x, p.box_y, p.box_z});
+    }
+    attr_doubles(peb, "radius", {p.radius});
+    doubles(peb, "radius", std::vector<double>(static_cast<size_t>(r.state.peb.n), p.radius));  // per pebble (XDMF)
+    const hsize_t n = static_cast<hsize_t>(r.state.peb.n);
+    frames(peb, "position", r.snapshots, r.snapshots.position, n, "m");
+    frames(peb, "velocity", r.snapshots, r.snapshots.velocity, n, "m/s");
+    frames(peb, "angular_velocity", r.snapshots, r.snapshots.angular_velocity, n, "rad/s");
+    Handle bed = group(particles, "bedrock");
+    std::vector<double> pos;
+    for (int k = 0; k < r.state.bed.n; ++k)
+      pos.insert(pos.end(), {r.state.bed.x[k], r.state.bed.y[k], r.state.bed.z[k]});
+    doubles(bed, "position", pos, {static_cast<hsize_t>(r.state.bed.n), 3});
+    attr_doubles(bed, "radius", {p.radius});
+    doubles(bed, "radius", std::vector<double>(static_cast<size_t>(r.state.bed.n), p.radius));
+    attr_string(bed, "note", "fixed roughness spheres glued to the plane z = 0");
+  }
+  {
+    Handle obs = group(file, "observables");
+    const WindowSeries& w = r.recorder.series;
+    series(obs, "q_s", w.t_end, w.q_s, "kg/(m s)");
+    series(obs, "phi_e", w.t_end, w.phi_e, "W/m^2");
+    series(obs, "bed_friction_power", w.t_end, w.bed_friction, "W/m^2");
+    series(obs, "pair_dissipation_power", w.t_end, w.pair_dissipation, "W/m^2");
+    series(obs, "impact_rate", w.t_end, w.impacts, "1/(m^2 s)");
+    series(obs, "cover", w.t_end, w.cover, "-");
+    series(obs, "kinetic_energy", w.t_end, w.kinetic, "J");
+    series(obs, "max_overlap", w.t_end, w.max_overlap, "m");
+    series(obs, "max_speed", w.t_end, w.max_speed, "m/s");
+    series(obs, "drag_budget", w.t_end, w.drag_budget, "-");
+    series(obs, "bed_fluid_stress", w.t_end, w.bed_fluid_stress, "-");
+    if (!w.fluid_u.empty() && !w.t_end.empty()) {  // the momentum balance's column at each window's end
+      Handle col = group(obs, "fluid_column");
+      const hsize_t windows = w.t_end.size(), slices = w.fluid_u.size() / windows;
+      doubles(col, "time", w.t_end);
+      doubles(col, "u", w.fluid_u, {windows, slices});
+      doubles(col, "stress", w.fluid_stress, {windows, slices + 1});
+      attr_string(col, "note", "u (m/s) at the slice centres (k + 0.5) slice, stress (Pa) at the faces k slice, "
+                               "k = 0..slices, at the end of each window (rows: time)");
+    }
+    attr_doubles(obs, "window_s", {p.window});
+    attr_string(obs, "note", "each value covers the window (time - window_s, time]");
+    const Profiles& pr = r.recorder.profiles;
+    Handle prof = group(obs, "profiles");
+    const double ns = std::max(1L, pr.samples);
+    const double slab = p.box_x * p.box_y * r.model.d.slice;
+    std::vector<double> phi(pr.z.size()), vf(pr.z.size()), vp(pr.z.size());
+    for (size_t k = 0; k < pr.z.size(); ++k) {
+      phi[k] = pr.volume_sum[k] / (ns * slab);
+      vf[k] = pr.v_fluid[k] / ns;
+      vp[k] = pr.volume_sum[k] > 0 ? pr.vx_volume_sum[k] / pr.volume_sum[k] : std::nan("");
+    }
+    doubles(prof, "z", pr.z);
+    doubles(prof, "phi_mobile", phi);
+    doubles(prof, "phi_fixed", pr.phi_fixed);
+    doubles(prof, "v_fluid", vf);
+    doubles(prof, "v_pebble", vp);
+    if (!pr.fluid_u.empty()) {  // the momentum balance's fluid column
+      std::vector<double> u(pr.z.size()), drag(pr.z.size()), tau(pr.fluid_stress.size());
+      for (size_t k = 0; k < pr.z.size(); ++k) u[k] = pr.fluid_u[k] / ns, drag[k] = pr.fluid_drag[k] / ns;
+      for (size_t k = 0; k < tau.size(); ++k) tau[k] = pr.fluid_stress[k] / ns;
+      doubles(prof, "u_fluid", u);
+      doubles(prof, "fluid_stress_at_faces", tau);
+      doubles(prof, "fluid_drag", drag);
+      attr_string(prof, "fluid_note", "u_fluid (m/s) at slice centres; fluid_stress_at_faces (Pa) at z = k slice, k = 0..slices; "
+                                      "fluid_drag (N/m^3): the momentum the pebbles took from each slice");
+    }
+    attr_doubles(prof, "samples", {static_cast<double>(pr.samples)});
+    attr_string(prof, "note", "time means after the transient; v_pebble is volume-weighted, NaN where no pebble");
+  }
+  {
+    Handle sum = group(file, "summary");
+    json untimed = without_timing(r.summary);
+    untimed.erase("output_h5");  // the file's own name: a copy or a rename must not change its bytes
+    text(sum, "json", untimed.dump(2));
+    attr_string(sum, "note", "the run's summary without its wall-clock fields (those are in /provenance/timing) and its own file name");
+  }
+}
+
+}  // namespace
+
+void write_arrays_h5(const std::string& path, const std::vector<H5Array>& arrays,
+                     const std::vector<std::pair<std::string, std::string>>& attributes) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const std::string tmp = path + ".tmp." + std::to_string(getpid());
+  Handle fcpl = untimed(H5P_FILE_CREATE);
+  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
+  if (file < 0) throw std::runtime_error("cannot write " + path + ": HDF5 cannot create " + tmp);
+  try {
+    for (const auto& [name, value] : attributes) attr_string(file, name, value);
+    for (const H5Array& a : arrays) {
+      std::vector<hsize_t> dims(a.dims.begin(), a.dims.end());
+      doubles(file, a.name, a.data, dims);
+      Handle set(H5Dopen2(file, a.name.c_str(), H5P_DEFAULT), H5Dclose, "dataset " + a.name);
+      attr_string(set, "unit", a.unit);
+    }
+  } catch (const std::exception& e) {
+    H5Fclose(file);
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + path + ": " + e.what());
+  }
+  if (H5Fclose(file) < 0 || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + path);
+  }
+}
+
+void write_run_h5(const std::string& path, const RunResult& r, const OutputMeta& meta) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // we report errors ourselves
+  const std::string tmp = path + ".tmp." + std::to_string(getpid());
+  Handle fcpl = untimed(H5P_FILE_CREATE);
+  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
+  if (file < 0) throw std::runtime_error("cannot write " + path + ": HDF5 cannot create " + tmp);
+  try {
+    write_contents(file, r, meta);
+    if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error("HDF5: cannot flush " + tmp);
+  } catch (const std::exception& e) {
+    H5Fclose(file);
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + path + " (disk full or file-size limit?): " + e.what());
+  }
+  // the close writes the last metadata: a failure here is a failed write too
+  if (H5Fclose(file) < 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + path + ": HDF5 could not close " + tmp + " (disk full?)");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot rename " + tmp + " to " + path);
+  }
+}
+
+}  // namespace bedload
