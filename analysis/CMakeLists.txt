@@ -1,23 +1,23 @@
-add_library(bedload_analysis STATIC fit.cpp laws.cpp summaries.cpp analyze.cpp check.cpp convergence.cpp score.cpp ensemble.cpp markdown_html.cpp regress.cpp longterm.cpp)
+# The analysis: a library of the paper's laws, the fits, the scores and the
+# report (lib/), and the command-line tools over it (tools/), which link no
+# engine code beyond bedload_io (whole-file writes, HDF5 arrays).
+# Includes are written from this folder ("lib/laws.hpp") and from engine/ ("core/...").
+add_library(bedload_analysis STATIC lib/fit.cpp lib/laws.cpp lib/summaries.cpp lib/analyze.cpp lib/check.cpp
+            lib/convergence.cpp lib/score.cpp lib/ensemble.cpp lib/markdown_html.cpp lib/regress.cpp
+            lib/longterm.cpp)
 target_include_directories(bedload_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bedload_analysis PUBLIC bedload_io GSL::gsl nlohmann_json::nlohmann_json)
 
-add_executable(bedload-fit bedload_fit.cpp)
-target_include_directories(bedload-fit PRIVATE ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(bedload-fit PRIVATE bedload_analysis bedload_engine)
+function(bedload_tool name source)
+  add_executable(${name} tools/${source})
+  target_link_libraries(${name} PRIVATE bedload_analysis)
+endfunction()
+
+bedload_tool(bedload-fit bedload_fit.cpp)
+target_include_directories(bedload-fit PRIVATE ${CMAKE_BINARY_DIR}/generated)  # version.hpp
 add_dependencies(bedload-fit bedload_version)
-
-add_executable(bedload-check bedload_check.cpp)
-target_link_libraries(bedload-check PRIVATE bedload_analysis)
-
-add_executable(bedload-baseline bedload_baseline.cpp)
-target_link_libraries(bedload-baseline PRIVATE bedload_io nlohmann_json::nlohmann_json)
-
-add_executable(bedload-score bedload_score.cpp)
-target_link_libraries(bedload-score PRIVATE bedload_analysis)
-
-add_executable(bedload-ensemble bedload_ensemble.cpp)
-target_link_libraries(bedload-ensemble PRIVATE bedload_analysis)
-
-add_executable(bedload-html bedload_html.cpp)
-target_link_libraries(bedload-html PRIVATE bedload_analysis)
+bedload_tool(bedload-check bedload_check.cpp)
+bedload_tool(bedload-baseline bedload_baseline.cpp)
+bedload_tool(bedload-score bedload_score.cpp)
+bedload_tool(bedload-ensemble bedload_ensemble.cpp)
+bedload_tool(bedload-html bedload_html.cpp)

@@ -1,9 +1,12 @@
 # The engine in floors (engine/README.md): core <- physics, setup <- run <- io <- cli.
 # Includes are written from this folder: "core/params.hpp".
 
-# whole-file writes, shared by the engine and the analysis tools
-add_library(bedload_io STATIC core/atomic_file.cpp)
-target_include_directories(bedload_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# whole-file writes and the HDF5 primitives, shared by the engine and the
+# analysis tools (which link no other engine code)
+add_library(bedload_io STATIC core/atomic_file.cpp io/h5_file.cpp)
+target_include_directories(bedload_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(bedload_io PUBLIC ${HDF5_DEFINITIONS})
+target_link_libraries(bedload_io PUBLIC ${HDF5_C_LIBRARIES})
 
 # the time step: the stages and the fluid models (built again for each kernel, below)
 set(BEDLOAD_STEP_SOURCES

@@ -4,9 +4,9 @@
 #include <chrono>
 #include <cmath>
 
-#include "analyze.hpp"
-#include "ensemble.hpp"
-#include "laws.hpp"
+#include "lib/analyze.hpp"
+#include "lib/ensemble.hpp"
+#include "lib/laws.hpp"
 #include "setup/scene.hpp"  // bedload::Rng, a portable generator
 
 using laws::Points;

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <tuple>
 
-#include "longterm.hpp"
+#include "lib/longterm.hpp"
 
 using namespace analysis;
 using namespace analysis::longterm;

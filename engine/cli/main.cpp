@@ -23,6 +23,7 @@
 #include "cli/kernel_dispatch.hpp"
 #include "core/atomic_file.hpp"
 #include "core/isa.hpp"
+#include "core/utc_time.hpp"
 #include "io/input_h5.hpp"
 #include "io/output_h5.hpp"
 #include "io/output_xdmf.hpp"
@@ -187,12 +188,6 @@ Loaded load(const Cli& c) {
   return l;
 }
 
-std::string iso_now() {
-  char buf[32];
-  std::time_t t = std::time(nullptr);
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
-}
 
 json provenance(const Cli& c, const Params& p) {
   char host[256] = "unknown";
@@ -204,7 +199,7 @@ json provenance(const Cli& c, const Params& p) {
           {"git_describe", BEDLOAD_GIT_DESCRIBE}, {"physics", physics_stamp()},
           {"compiler", __VERSION__},     {"isa", compiled_isa()},
           {"host", host},              {"user", user ? user : "unknown"},
-          {"started_utc", iso_now()},  {"manifest_path", c.manifest},
+          {"started_utc", utc_now_iso()},  {"manifest_path", c.manifest},
           {"overrides", sets},         {"seed", p.seed}};
 }
 
@@ -318,7 +313,7 @@ int run_command(const Cli& c) {
   RunResult r = run_simulation(p, opt);
   json prov_done = prov;
   prov_done["wall_s"] = r.wall_seconds;
-  prov_done["finished_utc"] = iso_now();
+  prov_done["finished_utc"] = utc_now_iso();
   prov_done["resumed_from_step"] = r.resumed_from_step;
   json summary = r.summary;
   summary["parameters"] = l.resolved;

@@ -22,18 +22,6 @@ struct OutputMeta {
 // times are off and the summary and provenance texts leave those fields out.
 void write_run_h5(const std::string& path, const RunResult& r, const OutputMeta& meta);
 
-// A small HDF5 file of named arrays with a unit each and text attributes on
-// the root (e.g. bedload-fit's incision table); written under a temporary
-// name, then renamed.
-struct H5Array {
-  std::string name;
-  std::vector<unsigned long long> dims;
-  std::vector<double> data;
-  std::string unit;
-};
-void write_arrays_h5(const std::string& path, const std::vector<H5Array>& arrays,
-                     const std::vector<std::pair<std::string, std::string>>& attributes);
-
 // The wall-clock keys (summary and provenance) and a copy of j without them.
 const std::vector<std::string>& timing_keys();
 nlohmann::json without_timing(nlohmann::json j);

@@ -1,6 +1,8 @@
 // Text tables (see series_text.hpp).
 #include "io/series_text.hpp"
 
+#include "core/number_text.hpp"
+
 #include "core/atomic_file.hpp"
 
 #include <cmath>
@@ -15,11 +17,6 @@ namespace bedload {
 
 namespace {
 void write_atomic(const std::string& path, const std::string& text) { write_file_atomic(path, text); }
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.9g", v);
-  return std::isfinite(v) ? b : "NaN";
-}
 }  // namespace
 
 void write_series_text(const std::string& prefix, const RunResult& r, const std::string& provenance) {
@@ -28,10 +25,10 @@ void write_series_text(const std::string& prefix, const RunResult& r, const std:
                   "pair_dissipation_W_per_m2 impact_rate_per_m2_s cover kinetic_J max_overlap_m max_speed_m_per_s "
                   "drag_budget bed_fluid_stress\n";
   for (size_t i = 0; i < w.t_end.size(); ++i)
-    s += num(w.t_end[i]) + " " + num(w.q_s[i]) + " " + num(w.phi_e[i]) + " " + num(w.bed_friction[i]) + " " +
-         num(w.pair_dissipation[i]) + " " + num(w.impacts[i]) + " " + num(w.cover[i]) + " " +
-         num(w.kinetic[i]) + " " + num(w.max_overlap[i]) + " " + num(w.max_speed[i]) + " " + num(w.drag_budget[i]) +
-         " " + num(w.bed_fluid_stress[i]) + "\n";
+    s += exact_number_text(w.t_end[i]) + " " + exact_number_text(w.q_s[i]) + " " + exact_number_text(w.phi_e[i]) + " " + exact_number_text(w.bed_friction[i]) + " " +
+         exact_number_text(w.pair_dissipation[i]) + " " + exact_number_text(w.impacts[i]) + " " + exact_number_text(w.cover[i]) + " " +
+         exact_number_text(w.kinetic[i]) + " " + exact_number_text(w.max_overlap[i]) + " " + exact_number_text(w.max_speed[i]) + " " + exact_number_text(w.drag_budget[i]) +
+         " " + exact_number_text(w.bed_fluid_stress[i]) + "\n";
   write_atomic(prefix + ".series.dat", s);
 
   const Profiles& p = r.recorder.profiles;
@@ -53,8 +50,8 @@ void write_series_text(const std::string& prefix, const RunResult& r, const std:
     const double uf = column ? p.fluid_u[k] / ns : NAN;
     const double tf = column && tau_top > 0 ? 0.5 * (p.fluid_stress[k] + p.fluid_stress[k + 1]) / ns / tau_top : NAN;
     const double tg = column && tau_top > 0 ? 0.5 * (grains[k] + grains[k + 1]) / tau_top : NAN;
-    t += num(p.z[k]) + " " + num(p.volume_sum[k] / (ns * slab)) + " " + num(p.phi_fixed[k]) + " " +
-         num(p.v_fluid[k] / ns) + " " + num(vp) + " " + num(uf) + " " + num(tf) + " " + num(tg) + "\n";
+    t += exact_number_text(p.z[k]) + " " + exact_number_text(p.volume_sum[k] / (ns * slab)) + " " + exact_number_text(p.phi_fixed[k]) + " " +
+         exact_number_text(p.v_fluid[k] / ns) + " " + exact_number_text(vp) + " " + exact_number_text(uf) + " " + exact_number_text(tf) + " " + exact_number_text(tg) + "\n";
   }
   write_atomic(prefix + ".profiles.dat", t);
 }

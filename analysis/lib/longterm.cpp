@@ -1,5 +1,5 @@
 // Long-term incision (see longterm.hpp).
-#include "longterm.hpp"
+#include "lib/longterm.hpp"
 
 #include <algorithm>
 #include <cmath>

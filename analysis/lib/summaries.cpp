@@ -1,5 +1,5 @@
 // Summary reading (see summaries.hpp).
-#include "summaries.hpp"
+#include "lib/summaries.hpp"
 
 #include <algorithm>
 #include <cmath>

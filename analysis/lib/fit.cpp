@@ -1,5 +1,5 @@
 // The GSL wrapper (see fit.hpp).
-#include "fit.hpp"
+#include "lib/fit.hpp"
 
 #include <gsl/gsl_blas.h>
 #include <gsl/gsl_errno.h>

@@ -1,7 +1,7 @@
 // Seed ensembles (see ensemble.hpp).
-#include "ensemble.hpp"
+#include "lib/ensemble.hpp"
 
-#include "number_text.hpp"
+#include "core/number_text.hpp"
 
 #include <gsl/gsl_cdf.h>
 

@@ -25,8 +25,8 @@
 #include <string>
 #include <vector>
 
-#include "laws.hpp"
-#include "summaries.hpp"
+#include "lib/laws.hpp"
+#include "lib/summaries.hpp"
 
 namespace analysis::longterm {
 

@@ -1,5 +1,5 @@
 // Markdown -> self-contained HTML (see markdown_html.hpp).
-#include "markdown_html.hpp"
+#include "lib/markdown_html.hpp"
 
 #include "core/atomic_file.hpp"
 

@@ -13,16 +13,22 @@
 #include <vector>
 
 #include "core/atomic_file.hpp"
-#include "analyze.hpp"
-#include "longterm.hpp"
-#include "io/output_h5.hpp"
-#include "convergence.hpp"
-#include "regress.hpp"
+#include "core/utc_time.hpp"
+#include "tools/tool_args.hpp"
+#include "lib/analyze.hpp"
+#include "lib/longterm.hpp"
+#include "io/h5_file.hpp"
+#include "lib/convergence.hpp"
+#include "lib/regress.hpp"
 #include "version.hpp"
 
 using nlohmann::json;
 
 namespace {
+
+using namespace analysis::tools;
+
+void write_atomic(const std::string& path, const std::string& text) { bedload::write_file_atomic(path, text); }
 
 const char* kUsage = R"(bedload-fit - fit the paper's laws (Eqs. 21-27, 32-33) to run summaries
 
@@ -63,60 +69,6 @@ exit codes: 0 all fits converged; 2 bad usage or input; 3 some fit failed
 (fits.json still written; --keep-going makes that exit 0)
 )";
 
-std::string iso_now() {
-  char buf[32];
-  std::time_t t = std::time(nullptr);
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
-}
-
-void write_atomic(const std::string& path, const std::string& text) { bedload::write_file_atomic(path, text); }
-
-double number_arg(const std::vector<std::string>& a, size_t& i) {
-  if (i + 1 >= a.size()) throw std::invalid_argument(a[i] + " needs a value");
-  const std::string& v = a[++i];
-  size_t used = 0;
-  double x = 0;
-  try {
-    x = std::stod(v, &used);
-  } catch (...) {
-    used = 0;
-  }
-  if (used != v.size() || !std::isfinite(x)) throw std::invalid_argument(a[i - 1] + ": '" + v + "' is not a number");
-  return x;
-}
-
-// "A,B" -> two numbers
-std::pair<double, double> pair_arg(const std::vector<std::string>& a, size_t& i) {
-  if (i + 1 >= a.size()) throw std::invalid_argument(a[i] + " needs A,B");
-  const std::string v = a[++i];
-  const auto comma = v.find(',');
-  try {
-    if (comma == std::string::npos) throw std::invalid_argument("");
-    size_t u1 = 0, u2 = 0;
-    const double x = std::stod(v.substr(0, comma), &u1), y = std::stod(v.substr(comma + 1), &u2);
-    if (u1 != comma || u2 != v.size() - comma - 1) throw std::invalid_argument("");
-    return {x, y};
-  } catch (...) {
-    throw std::invalid_argument(a[i - 1] + ": expected two numbers A,B, got '" + v + "'");
-  }
-}
-
-// "FROM:TO:STEP" -> the grid
-std::vector<double> range_arg(const std::vector<std::string>& a, size_t& i) {
-  if (i + 1 >= a.size()) throw std::invalid_argument(a[i] + " needs FROM:TO:STEP");
-  const std::string v = a[++i];
-  double x[3];
-  std::stringstream ss(v);
-  std::string part;
-  int k = 0;
-  while (k < 3 && std::getline(ss, part, ':')) x[k++] = std::strtod(part.c_str(), nullptr);
-  if (k != 3 || !(x[2] > 0) || !(x[1] >= x[0]) || (x[1] - x[0]) / x[2] > 1e5)
-    throw std::invalid_argument(a[i - 1] + ": expected FROM:TO:STEP with STEP > 0 and TO >= FROM, got '" + v + "'");
-  std::vector<double> g;
-  for (int n = 0; x[0] + n * x[2] <= x[1] + 1e-9 * x[2]; ++n) g.push_back(x[0] + n * x[2]);
-  return g;
-}
 
 template <class RockArg>
 int longterm_command(const std::vector<std::string>& a, RockArg rock_arg, const laws::Rock& rock) {
@@ -132,7 +84,7 @@ int longterm_command(const std::vector<std::string>& a, RockArg rock_arg, const 
   std::vector<double> sigma_grid = range_arg({"--sigma", "0.1:4:0.1"}, first);
   for (size_t i = 1; i < a.size(); ++i) {
     if (rock_arg(i)) continue;
-    if (a[i] == "--conditions" && i + 1 < a.size()) conditions_path = a[++i];
+    if (a[i] == "--conditions") conditions_path = value_arg(a, i);
     else if (a[i] == "--theta-lognormal") std::tie(par.theta_median, par.theta_gsd) = pair_arg(a, i), parametric = true;
     else if (a[i] == "--sigma" && a[0] == "longterm") par.sigma_kind = lt::Parametric::Sigma::Fixed, par.sigma_value = number_arg(a, i);
     else if (a[i] == "--sigma-lognormal") par.sigma_kind = lt::Parametric::Sigma::Lognormal, std::tie(par.sigma_median, par.sigma_gsd) = pair_arg(a, i);
@@ -141,13 +93,13 @@ int longterm_command(const std::vector<std::string>& a, RockArg rock_arg, const 
     else if (a[i] == "--draws") opt.draws = static_cast<int>(number_arg(a, i));
     else if (a[i] == "--seed") opt.seed = static_cast<std::uint64_t>(number_arg(a, i));
     else if (a[i] == "--exp-cover-phi") opt.exp_cover_phi = number_arg(a, i);
-    else if (a[i] == "--out" && i + 1 < a.size()) out_path = a[++i];
-    else if (a[i] == "--table" && i + 1 < a.size()) table_path = a[++i];
+    else if (a[i] == "--out") out_path = value_arg(a, i);
+    else if (a[i] == "--table") table_path = value_arg(a, i);
     else if (a[i] == "--theta" && a[0] == "incision-table") theta_grid = range_arg(a, i);
     else if (a[i] == "--sigma" && a[0] == "incision-table") sigma_grid = range_arg(a, i);
-    else if (a[i] == "--csv" && i + 1 < a.size()) csv_path = a[++i];
-    else if (a[i] == "--h5" && i + 1 < a.size()) h5_path = a[++i];
-    else if (!a[i].empty() && a[i][0] == '-') throw std::invalid_argument("unknown option " + a[i]);
+    else if (a[i] == "--csv") csv_path = value_arg(a, i);
+    else if (a[i] == "--h5") h5_path = value_arg(a, i);
+    else if (is_option(a[i])) throw std::invalid_argument("unknown option " + a[i]);
     else inputs.push_back(a[i]);
   }
   opt.rock = rock;  // as the rock options set it
@@ -300,12 +252,7 @@ int main(int argc, char** argv) {
         if (a[i] == "--rtol") rtol = number_arg(a, i);
         else throw std::invalid_argument("unknown option " + a[i]);
       }
-      auto load = [](const std::string& path) {
-        std::ifstream in(path);
-        if (!in) throw std::invalid_argument(path + ": cannot open");
-        return json::parse(in);
-      };
-      const auto r = analysis::regress_fits(load(a[1]), load(a[2]), rtol);
+      const auto r = analysis::regress_fits(read_json_file(a[1]), read_json_file(a[2]), rtol);
       for (const auto& p : r.problems) std::cerr << "bedload-fit regress: " << p << "\n";
       std::cerr << "bedload-fit regress: " << r.compared << " values compared, " << r.problems.size()
                 << " differ beyond rtol " << rtol << " (" << a[2] << " against " << a[1] << ")\n";
@@ -316,12 +263,12 @@ int main(int argc, char** argv) {
       double ref = std::nan("");
       std::vector<std::string> in, tied;
       for (size_t i = 1; i < a.size(); ++i) {
-        if (a[i] == "--knob" && i + 1 < a.size()) knob = a[++i];
-        else if (a[i] == "--tied" && i + 1 < a.size()) tied.push_back(a[++i]);
+        if (a[i] == "--knob") knob = value_arg(a, i);
+        else if (a[i] == "--tied") tied.push_back(value_arg(a, i));
         else if (a[i] == "--reference") ref = number_arg(a, i);
-        else if (a[i] == "--out" && i + 1 < a.size()) out = a[++i];
-        else if (a[i] == "--table" && i + 1 < a.size()) table_path = a[++i];
-        else if (!a[i].empty() && a[i][0] == '-') throw std::invalid_argument("unknown option " + a[i]);
+        else if (a[i] == "--out") out = value_arg(a, i);
+        else if (a[i] == "--table") table_path = value_arg(a, i);
+        else if (is_option(a[i])) throw std::invalid_argument("unknown option " + a[i]);
         else in.push_back(a[i]);
       }
       if (knob.empty() || std::isnan(ref) || in.empty())
@@ -340,14 +287,11 @@ int main(int argc, char** argv) {
     std::vector<std::string> inputs;
     for (size_t i = 0; i < a.size(); ++i) {
       if (rock_arg(i)) continue;
-      if (a[i] == "--out") { if (i + 1 >= a.size()) throw std::invalid_argument("--out needs a value"); out_path = a[++i]; }
-      else if (a[i] == "--tables") { if (i + 1 >= a.size()) throw std::invalid_argument("--tables needs a value"); tables_dir = a[++i]; }
+      if (a[i] == "--out") out_path = value_arg(a, i);
+      else if (a[i] == "--tables") tables_dir = value_arg(a, i);
       else if (a[i] == "--theta-c") opt.theta_c = number_arg(a, i);
       else if (a[i] == "--theta-c-from") {
-        if (i + 1 >= a.size()) throw std::invalid_argument("--theta-c-from needs a fits.json");
-        std::ifstream in(a[++i]);
-        if (!in) throw std::invalid_argument(a[i] + ": cannot open");
-        const json f = json::parse(in);
+        const json f = read_json_file(value_arg(a, i));
         for (const auto& fam : f.at("families"))
           if (fam.contains("theta_c")) { opt.theta_c = fam["theta_c"]["value"].get<double>(); break; }
         if (!opt.theta_c) throw std::invalid_argument(a[i] + ": holds no theta_c");
@@ -355,7 +299,7 @@ int main(int argc, char** argv) {
       else if (a[i] == "--tail-sigma-min") opt.tail_sigma_min = number_arg(a, i);
       else if (a[i] == "--exp-cover-phi") opt.exp_cover_phi = number_arg(a, i);
       else if (a[i] == "--keep-going") keep_going = true;
-      else if (!a[i].empty() && a[i][0] == '-') throw std::invalid_argument("unknown option " + a[i]);
+      else if (is_option(a[i])) throw std::invalid_argument("unknown option " + a[i]);
       else inputs.push_back(a[i]);
     }
     opt.rock = rock;
@@ -368,7 +312,7 @@ int main(int argc, char** argv) {
     char host[256] = "unknown";
     gethostname(host, sizeof host - 1);
     res.fits["provenance"] = {{"program", "bedload-fit"}, {"version", BEDLOAD_VERSION},
-                              {"git_describe", BEDLOAD_GIT_DESCRIBE}, {"created_utc", iso_now()},
+                              {"git_describe", BEDLOAD_GIT_DESCRIBE}, {"created_utc", bedload::utc_now_iso()},
                               {"host", host}};
     write_atomic(out_path, res.fits.dump(2) + "\n");
     if (!tables_dir.empty()) {

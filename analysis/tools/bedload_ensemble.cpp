@@ -4,9 +4,11 @@
 #include <sstream>
 
 #include "core/atomic_file.hpp"
-#include "ensemble.hpp"
+#include "lib/ensemble.hpp"
+#include "tools/tool_args.hpp"
 
 using nlohmann::json;
+using namespace analysis::tools;
 
 namespace {
 const char* kUsage = R"(bedload-ensemble - seed ensembles as a regression guard of the physics
@@ -26,15 +28,6 @@ compare  Welch's t-test of each guarded quantity's mean, baseline against now, a
 exit codes: 0 pass; 1 a guarded quantity differs (compare); 2 bad usage or input
 )";
 
-json read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path + ": cannot open");
-  try {
-    return json::parse(in);
-  } catch (const json::exception& e) {
-    throw std::invalid_argument(path + ": not valid JSON: " + e.what());
-  }
-}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -48,8 +41,8 @@ int main(int argc, char** argv) {
       std::string out;
       std::vector<std::string> inputs;
       for (size_t i = 1; i < a.size(); ++i) {
-        if (a[i] == "--out" && i + 1 < a.size()) out = a[++i];
-        else if (!a[i].empty() && a[i][0] == '-') throw std::invalid_argument("unknown option " + a[i]);
+        if (a[i] == "--out") out = value_arg(a, i);
+        else if (is_option(a[i])) throw std::invalid_argument("unknown option " + a[i]);
         else inputs.push_back(a[i]);
       }
       if (out.empty() || inputs.empty()) throw std::invalid_argument("fit needs summaries and --out");
@@ -71,12 +64,12 @@ int main(int argc, char** argv) {
       double alpha = 0.01;
       std::string report;
       for (size_t i = 3; i < a.size(); ++i) {
-        if (a[i] == "--alpha" && i + 1 < a.size()) alpha = std::stod(a[++i]);
-        else if (a[i] == "--report" && i + 1 < a.size()) report = a[++i];
+        if (a[i] == "--alpha") alpha = number_arg(a, i);
+        else if (a[i] == "--report") report = value_arg(a, i);
         else throw std::invalid_argument("unknown option " + a[i]);
       }
       if (!(alpha > 0 && alpha < 1)) throw std::invalid_argument("--alpha must be in (0, 1)");
-      const auto c = analysis::compare_ensembles(read_json(a[1]), read_json(a[2]), alpha);
+      const auto c = analysis::compare_ensembles(read_json_file(a[1]), read_json_file(a[2]), alpha);
       std::cout << c.markdown;
       if (!report.empty()) bedload::write_file_atomic(report, "# Seed-ensemble guard: " + a[2] + " against " + a[1] + "\n\n" + c.markdown);
       std::cerr << "bedload-ensemble: " << (c.failed ? "FAIL" : "pass") << ": " << c.failed << " of " << c.guarded

@@ -8,9 +8,11 @@
 #include <sstream>
 
 #include "core/atomic_file.hpp"
-#include "score.hpp"
+#include "lib/score.hpp"
+#include "tools/tool_args.hpp"
 
 using nlohmann::json;
+using namespace analysis::tools;
 
 int main(int argc, char** argv) {
   std::vector<std::string> a(argv + 1, argv + argc);
@@ -28,27 +30,19 @@ int main(int argc, char** argv) {
     std::vector<std::pair<std::string, std::string>> readings;
     bool strict = false;
     for (size_t i = 0; i < a.size(); ++i) {
-      auto next = [&]() -> std::string {
-        if (i + 1 >= a.size()) throw std::invalid_argument(a[i] + " needs a value");
-        return a[++i];
-      };
-      if (a[i] == "--findings") findings_path = next();
-      else if (a[i] == "--md") md = next();
-      else if (a[i] == "--dat") dat = next();
-      else if (a[i] == "--budget-md") budget_md = next();
-      else if (a[i] == "--title") title = next();
+      if (a[i] == "--findings") findings_path = value_arg(a, i);
+      else if (a[i] == "--md") md = value_arg(a, i);
+      else if (a[i] == "--dat") dat = value_arg(a, i);
+      else if (a[i] == "--budget-md") budget_md = value_arg(a, i);
+      else if (a[i] == "--title") title = value_arg(a, i);
       else if (a[i] == "--strict") strict = true;
       else {
-        const auto eq = a[i].find('=');
-        if (eq == std::string::npos || eq == 0) throw std::invalid_argument("expected NAME=RUNS_DIR, got '" + a[i] + "'");
-        readings.emplace_back(a[i].substr(0, eq), a[i].substr(eq + 1));
+        readings.push_back(assignment_arg(a[i], "NAME=RUNS_DIR"));
       }
     }
     if (findings_path.empty()) throw std::invalid_argument("--findings is required");
     if (readings.empty()) throw std::invalid_argument("no NAME=RUNS_DIR given");
-    std::ifstream fin(findings_path);
-    if (!fin) throw std::invalid_argument(findings_path + ": cannot open");
-    const json findings = json::parse(fin);
+    const json findings = read_json_file(findings_path);
     std::vector<analysis::ReadingScore> scores;
     std::vector<analysis::Table> tables;
     for (const auto& [name, dir] : readings) {

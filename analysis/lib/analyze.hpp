@@ -7,8 +7,8 @@
 #include <optional>
 #include <string>
 
-#include "laws.hpp"
-#include "summaries.hpp"
+#include "lib/laws.hpp"
+#include "lib/summaries.hpp"
 
 namespace analysis {
 

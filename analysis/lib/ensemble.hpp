@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "analyze.hpp"
-#include "summaries.hpp"
+#include "lib/analyze.hpp"
+#include "lib/summaries.hpp"
 
 namespace analysis {
 

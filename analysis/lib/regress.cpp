@@ -1,7 +1,7 @@
 // Fit regression (see regress.hpp).
-#include "regress.hpp"
+#include "lib/regress.hpp"
 
-#include "number_text.hpp"
+#include "core/number_text.hpp"
 
 #include <cmath>
 #include <map>

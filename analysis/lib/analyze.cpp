@@ -1,6 +1,8 @@
 // The analysis chain. Groups runs by roughness family (chi, h_b), then by
 // sigma (for laws in Theta) and by Theta (for laws in sigma).
-#include "analyze.hpp"
+#include "lib/analyze.hpp"
+
+#include "core/number_text.hpp"
 
 #include <map>
 
@@ -20,13 +22,8 @@ constexpr int kOnsetPoints = 4;  // transport points used by the threshold fit
 
 double round_to(double v, double q) { return std::round(v / q) * q; }
 
-std::string fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
 
-json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json json_number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 // A whitespace table with a header line gnuplot skips; blocks separated by two blank lines.
 struct DatTable {
@@ -37,7 +34,7 @@ struct DatTable {
   void block(const std::string& title) { s << "\n\n# " << title << "\nNaN NaN NaN\n"; }
   void comment(const std::string& text) { s << "# " << text << "\n"; }
   void row(const std::vector<double>& v) {
-    for (size_t i = 0; i < v.size(); ++i) s << (i ? " " : "") << (std::isfinite(v[i]) ? fmt("%.10g", v[i]) : "NaN");
+    for (size_t i = 0; i < v.size(); ++i) s << (i ? " " : "") << (std::isfinite(v[i]) ? format_number("%.10g", v[i]) : "NaN");
     s << "\n";
   }
 };
@@ -83,7 +80,7 @@ std::string family_extra(const Run& r, const std::vector<std::string>& keys) {
   std::string s;
   for (const auto& k : keys) {
     const json v = r.parameters.value(k, json());
-    s += "," + k + "=" + (v.is_number() ? fmt("%g", v.get<double>()) : v.is_string() ? v.get<std::string>() : v.dump());
+    s += "," + k + "=" + (v.is_number() ? format_number("%g", v.get<double>()) : v.is_string() ? v.get<std::string>() : v.dump());
   }
   return s;
 }
@@ -227,7 +224,7 @@ class Chain {
   }
 
   void fit_family(const Family& fam) {
-    const std::string tag = "chi=" + fmt("%g", fam.chi) + ",h_b=" + fmt("%g", fam.h_b) + fam.extra;
+    const std::string tag = "chi=" + format_number("%g", fam.chi) + ",h_b=" + format_number("%g", fam.h_b) + fam.extra;
     json fj = {{"chi", fam.chi}, {"h_b", fam.h_b}, {"runs", fam.runs.size()}};
     if (!extra_keys_.empty()) {
       fj["family"] = tag;
@@ -274,9 +271,9 @@ class Chain {
           ++sustained;
         }
       }
-      json e = {{"sigma", s}, {"first_sustained_theta", num(first)}, {"points", rs.size()}};
+      json e = {{"sigma", s}, {"first_sustained_theta", json_number(first)}, {"points", rs.size()}};
       if (rs.size() >= 4) {
-        const std::string sub = tag + ",sigma=" + fmt("%g", s);
+        const std::string sub = tag + ",sigma=" + format_number("%g", s);
         if (auto r = attempt([&] { return laws::fit_threshold(p, sub); }, "threshold_power_law", sub)) {
           double err;
           const double v = par(*r, "theta_c", &err);
@@ -360,10 +357,10 @@ class Chain {
   laws::Points laws_in_theta(const std::string& tag, const Groups& g, double theta_c) {
     laws::Points m_of_sigma;
     for (const auto& [s, rs] : g.by_sigma) {
-      const std::string sub = tag + ",sigma=" + fmt("%g", s);
+      const std::string sub = tag + ",sigma=" + format_number("%g", s);
       laws::Points q, e;
-      tables_.qs_theta.block(tag + " sigma = " + fmt("%g", s));
-      tables_.phi_theta.block(tag + " sigma = " + fmt("%g", s));
+      tables_.qs_theta.block(tag + " sigma = " + format_number("%g", s));
+      tables_.phi_theta.block(tag + " sigma = " + format_number("%g", s));
       for (const Run& r : rs) {
         q.x.push_back(r.theta - theta_c); q.y.push_back(r.q_s); q.sigma.push_back(r.q_s_err);
         e.x.push_back(r.theta - theta_c); e.y.push_back(r.phi_e); e.sigma.push_back(r.phi_e_err);
@@ -372,8 +369,8 @@ class Chain {
       }
       double xmax = 0;
       for (double v : q.x) xmax = std::max(xmax, v);
-      tables_.c22.block(tag + " sigma = " + fmt("%g", s));
-      tables_.c25.block(tag + " sigma = " + fmt("%g", s));
+      tables_.c22.block(tag + " sigma = " + format_number("%g", s));
+      tables_.c25.block(tag + " sigma = " + format_number("%g", s));
       if (auto r = attempt([&] { return laws::fit_power_law(q, "eq22_power_law", sub); }, "eq22_power_law", sub)) {
         double la_e, n_e;
         const double la = par(*r, "ln_a", &la_e), n = par(*r, "n", &n_e);
@@ -398,11 +395,11 @@ class Chain {
     AcrossTheta across;
     for (const auto& [th, rs] : g.by_theta) {
       const double ex = th - theta_c;
-      const std::string sub = tag + ",theta=" + fmt("%g", th);
+      const std::string sub = tag + ",theta=" + format_number("%g", th);
       laws::Points q, e, f;
-      tables_.qs_sigma.block(tag + " theta = " + fmt("%g", th));
-      tables_.phi_sigma.block(tag + " theta = " + fmt("%g", th));
-      tables_.cover.block(tag + " theta = " + fmt("%g", th));
+      tables_.qs_sigma.block(tag + " theta = " + format_number("%g", th));
+      tables_.phi_sigma.block(tag + " theta = " + format_number("%g", th));
+      tables_.cover.block(tag + " theta = " + format_number("%g", th));
       double best = -1, best_err = 0, best_sigma = 0;
       for (const Run& r : rs) {
         q.x.push_back(r.sigma); q.y.push_back(r.q_s); q.sigma.push_back(r.q_s_err);
@@ -417,9 +414,9 @@ class Chain {
           tables_.cover.row({r.sigma, F, Fe, r.cover, r.cover_err});
         }
       }
-      tables_.c23.block(tag + " theta = " + fmt("%g", th));
-      tables_.c27.block(tag + " theta = " + fmt("%g", th));
-      tables_.c33.block(tag + " theta = " + fmt("%g", th));
+      tables_.c23.block(tag + " theta = " + format_number("%g", th));
+      tables_.c27.block(tag + " theta = " + format_number("%g", th));
+      tables_.c33.block(tag + " theta = " + format_number("%g", th));
       double smax = 0;
       for (double v : q.x) smax = std::max(smax, v);
       if (ex <= 0) continue;  // below the threshold: no transport laws
@@ -489,7 +486,7 @@ class Chain {
       const double x = opt_.tail_sigma_min + (smax - opt_.tail_sigma_min) * i / 40.0;
       tables_.c33.row({x, laws::cover_tail(x, std::exp(la), pp, sigma0)});
     }
-    tables_.fig14.block(tag + " theta = " + fmt("%g", th));
+    tables_.fig14.block(tag + " theta = " + format_number("%g", th));
     for (double s = 0.02; s <= 4.0001; s += 0.02) {
       const double ratio = 1 - std::exp(-s / sigma0);
       tables_.fig14.row({s, laws::linear_cover(ratio), laws::exponential_cover(ratio, opt_.exp_cover_phi),

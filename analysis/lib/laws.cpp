@@ -1,5 +1,5 @@
 // The laws and their fits (see laws.hpp).
-#include "laws.hpp"
+#include "lib/laws.hpp"
 
 #include <algorithm>
 #include <cmath>

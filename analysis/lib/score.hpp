@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "summaries.hpp"
+#include "lib/summaries.hpp"
 
 namespace analysis {
 

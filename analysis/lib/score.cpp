@@ -1,5 +1,7 @@
 // Scoring a reading (see score.hpp).
-#include "score.hpp"
+#include "lib/score.hpp"
+
+#include "core/number_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -180,14 +182,6 @@ double median_abs_score(const ReadingScore& r) {
 }
 
 namespace {
-std::string num(double v) {
-  char b[32];
-  if (!std::isfinite(v)) return v > 0 ? "inf" : (v < 0 ? "-inf" : "nan");
-  const double a = std::fabs(v);
-  if (a != 0 && (a < 0.01 || a >= 1e4)) std::snprintf(b, sizeof b, "%.2e", v);
-  else std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
-}
 }  // namespace
 
 std::string score_markdown(const std::vector<ReadingScore>& readings, const json& findings) {
@@ -203,13 +197,13 @@ std::string score_markdown(const std::vector<ReadingScore>& readings, const json
   const auto& items = findings.at("items");
   for (size_t k = 0; k < items.size(); ++k) {
     const json& f = items[k];
-    o << "| " << f.value("what", f.at("id").get<std::string>()) << " | " << num(f.at("paper").get<double>()) << " | ["
-      << num(f.at("band").at(0).get<double>()) << ", " << num(f.at("band").at(1).get<double>()) << "]"
+    o << "| " << f.value("what", f.at("id").get<std::string>()) << " | " << report_number(f.at("paper").get<double>()) << " | ["
+      << report_number(f.at("band").at(0).get<double>()) << ", " << report_number(f.at("band").at(1).get<double>()) << "]"
       << (f.value("log", false) ? " log" : "") << " |";
     for (const auto& r : readings) {
       const ScoreRow& row = r.rows.at(k);
       if (row.verdict == "missing") { o << " missing |"; continue; }
-      const std::string cell = num(row.value) + " (" + num(row.score) + ")";
+      const std::string cell = report_number(row.value) + " (" + report_number(row.score) + ")";
       if (row.verdict == "in band") o << " **" << cell << "** |";
       else if (row.verdict == "undetermined") o << " " << cell << " ? |";
       else o << " " << cell << " |";
@@ -220,7 +214,7 @@ std::string score_markdown(const std::vector<ReadingScore>& readings, const json
   for (const auto& r : readings)
     o << " " << r.in_band << " / " << r.out << " / " << r.undetermined << " / " << r.missing << " |";
   o << "\n| **median abs(score)** | | |";
-  for (const auto& r : readings) o << " " << num(median_abs_score(r)) << " |";
+  for (const auto& r : readings) o << " " << report_number(median_abs_score(r)) << " |";
   o << "\n";
   return o.str();
 }

@@ -8,6 +8,8 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "tools/tool_args.hpp"
+
 using nlohmann::json;
 
 int main(int argc, char** argv) {
@@ -15,12 +17,13 @@ int main(int argc, char** argv) {
     std::cerr << "usage: bedload-baseline FITS.json > bands.json\n";
     return 2;
   }
-  std::ifstream in(argv[1]);
-  if (!in) {
-    std::cerr << "bedload-baseline: cannot open " << argv[1] << "\n";
+  json f;
+  try {
+    f = analysis::tools::read_json_file(argv[1]);
+  } catch (const std::exception& e) {
+    std::cerr << "bedload-baseline: " << e.what() << "\n";
     return 2;
   }
-  const json f = json::parse(in);
   json items = json::array();
   auto band = [](double v, double e) {
     const double w = std::max(4 * e, 1e-12);

@@ -5,10 +5,12 @@
 #include <sstream>
 
 #include "core/atomic_file.hpp"
-#include "check.hpp"
-#include "summaries.hpp"
+#include "lib/check.hpp"
+#include "lib/summaries.hpp"
+#include "tools/tool_args.hpp"
 
 using nlohmann::json;
+using namespace analysis::tools;
 
 int main(int argc, char** argv) {
   std::vector<std::string> a(argv + 1, argv + argc);
@@ -32,27 +34,21 @@ int main(int argc, char** argv) {
     std::string figures_path;
     std::vector<std::string> run_dirs, appendices;
     for (size_t i = 0; i < a.size(); ++i) {
-      auto next = [&]() -> std::string {
-        if (i + 1 >= a.size()) throw std::invalid_argument(a[i] + " needs a value");
-        return a[++i];
-      };
-      if (a[i] == "--bands") bands_path = next();
-      else if (a[i] == "--report") report = next();
-      else if (a[i] == "--title") title = next();
-      else if (a[i] == "--preamble") preamble = next();
+      if (a[i] == "--bands") bands_path = value_arg(a, i);
+      else if (a[i] == "--report") report = value_arg(a, i);
+      else if (a[i] == "--title") title = value_arg(a, i);
+      else if (a[i] == "--preamble") preamble = value_arg(a, i);
       else if (a[i] == "--strict") strict = true;
-      else if (a[i] == "--figures") figures_path = next();
-      else if (a[i] == "--runs") run_dirs.push_back(next());
-      else if (a[i] == "--append") appendices.push_back(next());
+      else if (a[i] == "--figures") figures_path = value_arg(a, i);
+      else if (a[i] == "--runs") run_dirs.push_back(value_arg(a, i));
+      else if (a[i] == "--append") appendices.push_back(value_arg(a, i));
       else {
-        const auto eq = a[i].find('=');
-        if (eq == std::string::npos) throw std::invalid_argument("expected STUDY=FITS.json, got " + a[i]);
-        std::ifstream in(a[i].substr(eq + 1));
-        if (!in) {
-          std::cerr << "bedload-check: " << a[i].substr(eq + 1) << " not found: its items count as missing\n";
+        const auto [study, path] = assignment_arg(a[i], "STUDY=FITS.json");
+        if (!std::ifstream(path)) {
+          std::cerr << "bedload-check: " << path << " not found: its items count as missing\n";
           continue;
         }
-        fits[a[i].substr(0, eq)] = json::parse(in);
+        fits[study] = read_json_file(path);
       }
     }
     if (bands_path.empty() || report.empty()) throw std::invalid_argument("--bands and --report are required");

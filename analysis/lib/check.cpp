@@ -1,7 +1,7 @@
 // Band checks and the report (see check.hpp).
-#include "check.hpp"
+#include "lib/check.hpp"
 
-#include "number_text.hpp"
+#include "core/number_text.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "fit.hpp"
+#include "lib/fit.hpp"
 
 namespace laws {
 

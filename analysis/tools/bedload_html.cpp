@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "core/atomic_file.hpp"
-#include "markdown_html.hpp"
+#include "lib/markdown_html.hpp"
 
 int main(int argc, char** argv) {
   if (argc < 3 || argc > 4) {

@@ -1,7 +1,7 @@
 // Speed against error (see convergence.hpp).
-#include "convergence.hpp"
+#include "lib/convergence.hpp"
 
-#include "summaries.hpp"
+#include "lib/summaries.hpp"
 
 #include <algorithm>
 #include <cmath>
