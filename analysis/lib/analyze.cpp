@@ -152,6 +152,38 @@ struct Groups {
   }
 };
 
+// Theta_c combined over sigma. With few points per fit, chi2-scaled errors
+// are themselves noisy: each is floored at the median error so that no lucky
+// fit dominates, and the combined error is never less than the scatter of the
+// estimates.
+struct CombinedThreshold {
+  double value = std::nan(""), err = std::nan(""), formal_err = std::nan(""), scatter_err = std::nan("");
+};
+CombinedThreshold combine_thresholds(const std::vector<double>& values, const std::vector<double>& errors) {
+  CombinedThreshold c;
+  if (values.empty()) return c;
+  double wsum = 0, wv = 0;
+  std::vector<double> sorted = errors;
+  std::sort(sorted.begin(), sorted.end());
+  const double floor_err = sorted[sorted.size() / 2];
+  std::vector<double> w(values.size());
+  for (size_t i = 0; i < w.size(); ++i) {
+    const double e = std::max(errors[i], floor_err);
+    w[i] = 1 / (e * e);
+    wsum += w[i];
+    wv += w[i] * values[i];
+  }
+  const double mean = wv / wsum;
+  double scatter = 0;
+  for (size_t i = 0; i < w.size(); ++i) scatter += w[i] * std::pow(values[i] - mean, 2);
+  const size_t k = w.size();
+  c.value = mean;
+  c.formal_err = 1 / std::sqrt(wsum);
+  c.scatter_err = k > 1 ? std::sqrt(scatter / wsum / (k - 1)) : 0.0;
+  c.err = std::max(c.formal_err, c.scatter_err);
+  return c;
+}
+
 // What the laws in sigma hand to the laws across Theta (Eq. 24, Fig. 8, Fig. 11 inset).
 struct AcrossTheta {
   laws::Points sigma0, q_t, max_phi_e;
@@ -250,74 +282,61 @@ class Chain {
     doc()["families"].push_back(fj);
   }
 
+  // Eq. 22's threshold at one sigma, Q = a (Theta - Theta_c)^n near onset only:
+  // every point up to the 4th with sustained transport (Q_s > 3 standard
+  // errors); far above threshold Eq. 22 is only approximate and would pull
+  // Theta_c (FitsChain test)
+  bool threshold_at_sigma(const std::string& tag, double s, const std::vector<Run>& rs, json& e, double& theta_c,
+                          double& err) {
+    laws::Points p;
+    double first = std::nan("");
+    int sustained = 0;
+    for (const Run& r : rs) {
+      if (sustained >= kOnsetPoints) break;
+      p.x.push_back(r.theta);
+      p.y.push_back(r.q_s);
+      p.sigma.push_back(r.q_s_err);
+      if (r.q_s > 3 * r.q_s_err && r.q_s > 0) {
+        if (std::isnan(first)) first = r.theta;
+        ++sustained;
+      }
+    }
+    e["first_sustained_theta"] = json_number(first);
+    if (rs.size() < 4) return false;
+    const std::string sub = tag + ",sigma=" + format_number("%g", s);
+    auto r = attempt([&] { return laws::fit_threshold(p, sub); }, "threshold_power_law", sub);
+    if (!r) return false;
+    theta_c = par(*r, "theta_c", &err);
+    e["theta_c"] = theta_c;
+    e["theta_c_err"] = err;
+    return true;
+  }
+
   // Theta_c: per sigma, Q = a (Theta - Theta_c)^n near onset, then combined over sigma
   bool threshold_of_motion(const std::string& tag, const Groups& g, json& fj, double& theta_c, double& theta_c_err) {
     json tc = {{"per_sigma", json::array()}};
     std::vector<double> tc_values, tc_errors;
     for (const auto& [s, rs] : g.by_sigma) {
-      // near onset only: every point up to the 4th with sustained transport
-      // (Q_s > 3 standard errors); far above threshold Eq. 22 is only approximate
-      // and would pull Theta_c (FitsChain test)
-      laws::Points p;
-      double first = std::nan("");
-      int sustained = 0;
-      for (const Run& r : rs) {
-        if (sustained >= kOnsetPoints) break;
-        p.x.push_back(r.theta);
-        p.y.push_back(r.q_s);
-        p.sigma.push_back(r.q_s_err);
-        if (r.q_s > 3 * r.q_s_err && r.q_s > 0) {
-          if (std::isnan(first)) first = r.theta;
-          ++sustained;
-        }
-      }
-      json e = {{"sigma", s}, {"first_sustained_theta", json_number(first)}, {"points", rs.size()}};
-      if (rs.size() >= 4) {
-        const std::string sub = tag + ",sigma=" + format_number("%g", s);
-        if (auto r = attempt([&] { return laws::fit_threshold(p, sub); }, "threshold_power_law", sub)) {
-          double err;
-          const double v = par(*r, "theta_c", &err);
-          e["theta_c"] = v;
-          e["theta_c_err"] = err;
-          tc_values.push_back(v);
-          tc_errors.push_back(err);
-        }
+      json e = {{"sigma", s}, {"points", rs.size()}};
+      double v, err;
+      if (threshold_at_sigma(tag, s, rs, e, v, err)) {
+        tc_values.push_back(v);
+        tc_errors.push_back(err);
       }
       tc["per_sigma"].push_back(e);
     }
-    // Combine over sigma. With few points per fit, chi2-scaled errors are
-    // themselves noisy: floor each at the median error so that no lucky fit
-    // dominates, and never quote less than the scatter of the estimates.
-    double combined = std::nan(""), combined_err = std::nan("");
+    const CombinedThreshold combined = combine_thresholds(tc_values, tc_errors);
     if (!tc_values.empty()) {
-      double wsum = 0, wv = 0;
-      std::vector<double> sorted = tc_errors;
-      std::sort(sorted.begin(), sorted.end());
-      const double floor_err = sorted[sorted.size() / 2];
-      std::vector<double> w(tc_values.size());
-      for (size_t i = 0; i < w.size(); ++i) {
-        const double e = std::max(tc_errors[i], floor_err);
-        w[i] = 1 / (e * e);
-        wsum += w[i];
-        wv += w[i] * tc_values[i];
-      }
-      const double mean = wv / wsum;
-      double scatter = 0;
-      for (size_t i = 0; i < w.size(); ++i) scatter += w[i] * std::pow(tc_values[i] - mean, 2);
-      const size_t k = w.size();
-      const double err_scatter = k > 1 ? std::sqrt(scatter / wsum / (k - 1)) : 0.0;
-      tc["combined_error_formal"] = 1 / std::sqrt(wsum);
-      tc["combined_error_scatter"] = err_scatter;
-      combined = mean;
-      combined_err = std::max(1 / std::sqrt(wsum), err_scatter);
+      tc["combined_error_formal"] = combined.formal_err;
+      tc["combined_error_scatter"] = combined.scatter_err;
     }
     if (opt_.theta_c) {
       theta_c = *opt_.theta_c;
       theta_c_err = 0;
       tc["method"] = "given on the command line (--theta-c)";
     } else if (!tc_values.empty()) {
-      theta_c = combined;
-      theta_c_err = combined_err;
+      theta_c = combined.value;
+      theta_c_err = combined.err;
       tc["method"] =
           "inverse-variance mean over sigma of Theta_c from Q = a (Theta - Theta_c)^n fitted in "
           "linear space with Theta_c free, on the zero-flux points and the first 4 points with "
@@ -371,23 +390,33 @@ class Chain {
       for (double v : q.x) xmax = std::max(xmax, v);
       tables_.c22.block(tag + " sigma = " + format_number("%g", s));
       tables_.c25.block(tag + " sigma = " + format_number("%g", s));
-      if (auto r = attempt([&] { return laws::fit_power_law(q, "eq22_power_law", sub); }, "eq22_power_law", sub)) {
-        double la_e, n_e;
-        const double la = par(*r, "ln_a", &la_e), n = par(*r, "n", &n_e);
-        tables_.n_of_sigma.row({s, std::exp(la), std::exp(la) * la_e, n, n_e});
-        if (xmax > 0)
-          for (double x : log_grid(1e-3, xmax, 40)) tables_.c22.row({x, laws::power_law(x, std::exp(la), n)});
-      }
-      if (auto r = attempt([&] { return laws::fit_power_law(e, "eq25_power_law", sub); }, "eq25_power_law", sub)) {
-        double la_e, m_e;
-        const double la = par(*r, "ln_a", &la_e), m = par(*r, "n", &m_e);
-        tables_.m_of_sigma.row({s, std::exp(la), std::exp(la) * la_e, m, m_e});
-        m_of_sigma.x.push_back(s); m_of_sigma.y.push_back(m); m_of_sigma.sigma.push_back(m_e);
-        if (xmax > 0)
-          for (double x : log_grid(1e-3, xmax, 40)) tables_.c25.row({x, laws::power_law(x, std::exp(la), m)});
-      }
+      transport_law(sub, q, s, xmax);
+      energy_law(sub, e, s, xmax, m_of_sigma);
     }
     return m_of_sigma;
+  }
+
+  // Eq. 22 at one sigma: Q_s = f (Theta - Theta_c)^n
+  void transport_law(const std::string& sub, const laws::Points& q, double s, double xmax) {
+    auto r = attempt([&] { return laws::fit_power_law(q, "eq22_power_law", sub); }, "eq22_power_law", sub);
+    if (!r) return;
+    double la_e, n_e;
+    const double la = par(*r, "ln_a", &la_e), n = par(*r, "n", &n_e);
+    tables_.n_of_sigma.row({s, std::exp(la), std::exp(la) * la_e, n, n_e});
+    if (xmax > 0)
+      for (double x : log_grid(1e-3, xmax, 40)) tables_.c22.row({x, laws::power_law(x, std::exp(la), n)});
+  }
+
+  // Eq. 25 at one sigma: Phi_E = Phi_1 (Theta - Theta_c)^m; m joins m(sigma)
+  void energy_law(const std::string& sub, const laws::Points& e, double s, double xmax, laws::Points& m_of_sigma) {
+    auto r = attempt([&] { return laws::fit_power_law(e, "eq25_power_law", sub); }, "eq25_power_law", sub);
+    if (!r) return;
+    double la_e, m_e;
+    const double la = par(*r, "ln_a", &la_e), m = par(*r, "n", &m_e);
+    tables_.m_of_sigma.row({s, std::exp(la), std::exp(la) * la_e, m, m_e});
+    m_of_sigma.x.push_back(s); m_of_sigma.y.push_back(m); m_of_sigma.sigma.push_back(m_e);
+    if (xmax > 0)
+      for (double x : log_grid(1e-3, xmax, 40)) tables_.c25.row({x, laws::power_law(x, std::exp(la), m)});
   }
 
   // Eqs. 23, 27, 32-33 per Theta, in sigma
@@ -501,7 +530,13 @@ class Chain {
     const double beta = 1.5;
     attempt([&] { return laws::fit_power_law(a.q_t, "fig8_qt_power_law_beta_1.5", tag, &beta); },
             "fig8_qt_power_law_beta_1.5", tag);
-    auto r = attempt([&] { return laws::fit_affine(a.max_phi_e, "fig11_max_phi_e_affine", tag); },
+    impact_threshold(tag, a.max_phi_e, theta_c, theta_c_err, fj);
+  }
+
+  // the Fig. 11 inset: max over sigma of Phi_E, affine in Theta - Theta_c, and its zero Theta_i
+  void impact_threshold(const std::string& tag, const laws::Points& max_phi_e, double theta_c, double theta_c_err,
+                        json& fj) {
+    auto r = attempt([&] { return laws::fit_affine(max_phi_e, "fig11_max_phi_e_affine", tag); },
                      "fig11_max_phi_e_affine", tag);
     if (!r) return;
     // zero crossing: Theta_i = Theta_c - intercept / slope, error by propagation
@@ -511,7 +546,7 @@ class Chain {
     const double var = (be * be) / (s * s) + (b * b) * (ae * ae) / std::pow(s, 4) -
                        2 * b / std::pow(s, 3) * r->covariance[0][1];
     double xhi = 0;
-    for (double v : a.max_phi_e.x) xhi = std::max(xhi, v);
+    for (double v : max_phi_e.x) xhi = std::max(xhi, v);
     for (int i = 0; i <= 10; ++i) {
       const double x = x0 + (xhi - x0) * i / 10.0;
       tables_.c11.row({x, b + s * x});

@@ -103,168 +103,224 @@ json derived_json(const Params& p, const Derived& d) {
           {"steps", d.n_steps}};
 }
 
+namespace {
+
+// A run's time loop in named steps: start (or resume), advance window by
+// window with the health checks, the adaptive stop and checkpoints, then the
+// time means.
+class RunLoop {
+ public:
+  RunLoop(const Params& p, const RunOptions& opt, RunResult& res)
+      : p_(p), opt_(opt), res_(res), m_(res.model), s_(res.state), rec_(res.recorder) {}
+
+  void run() {
+    start_or_resume();
+    advance_to_end();
+    finish();
+    summarize();
+  }
+
+ private:
+  const Params& p_;
+  const RunOptions& opt_;
+  RunResult& res_;
+  const Model& m_;
+  State& s_;
+  Recorder& rec_;
+  double wall_before_ = 0;  // wall time of the run's earlier lives (resumed runs)
+  std::chrono::steady_clock::time_point t0_;
+  size_t adaptive_first_ = static_cast<size_t>(-1);  // transient (windows) an adaptive run found
+  std::string stop_reason_;
+
+  long long snapshot_every() const {
+    return p_.snapshot_interval > 0 ? std::max(1LL, std::llround(p_.snapshot_interval / p_.dt)) : 0;
+  }
+
+  // a fresh scene, or the checkpoint of this very run (another run's or a damaged one is set aside)
+  void start_or_resume() {
+    CheckpointData ckpt{&s_, &rec_, &res_.snapshots, 0};
+    bool resumed = false;
+    if (opt_.resume && !opt_.checkpoint_path.empty()) {
+      try {
+        resumed = read_checkpoint(opt_.checkpoint_path, opt_.identity, ckpt);
+      } catch (const CheckpointError& e) {
+        std::fprintf(stderr, "bedload: not resuming: %s; set aside as %s.stale, starting afresh\n", e.what(),
+                     opt_.checkpoint_path.c_str());
+        std::rename(opt_.checkpoint_path.c_str(), (opt_.checkpoint_path + ".stale").c_str());
+        std::remove((opt_.checkpoint_path + ".prev").c_str());
+        res_.state = make_initial_state(p_, m_.d);  // a failed decode may have touched it
+        prepare_state(m_, s_);
+        res_.recorder = make_recorder(m_, s_);
+        res_.snapshots = Snapshots{};
+      }
+    }
+    if (resumed) {
+      res_.resumed_from_step = s_.step;
+      wall_before_ = ckpt.wall_seconds;
+      if (p_.progress)
+        std::fprintf(stderr, "bedload: resumed from %s at t = %.3f s (step %lld)\n", opt_.checkpoint_path.c_str(),
+                     s_.time, s_.step);
+    } else {
+      take_snapshot(s_, res_.snapshots);
+    }
+    t0_ = std::chrono::steady_clock::now();
+  }
+
+  void checkpoint() {
+    CheckpointData ckpt{&s_, &rec_, &res_.snapshots, wall_before_ + seconds_since(t0_)};
+    ++res_.checkpoints_written;
+    write_checkpoint(opt_.checkpoint_path, opt_.identity, ckpt, res_.checkpoints_written == opt_.kill_in_checkpoint);
+  }
+
+  // NumericalError on a non-finite state or an overlap beyond 0.25 R
+  void check_health() const {
+    check_finite(s_);
+    if (!rec_.series.max_overlap.empty() && rec_.series.max_overlap.back() > 0.25 * p_.radius) {
+      std::ostringstream msg;
+      msg << "numerical blow-up at step " << s_.step << " (t = " << s_.time
+          << " s): a contact overlap reached " << rec_.series.max_overlap.back() / p_.radius
+          << " R (limit 0.25 R); lower time.dt or raise contact.stiffness";
+      throw NumericalError(msg.str());
+    }
+  }
+
+  // adaptive run length, every 10 windows: the transient found and both errors at the target
+  bool target_error_reached() {
+    if (!p_.adaptive || rec_.series.t_end.size() % 10 != 0) return false;
+    const size_t d_min = first_window_after(rec_.series, p_.window, p_.transient);
+    const size_t d = mser_truncation(rec_.series.q_s, d_min);
+    if (d >= rec_.series.t_end.size() || rec_.series.t_end.size() - d < 20) return false;
+    const Mean q = block_mean(rec_.series.q_s, d), e = block_mean(rec_.series.phi_e, d);
+    const bool zero_flux = !(std::fabs(q.value) > 0);
+    if ((zero_flux || q.stderr_ <= p_.target_rel_error * std::fabs(q.value)) &&
+        e.stderr_ <= p_.target_rel_error * std::fabs(e.value) && q.plateau && e.plateau) {
+      adaptive_first_ = d;
+      return true;
+    }
+    return false;
+  }
+
+  void report_progress(double& next_report) const {
+    const double wall = seconds_since(t0_);
+    if (!p_.progress || wall < next_report) return;
+    const long long n_steps = m_.d.n_steps;
+    const double rate = (s_.step - std::max(0LL, res_.resumed_from_step)) / wall;
+    std::fprintf(stderr, "bedload: t = %.2f / %.2f s  %.3g steps/s  ETA %s\n", s_.time, n_steps * p_.dt, rate,
+                 format_duration((n_steps - s_.step) / rate).c_str());
+    next_report = wall + 5.0;
+  }
+
+  // to the end, a stop signal, the target error or a blow-up (status "failed: ...")
+  void advance_to_end() {
+    const long long n_steps = m_.d.n_steps, snap_every = snapshot_every();
+    const long long checkpoint_every =
+        opt_.checkpoint_interval > 0
+            ? rec_.window_steps * std::max(1LL, std::llround(opt_.checkpoint_interval / p_.window))
+            : 0;
+    double next_report = 3.0;  // first progress line after 3 s of wall time
+    res_.status = "completed";
+    stop_reason_ = p_.adaptive ? "maximum duration" : "duration";
+    try {
+      while (s_.step < n_steps) {
+        // run to the next step anything looks at: a sample, a window, a snapshot or the end
+        long long next = std::min({n_steps, rec_.next_sample_step, rec_.next_window_step});
+        if (snap_every) next = std::min(next, (s_.step / snap_every + 1) * snap_every);
+        advance(m_, s_, std::max(1LL, next - s_.step));
+        record(m_, s_, rec_);
+        if (p_.start_shields > 0 && s_.time <= p_.start_ramp + rec_.sample_steps * p_.dt) apply_shields_now(m_, s_);
+        if (snap_every && s_.step % snap_every == 0 && s_.step < n_steps) take_snapshot(s_, res_.snapshots);
+        if (s_.step % rec_.window_steps != 0) continue;
+        // health and control once per window
+        check_health();
+        if (target_error_reached()) {
+          stop_reason_ = "target error reached";
+          break;
+        }
+        if (opt_.stop && opt_.stop->load()) {
+          res_.status = "interrupted";
+          if (!opt_.checkpoint_path.empty()) checkpoint();
+          break;
+        }
+        if (checkpoint_every && !opt_.checkpoint_path.empty() && s_.step % checkpoint_every == 0 && s_.step < n_steps)
+          checkpoint();
+        report_progress(next_report);
+      }
+    } catch (const NumericalError& e) {
+      res_.status = std::string("failed: ") + e.what();
+      drop_last_window(rec_.series);  // it may hold non-finite sums
+    }
+  }
+
+  // the wall time and the final state, unless it is the non-finite one that stopped the run
+  void finish() {
+    res_.wall_seconds = wall_before_ + seconds_since(t0_);
+    const bool failed = res_.status.rfind("failed", 0) == 0;
+    if (!failed && res_.snapshots.step.back() != s_.step) take_snapshot(s_, res_.snapshots);
+    res_.ns_per_particle_step =
+        s_.step > 0 && s_.peb.n > 0 ? 1e9 * res_.wall_seconds / (double(s_.step) * s_.peb.n) : 0;
+  }
+
+  // time means over the permanent regime
+  void summarize() {
+    const WindowSeries& w = rec_.series;
+    size_t first = first_window_after(w, p_.window, p_.transient);
+    bool detected = false;
+    if (p_.adaptive) {  // at the end too, if the target was never met
+      if (adaptive_first_ == static_cast<size_t>(-1)) adaptive_first_ = mser_truncation(w.q_s, first);
+      if (adaptive_first_ < w.t_end.size()) {
+        first = adaptive_first_;
+        detected = true;
+      }
+    }
+    json& sum = res_.summary;
+    sum["status"] = res_.status;
+    sum["transient_s"] = first < w.t_end.size() ? w.t_end[first] - p_.window : p_.transient;
+    sum["transient_detected"] = detected;
+    sum["stop_reason"] = stop_reason_;
+    if (p_.adaptive) sum["target_rel_error"] = p_.target_rel_error;
+    sum["windows_total"] = w.t_end.size();
+    sum["Q_s"] = mean_json(block_mean(w.q_s, first));
+    sum["Phi_E"] = mean_json(block_mean(w.phi_e, first));
+    sum["cover"] = mean_json(block_mean(w.cover, first));
+    sum["bed_friction_power"] = mean_json(block_mean(w.bed_friction, first));
+    sum["pair_dissipation_power"] = mean_json(block_mean(w.pair_dissipation, first));
+    sum["impact_rate"] = mean_json(block_mean(w.impacts, first));
+    sum["kinetic_energy"] = mean_json(block_mean(w.kinetic, first));
+    // the momentum budget (every feedback) and, for the momentum balance, the fluid's share at the bed
+    sum["drag_budget"] = mean_json(block_mean(w.drag_budget, first));
+    if (p_.fluid_model->keeps_column()) {
+      const FluidColumn& c = s_.column;
+      sum["bed_fluid_stress"] = mean_json(block_mean(w.bed_fluid_stress, first));
+      sum["fluid"] = {{"phi_m", c.phi_m}, {"solves", c.solves},
+                      {"newton_iterations_per_solve", c.solves ? double(c.newton_iterations) / c.solves : 0.0},
+                      {"interval_s", c.solve_deposits * c.deposit_steps * p_.dt},
+                      {"deposit_interval_s", c.deposit_steps * p_.dt}};
+    }
+    double max_overlap = 0;
+    for (double v : w.max_overlap) max_overlap = std::max(max_overlap, v);
+    sum["max_overlap_m"] = max_overlap;
+    sum["steps"] = s_.step;
+    sum["simulated_s"] = s_.time;
+    sum["neighbor_builds"] = s_.nl.builds;
+    sum["wall_s"] = res_.wall_seconds;
+    sum["ns_per_particle_step"] = res_.ns_per_particle_step;
+    sum["units"] = {{"Q_s", "kg/(m s)"}, {"Phi_E", "W/m^2"}, {"cover", "-"},
+                    {"bed_friction_power", "W/m^2"}, {"pair_dissipation_power", "W/m^2"},
+                    {"impact_rate", "1/(m^2 s)"}, {"kinetic_energy", "J"},
+                    {"drag_budget", "x drag on the pebbles / (rho_w U*^2 W L)"},
+                    {"bed_fluid_stress", "fluid shear stress at z = 0 / (rho_w U*^2)"}};
+  }
+};
+
+}  // namespace
+
 RunResult run_simulation(const Params& p, const RunOptions& opt) {
   RunResult res;
   res.model = make_model(p);
-  const Model& m = res.model;
-  res.state = make_initial_state(p, m.d);
-  State& s = res.state;
-  prepare_state(m, s);
-  res.recorder = make_recorder(m, s);
-  Recorder& rec = res.recorder;
-
-  const long long n_steps = m.d.n_steps;
-  const long long snap_every =
-      p.snapshot_interval > 0 ? std::max(1LL, std::llround(p.snapshot_interval / p.dt)) : 0;
-  const double overlap_limit = 0.25 * p.radius;
-  const long long checkpoint_every =
-      opt.checkpoint_interval > 0
-          ? rec.window_steps * std::max(1LL, std::llround(opt.checkpoint_interval / p.window))
-          : 0;
-  double wall_before = 0;  // wall time of the run's earlier lives (resumed runs)
-  CheckpointData ckpt{&s, &rec, &res.snapshots, 0};
-  bool resumed = false;
-  if (opt.resume && !opt.checkpoint_path.empty()) {
-    try {
-      resumed = read_checkpoint(opt.checkpoint_path, opt.identity, ckpt);
-    } catch (const CheckpointError& e) {
-      // another run's or a damaged checkpoint: keep it aside, start afresh
-      std::fprintf(stderr, "bedload: not resuming: %s; set aside as %s.stale, starting afresh\n", e.what(),
-                   opt.checkpoint_path.c_str());
-      std::rename(opt.checkpoint_path.c_str(), (opt.checkpoint_path + ".stale").c_str());
-      std::remove((opt.checkpoint_path + ".prev").c_str());
-      res.state = make_initial_state(p, m.d);  // a failed decode may have touched it
-      prepare_state(m, s);
-      res.recorder = make_recorder(m, s);
-      res.snapshots = Snapshots{};
-    }
-  }
-  if (resumed) {
-    res.resumed_from_step = s.step;
-    wall_before = ckpt.wall_seconds;
-    if (p.progress)
-      std::fprintf(stderr, "bedload: resumed from %s at t = %.3f s (step %lld)\n", opt.checkpoint_path.c_str(),
-                   s.time, s.step);
-  } else {
-    take_snapshot(s, res.snapshots);
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  auto checkpoint = [&] {
-    ckpt.wall_seconds = wall_before + seconds_since(t0);
-    ++res.checkpoints_written;
-    write_checkpoint(opt.checkpoint_path, opt.identity, ckpt, res.checkpoints_written == opt.kill_in_checkpoint);
-  };
-  double next_report = 3.0;  // first progress line after 3 s of wall time
-  res.status = "completed";
-  size_t adaptive_first = static_cast<size_t>(-1);  // transient (windows) an adaptive run found
-  std::string stop_reason = p.adaptive ? "maximum duration" : "duration";
-  try {
-    while (s.step < n_steps) {
-      // run to the next step anything looks at: a sample, a window, a snapshot or the end
-      long long next = std::min({n_steps, rec.next_sample_step, rec.next_window_step});
-      if (snap_every) next = std::min(next, (s.step / snap_every + 1) * snap_every);
-      advance(m, s, std::max(1LL, next - s.step));
-      record(m, s, rec);
-      if (p.start_shields > 0 && s.time <= p.start_ramp + rec.sample_steps * p.dt) apply_shields_now(m, s);
-      if (snap_every && s.step % snap_every == 0 && s.step < n_steps) take_snapshot(s, res.snapshots);
-      if (s.step % rec.window_steps == 0) {  // health and control once per window
-        check_finite(s);
-        if (!rec.series.max_overlap.empty() && rec.series.max_overlap.back() > overlap_limit) {
-          std::ostringstream msg;
-          msg << "numerical blow-up at step " << s.step << " (t = " << s.time
-              << " s): a contact overlap reached " << rec.series.max_overlap.back() / p.radius
-              << " R (limit 0.25 R); lower time.dt or raise contact.stiffness";
-          throw NumericalError(msg.str());
-        }
-        // adaptive run length: every 10 windows, find the transient and test the errors
-        if (p.adaptive && rec.series.t_end.size() % 10 == 0) {
-          const size_t d_min = first_window_after(rec.series, p.window, p.transient);
-          const size_t d = mser_truncation(rec.series.q_s, d_min);
-          if (d < rec.series.t_end.size() && rec.series.t_end.size() - d >= 20) {
-            const Mean q = block_mean(rec.series.q_s, d), e = block_mean(rec.series.phi_e, d);
-            const bool zero_flux = !(std::fabs(q.value) > 0);
-            if ((zero_flux || q.stderr_ <= p.target_rel_error * std::fabs(q.value)) &&
-                e.stderr_ <= p.target_rel_error * std::fabs(e.value) && q.plateau && e.plateau) {
-              adaptive_first = d;
-              stop_reason = "target error reached";
-              break;
-            }
-          }
-        }
-        if (opt.stop && opt.stop->load()) {
-          res.status = "interrupted";
-          if (!opt.checkpoint_path.empty()) checkpoint();
-          break;
-        }
-        if (checkpoint_every && !opt.checkpoint_path.empty() && s.step % checkpoint_every == 0 && s.step < n_steps)
-          checkpoint();
-        const double wall = seconds_since(t0);
-        if (p.progress && wall >= next_report) {
-          const double rate = (s.step - std::max(0LL, res.resumed_from_step)) / wall;
-          std::fprintf(stderr, "bedload: t = %.2f / %.2f s  %.3g steps/s  ETA %s\n", s.time,
-                       n_steps * p.dt, rate, format_duration((n_steps - s.step) / rate).c_str());
-          next_report = wall + 5.0;
-        }
-      }
-    }
-  } catch (const NumericalError& e) {
-    res.status = std::string("failed: ") + e.what();
-    drop_last_window(rec.series);  // it may hold non-finite sums
-  }
-  res.wall_seconds = wall_before + seconds_since(t0);
-  // the final state, unless it is the non-finite one that stopped the run
-  const bool failed = res.status.rfind("failed", 0) == 0;
-  if (!failed && res.snapshots.step.back() != s.step) take_snapshot(s, res.snapshots);
-  res.ns_per_particle_step =
-      s.step > 0 && s.peb.n > 0 ? 1e9 * res.wall_seconds / (double(s.step) * s.peb.n) : 0;
-
-  // time means over the permanent regime
-  const WindowSeries& w = rec.series;
-  size_t first = first_window_after(w, p.window, p.transient);
-  bool detected = false;
-  if (p.adaptive) {  // at the end too, if the target was never met
-    if (adaptive_first == static_cast<size_t>(-1)) adaptive_first = mser_truncation(w.q_s, first);
-    if (adaptive_first < w.t_end.size()) {
-      first = adaptive_first;
-      detected = true;
-    }
-  }
-  json& sum = res.summary;
-  sum["status"] = res.status;
-  sum["transient_s"] = first < w.t_end.size() ? w.t_end[first] - p.window : p.transient;
-  sum["transient_detected"] = detected;
-  sum["stop_reason"] = stop_reason;
-  if (p.adaptive) sum["target_rel_error"] = p.target_rel_error;
-  sum["windows_total"] = w.t_end.size();
-  sum["Q_s"] = mean_json(block_mean(w.q_s, first));
-  sum["Phi_E"] = mean_json(block_mean(w.phi_e, first));
-  sum["cover"] = mean_json(block_mean(w.cover, first));
-  sum["bed_friction_power"] = mean_json(block_mean(w.bed_friction, first));
-  sum["pair_dissipation_power"] = mean_json(block_mean(w.pair_dissipation, first));
-  sum["impact_rate"] = mean_json(block_mean(w.impacts, first));
-  sum["kinetic_energy"] = mean_json(block_mean(w.kinetic, first));
-  // the momentum budget (every feedback) and, for the momentum balance, the fluid's share at the bed
-  sum["drag_budget"] = mean_json(block_mean(w.drag_budget, first));
-  if (p.fluid_model->keeps_column()) {
-    sum["bed_fluid_stress"] = mean_json(block_mean(w.bed_fluid_stress, first));
-    sum["fluid"] = {{"phi_m", s.column.phi_m}, {"solves", s.column.solves},
-                    {"newton_iterations_per_solve", s.column.solves ? double(s.column.newton_iterations) / s.column.solves : 0.0},
-                    {"interval_s", s.column.solve_deposits * s.column.deposit_steps * p.dt},
-                    {"deposit_interval_s", s.column.deposit_steps * p.dt}};
-  }
-  double max_overlap = 0;
-  for (double v : w.max_overlap) max_overlap = std::max(max_overlap, v);
-  sum["max_overlap_m"] = max_overlap;
-  sum["steps"] = s.step;
-  sum["simulated_s"] = s.time;
-  sum["neighbor_builds"] = s.nl.builds;
-  sum["wall_s"] = res.wall_seconds;
-  sum["ns_per_particle_step"] = res.ns_per_particle_step;
-  sum["units"] = {{"Q_s", "kg/(m s)"}, {"Phi_E", "W/m^2"}, {"cover", "-"},
-                  {"bed_friction_power", "W/m^2"}, {"pair_dissipation_power", "W/m^2"},
-                  {"impact_rate", "1/(m^2 s)"}, {"kinetic_energy", "J"},
-                  {"drag_budget", "x drag on the pebbles / (rho_w U*^2 W L)"},
-                  {"bed_fluid_stress", "fluid shear stress at z = 0 / (rho_w U*^2)"}};
+  res.state = make_initial_state(p, res.model.d);
+  prepare_state(res.model, res.state);
+  res.recorder = make_recorder(res.model, res.state);
+  RunLoop(p, opt, res).run();
   return res;
 }
 
