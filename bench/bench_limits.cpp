@@ -28,10 +28,11 @@ void BM_Clock(benchmark::State& st) {
   std::uint64_t x = 0;
   for (auto _ : st) {
 #if defined(__x86_64__)
-#define BEDLOAD_ADD10 "add $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\t" \
-                      "add $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\t"
-    asm volatile(BEDLOAD_ADD10 BEDLOAD_ADD10 BEDLOAD_ADD10 BEDLOAD_ADD10 BEDLOAD_ADD10
-                 BEDLOAD_ADD10 BEDLOAD_ADD10 BEDLOAD_ADD10 BEDLOAD_ADD10 BEDLOAD_ADD10
+#define BEDLOAD_ADD10                                                      \
+  "add $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\t" \
+  "add $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\t"
+    asm volatile(BEDLOAD_ADD10 BEDLOAD_ADD10 BEDLOAD_ADD10 BEDLOAD_ADD10 BEDLOAD_ADD10 BEDLOAD_ADD10
+                     BEDLOAD_ADD10 BEDLOAD_ADD10 BEDLOAD_ADD10 BEDLOAD_ADD10
                  : "+r"(x));
 #undef BEDLOAD_ADD10
 #else
@@ -39,7 +40,8 @@ void BM_Clock(benchmark::State& st) {
 #endif
   }
   benchmark::DoNotOptimize(x);
-  st.counters["cycles_per_s"] = benchmark::Counter(100.0 * st.iterations(), benchmark::Counter::kIsRate);
+  st.counters["cycles_per_s"] =
+      benchmark::Counter(100.0 * st.iterations(), benchmark::Counter::kIsRate);
 }
 
 // stream triad; range(0) = the three arrays' bytes together, in KiB
@@ -55,7 +57,8 @@ void BM_Stream(benchmark::State& st) {
     benchmark::DoNotOptimize(pa);
     benchmark::ClobberMemory();
   }
-  st.counters["bytes_per_s"] = benchmark::Counter(24.0 * n * st.iterations(), benchmark::Counter::kIsRate);
+  st.counters["bytes_per_s"] =
+      benchmark::Counter(24.0 * n * st.iterations(), benchmark::Counter::kIsRate);
 }
 
 // 16 independent accumulators, each x = x * m + a in every lane (2 flops)
@@ -72,8 +75,8 @@ void BM_Flops(benchmark::State& st) {
         for (int l = 0; l < kLanes; ++l) x[c][l] = x[c][l] * m + a;
     benchmark::DoNotOptimize(x);
   }
-  st.counters["flops_per_s"] =
-      benchmark::Counter(2.0 * 64 * kChains * kLanes * st.iterations(), benchmark::Counter::kIsRate);
+  st.counters["flops_per_s"] = benchmark::Counter(2.0 * 64 * kChains * kLanes * st.iterations(),
+                                                  benchmark::Counter::kIsRate);
 }
 
 // y = op(x) over arrays that stay in L1, vectorised: results per second
@@ -90,10 +93,15 @@ void elementwise_rate(benchmark::State& st, Op op) {
     benchmark::DoNotOptimize(py);
     benchmark::ClobberMemory();
   }
-  st.counters["per_s"] = benchmark::Counter(double(n) * st.iterations(), benchmark::Counter::kIsRate);
+  st.counters["per_s"] =
+      benchmark::Counter(double(n) * st.iterations(), benchmark::Counter::kIsRate);
 }
-void BM_Sqrt(benchmark::State& st) { elementwise_rate(st, [](double x) { return std::sqrt(x); }); }
-void BM_Div(benchmark::State& st) { elementwise_rate(st, [](double x) { return 3.0 / x; }); }
+void BM_Sqrt(benchmark::State& st) {
+  elementwise_rate(st, [](double x) { return std::sqrt(x); });
+}
+void BM_Div(benchmark::State& st) {
+  elementwise_rate(st, [](double x) { return 3.0 / x; });
+}
 
 // x[idx[k]] += v[k] for 4096 random indices into 1024 doubles: each add is a
 // load, an add and a store at an address known only at run time
@@ -111,7 +119,8 @@ void BM_ScatterAdd(benchmark::State& st) {
     benchmark::DoNotOptimize(px);
     benchmark::ClobberMemory();
   }
-  st.counters["per_s"] = benchmark::Counter(double(m) * st.iterations(), benchmark::Counter::kIsRate);
+  st.counters["per_s"] =
+      benchmark::Counter(double(m) * st.iterations(), benchmark::Counter::kIsRate);
 }
 
 void BM_GatherLoad(benchmark::State& st) {
@@ -125,11 +134,15 @@ void BM_GatherLoad(benchmark::State& st) {
   for (auto _ : st) {
     double s0 = 0, s1 = 0, s2 = 0, s3 = 0;  // four chains: the adds do not limit it
     for (int k = 0; k < m; k += 4) {
-      s0 += px[pi[k]]; s1 += px[pi[k + 1]]; s2 += px[pi[k + 2]]; s3 += px[pi[k + 3]];
+      s0 += px[pi[k]];
+      s1 += px[pi[k + 1]];
+      s2 += px[pi[k + 2]];
+      s3 += px[pi[k + 3]];
     }
     benchmark::DoNotOptimize(s0 + s1 + s2 + s3);
   }
-  st.counters["per_s"] = benchmark::Counter(double(m) * st.iterations(), benchmark::Counter::kIsRate);
+  st.counters["per_s"] =
+      benchmark::Counter(double(m) * st.iterations(), benchmark::Counter::kIsRate);
 }
 
 }  // namespace

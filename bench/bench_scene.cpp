@@ -1,6 +1,5 @@
 // make bench: settle a scene, time it, export it (see bench_scene.hpp).
 #include "bench_scene.hpp"
-#include "core/isa.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -9,10 +8,11 @@
 #include <fstream>
 #include <vector>
 
-#include "setup/scene.hpp"
+#include "core/isa.hpp"
 #include "physics/fluid_models/fluid_model.hpp"
 #include "physics/neighbors.hpp"
 #include "physics/step.hpp"
+#include "setup/scene.hpp"
 
 namespace bedload {
 
@@ -35,12 +35,12 @@ void export_lammps(const Model& m, const State& s, const std::string& dir) {
     f << i + 1 << " 1 " << d << " " << p.density_solid << " " << wrap(s.peb.x[i], p.box_x) << " "
       << wrap(s.peb.y[i], p.box_y) << " " << s.peb.z[i] << "\n";
   for (int k = 0; k < s.bed.n; ++k)
-    f << s.peb.n + k + 1 << " 2 " << d << " " << p.density_solid << " " << s.bed.x[k] << " " << s.bed.y[k]
-      << " " << s.bed.z[k] << "\n";
+    f << s.peb.n + k + 1 << " 2 " << d << " " << p.density_solid << " " << s.bed.x[k] << " "
+      << s.bed.y[k] << " " << s.bed.z[k] << "\n";
   f << "\nVelocities\n\n";
   for (int i = 0; i < s.peb.n; ++i)
-    f << i + 1 << " " << s.peb.vx[i] << " " << s.peb.vy[i] << " " << s.peb.vz[i] << " " << s.peb.wx[i] << " "
-      << s.peb.wy[i] << " " << s.peb.wz[i] << "\n";
+    f << i + 1 << " " << s.peb.vx[i] << " " << s.peb.vy[i] << " " << s.peb.vz[i] << " "
+      << s.peb.wx[i] << " " << s.peb.wy[i] << " " << s.peb.wz[i] << "\n";
   for (int k = 0; k < s.bed.n; ++k) f << s.peb.n + k + 1 << " 0 0 0 0 0 0\n";
   // the same law constants, in LAMMPS's form (gamma per unit effective mass)
   std::ofstream q(dir + "/params.in");
@@ -79,8 +79,12 @@ State tile_state(const State& s, const Params& p, int tile) {
         t.peb.x[i] = s.peb.x[q] - p.box_x * std::floor(s.peb.x[q] / p.box_x) + ox;
         t.peb.y[i] = s.peb.y[q] - p.box_y * std::floor(s.peb.y[q] / p.box_y) + oy;
         t.peb.z[i] = s.peb.z[q];
-        t.peb.vx[i] = s.peb.vx[q]; t.peb.vy[i] = s.peb.vy[q]; t.peb.vz[i] = s.peb.vz[q];
-        t.peb.wx[i] = s.peb.wx[q]; t.peb.wy[i] = s.peb.wy[q]; t.peb.wz[i] = s.peb.wz[q];
+        t.peb.vx[i] = s.peb.vx[q];
+        t.peb.vy[i] = s.peb.vy[q];
+        t.peb.vz[i] = s.peb.vz[q];
+        t.peb.wx[i] = s.peb.wx[q];
+        t.peb.wy[i] = s.peb.wy[q];
+        t.peb.wz[i] = s.peb.wz[q];
       }
     }
   return t;
@@ -97,9 +101,10 @@ double bytes(const std::vector<T>& v) {
 double state_bytes(const State& s) {
   const Pebbles& b = s.peb;
   double sum = 0;
-  for (const auto* v : {&b.x, &b.y, &b.z, &b.vx, &b.vy, &b.vz, &b.px, &b.py, &b.pz, &b.wx, &b.wy, &b.wz, &b.pwx,
-                        &b.pwy, &b.pwz, &b.fx, &b.fy, &b.fz, &b.tx, &b.ty, &b.tz, &b.speed, &b.drag_x, &b.drag_c,
-                        &b.bed_weight})
+  for (const auto* v :
+       {&b.x,  &b.y,  &b.z,  &b.vx,    &b.vy,     &b.vz,     &b.px,        &b.py, &b.pz,
+        &b.wx, &b.wy, &b.wz, &b.pwx,   &b.pwy,    &b.pwz,    &b.fx,        &b.fy, &b.fz,
+        &b.tx, &b.ty, &b.tz, &b.speed, &b.drag_x, &b.drag_c, &b.bed_weight})
     sum += bytes(*v);
   sum += bytes(b.on_bed) + bytes(b.was_on_bed) + bytes(b.bed_since) + bytes(b.bed_counts);
   sum += bytes(s.bed.x) + bytes(s.bed.y) + bytes(s.bed.z);
@@ -107,12 +112,15 @@ double state_bytes(const State& s) {
   sum += bytes(nl.pi) + bytes(nl.pj) + bytes(nl.psx) + bytes(nl.psy);
   sum += bytes(nl.bi) + bytes(nl.bk) + bytes(nl.bsx) + bytes(nl.bsy);
   sum += bytes(nl.near_pi) + bytes(nl.near_pj) + bytes(nl.near_psx) + bytes(nl.near_psy);
-  sum += bytes(nl.near_bi) + bytes(nl.near_bk) + bytes(nl.near_bsx) + bytes(nl.near_bsy) + bytes(nl.near_plane);
+  sum += bytes(nl.near_bi) + bytes(nl.near_bk) + bytes(nl.near_bsx) + bytes(nl.near_bsy) +
+         bytes(nl.near_plane);
   sum += bytes(nl.near_room);
   const NeighborGrid& g = s.grid;
-  sum += bytes(g.bed_start) + bytes(g.bed_index) + bytes(g.cell_start) + bytes(g.cell_index) + bytes(g.cell_of);
+  sum += bytes(g.bed_start) + bytes(g.bed_index) + bytes(g.cell_start) + bytes(g.cell_index) +
+         bytes(g.cell_of);
   sum += bytes(s.flow.log_speed) + bytes(s.flow.speed);
-  sum += bytes(s.phi) + bytes(s.phi_fixed) + bytes(s.flowing) + bytes(s.phi_moments) + bytes(s.phi_reach_count);
+  sum += bytes(s.phi) + bytes(s.phi_fixed) + bytes(s.flowing) + bytes(s.phi_moments) +
+         bytes(s.phi_reach_count);
   return sum;
 }
 
@@ -120,8 +128,8 @@ double state_bytes(const State& s) {
 // with relative predicted velocity v passes the approach filter
 // (contacts.cpp, gather_approaching): the same arithmetic.
 namespace {
-bool approaching(const ApproachFilter& a, double r, double dx, double dy, double dz, double vx, double vy,
-                 double vz) {
+bool approaching(const ApproachFilter& a, double r, double dx, double dy, double dz, double vx,
+                 double vy, double vz) {
   const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
   const double gap = (dist - 2 * r) * dist;
   const double bound = a.per_speed * std::fabs(vx * dx + vy * dy + vz * dz) + a.floor * dist;
@@ -141,31 +149,40 @@ json pair_counts(const Model& m, const State& s) {
   long long within = 0, evaluated = 0, touching = 0;
   for (size_t q = 0; q < nl.pi.size(); ++q) {
     const int i = nl.pi[q], j = nl.pj[q];
-    const double dx = b.x[j] - b.x[i] + nl.psx[q], dy = b.y[j] - b.y[i] + nl.psy[q], dz = b.z[j] - b.z[i];
+    const double dx = b.x[j] - b.x[i] + nl.psx[q], dy = b.y[j] - b.y[i] + nl.psy[q],
+                 dz = b.z[j] - b.z[i];
     const double d2 = dx * dx + dy * dy + dz * dz;
     const double reach = 2 * r + contact_margin(m.edge_margin, m.p.dt, b.speed[i] + b.speed[j]);
     const bool in = d2 < reach * reach;
     within += in;
-    evaluated += in && approaching(m.approach, r, dx, dy, dz, b.px[i] - b.px[j], b.py[i] - b.py[j], b.pz[i] - b.pz[j]);
+    evaluated += in && approaching(m.approach, r, dx, dy, dz, b.px[i] - b.px[j], b.py[i] - b.py[j],
+                                   b.pz[i] - b.pz[j]);
     touching += d2 < 4 * r * r;
   }
   long long bed_within = 0, bed_evaluated = 0;
   for (size_t q = 0; q < nl.near_bi.size(); ++q) {
     const int i = nl.near_bi[q], k = nl.near_bk[q];
-    const double dx = s.bed.x[k] - b.x[i] + nl.near_bsx[q], dy = s.bed.y[k] - b.y[i] + nl.near_bsy[q],
-                 dz = s.bed.z[k] - b.z[i];
+    const double dx = s.bed.x[k] - b.x[i] + nl.near_bsx[q],
+                 dy = s.bed.y[k] - b.y[i] + nl.near_bsy[q], dz = s.bed.z[k] - b.z[i];
     const double reach = 2 * r + contact_margin(m.edge_margin, m.p.dt, b.speed[i]);
     const bool in = dx * dx + dy * dy + dz * dz < reach * reach;
     bed_within += in;
     bed_evaluated += in && approaching(m.approach, r, dx, dy, dz, b.px[i], b.py[i], b.pz[i]);
   }
   long long plane_kept = 0;
-  for (const int i : nl.near_plane) plane_kept += r - b.z[i] > -m.approach.margin(std::fabs(b.pz[i]), m.edge_margin);
+  for (const int i : nl.near_plane)
+    plane_kept += r - b.z[i] > -m.approach.margin(std::fabs(b.pz[i]), m.edge_margin);
   const double n = std::max(1, b.n);
-  return {{"list", nl.pi.size() / n}, {"near", nl.near_pi.size() / n}, {"within_reach", within / n},
-          {"evaluated", evaluated / n}, {"touching", touching / n}, {"bed_near", nl.near_bi.size() / n},
-          {"bed_within_reach", bed_within / n}, {"bed_evaluated", bed_evaluated / n},
-          {"plane_near", nl.near_plane.size() / n}, {"plane_kept", plane_kept / n}};
+  return {{"list", nl.pi.size() / n},
+          {"near", nl.near_pi.size() / n},
+          {"within_reach", within / n},
+          {"evaluated", evaluated / n},
+          {"touching", touching / n},
+          {"bed_near", nl.near_bi.size() / n},
+          {"bed_within_reach", bed_within / n},
+          {"bed_evaluated", bed_evaluated / n},
+          {"plane_near", nl.near_plane.size() / n},
+          {"plane_kept", plane_kept / n}};
 }
 
 json bench_scene(const Params& p, const BenchOptions& opt) {
@@ -201,15 +218,24 @@ json bench_scene(const Params& p, const BenchOptions& opt) {
   }
   std::sort(ns.begin(), ns.end());
   double pairs = static_cast<double>(s.nl.pi.size()) / std::max(1, s.peb.n);
-  return {{"n_mobile", s.peb.n}, {"n_bedrock", s.bed.n}, {"timed_steps", 3 * chunk}, {"tile", opt.tile},
-          {"box", {pt.box_x, pt.box_y}}, {"state_bytes_per_pebble", state_bytes(s) / std::max(1, s.peb.n)},
-          {"settle_s", opt.settle}, {"settle_dt", opt.settle_dt}, {"ns_per_particle_step_median", ns[1]},
-          {"ns_per_particle_step_all", ns}, {"pair_list_per_pebble", pairs},
+  return {{"n_mobile", s.peb.n},
+          {"n_bedrock", s.bed.n},
+          {"timed_steps", 3 * chunk},
+          {"tile", opt.tile},
+          {"box", {pt.box_x, pt.box_y}},
+          {"state_bytes_per_pebble", state_bytes(s) / std::max(1, s.peb.n)},
+          {"settle_s", opt.settle},
+          {"settle_dt", opt.settle_dt},
+          {"ns_per_particle_step_median", ns[1]},
+          {"ns_per_particle_step_all", ns},
+          {"pair_list_per_pebble", pairs},
           {"pairs_per_pebble_at_end", pair_counts(mt, s)},
           {"steps_per_list_build", 3.0 * chunk / std::max(1LL, s.nl.builds - builds0)},
           {"steps_per_near_build", 3.0 * chunk / std::max(1LL, s.nl.near_builds - near0)},
           {"steps_per_solid_fraction_update", 3.0 * chunk / std::max(1LL, s.phi_updates - phi0)},
-          {"feedback", p.fluid_model->name()}, {"dt", p.dt}, {"isa", compiled_isa()}};
+          {"feedback", p.fluid_model->name()},
+          {"dt", p.dt},
+          {"isa", compiled_isa()}};
 }
 
 }  // namespace bedload

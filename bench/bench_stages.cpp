@@ -7,17 +7,17 @@
 #include <memory>
 
 #include "bench_scene.hpp"
-#include "setup/manifest.hpp"
 #include "physics/body_forces.hpp"
 #include "physics/contacts.hpp"
 #include "physics/fluid_models/fluid_model.hpp"
 #include "physics/fluid_models/momentum_balance.hpp"
 #include "physics/integrate.hpp"
-#include "physics/solid_fraction.hpp"
 #include "physics/neighbors.hpp"
-#include "run/observables.hpp"
-#include "setup/scene.hpp"
+#include "physics/solid_fraction.hpp"
 #include "physics/step.hpp"
+#include "run/observables.hpp"
+#include "setup/manifest.hpp"
+#include "setup/scene.hpp"
 
 using namespace bedload;
 
@@ -37,7 +37,9 @@ Scene& settled(double sigma) {
   static std::map<double, std::unique_ptr<Scene>> cache;
   auto& slot = cache[sigma];
   if (!slot) {
-    nlohmann::json in = {{"sediment.sigma", sigma}, {"flow.shields", 0.083}, {"time.dt", 5e-6},
+    nlohmann::json in = {{"sediment.sigma", sigma},
+                         {"flow.shields", 0.083},
+                         {"time.dt", 5e-6},
                          {"output.progress", false}};
     const Params ps = params_from_resolved(resolve_manifest(in, "bench"), "bench");
     slot = std::make_unique<Scene>();
@@ -64,15 +66,17 @@ void run_stage_under(benchmark::State& st, const Model& m, F stage) {
     benchmark::ClobberMemory();
   }
   st.SetItemsProcessed(st.iterations() * s.peb.n);
-  st.counters["ns_per_particle"] =
-      benchmark::Counter(double(st.iterations()) * s.peb.n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  st.counters["ns_per_particle"] = benchmark::Counter(
+      double(st.iterations()) * s.peb.n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 template <class F>
 void run_stage(benchmark::State& st, F stage) {
   run_stage_under(st, settled(st.range(0) / 10.0).m, stage);
 }
 
-void BM_FullStep(benchmark::State& st) { run_stage(st, [](const Model& m, State& s) { step(m, s); }); }
+void BM_FullStep(benchmark::State& st) {
+  run_stage(st, [](const Model& m, State& s) { step(m, s); });
+}
 void BM_NeighborBuild(benchmark::State& st) {
   run_stage(st, [](const Model& m, State& s) { build_neighbors(m.p, s); });
 }
@@ -84,7 +88,8 @@ void BM_NearLists(benchmark::State& st) {
 void count_contacts(benchmark::State& st) {
   const Scene& sc = settled(st.range(0) / 10.0);
   const nlohmann::json counts = pair_counts(sc.m, sc.s);
-  for (auto it = counts.begin(); it != counts.end(); ++it) st.counters[it.key() + "_per_particle"] = it->get<double>();
+  for (auto it = counts.begin(); it != counts.end(); ++it)
+    st.counters[it.key() + "_per_particle"] = it->get<double>();
   st.counters["state_bytes_per_particle"] = state_bytes(sc.s) / std::max(1, sc.s.peb.n);
   st.counters["pebbles"] = sc.s.peb.n;
 }

@@ -4,10 +4,10 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "setup/manifest.hpp"
 #include "physics/neighbors.hpp"
-#include "run/observables.hpp"
 #include "physics/step.hpp"
+#include "run/observables.hpp"
+#include "setup/manifest.hpp"
 
 namespace bedload::test {
 
@@ -21,8 +21,10 @@ inline Params vacuum_params(const nlohmann::json& overrides = nlohmann::json::ob
                        {"output", {{"progress", false}}}};
   for (auto it = overrides.begin(); it != overrides.end(); ++it) {
     const auto dot = it.key().find('.');
-    if (dot == std::string::npos) in[it.key()] = it.value();
-    else in[it.key().substr(0, dot)][it.key().substr(dot + 1)] = it.value();
+    if (dot == std::string::npos)
+      in[it.key()] = it.value();
+    else
+      in[it.key().substr(0, dot)][it.key().substr(dot + 1)] = it.value();
   }
   if (!in["sediment"].contains("count")) in["sediment"]["count"] = 0;
   return params_from_resolved(resolve_manifest(in, "test"), "test");
@@ -39,13 +41,21 @@ inline State custom_state(const Model& m, const std::vector<Body>& pebbles,
   s.peb.resize(static_cast<int>(pebbles.size()));
   for (size_t i = 0; i < pebbles.size(); ++i) {
     const Body& b = pebbles[i];
-    s.peb.x[i] = b.x; s.peb.y[i] = b.y; s.peb.z[i] = b.z;
-    s.peb.vx[i] = b.vx; s.peb.vy[i] = b.vy; s.peb.vz[i] = b.vz;
-    s.peb.wx[i] = b.wx; s.peb.wy[i] = b.wy; s.peb.wz[i] = b.wz;
+    s.peb.x[i] = b.x;
+    s.peb.y[i] = b.y;
+    s.peb.z[i] = b.z;
+    s.peb.vx[i] = b.vx;
+    s.peb.vy[i] = b.vy;
+    s.peb.vz[i] = b.vz;
+    s.peb.wx[i] = b.wx;
+    s.peb.wy[i] = b.wy;
+    s.peb.wz[i] = b.wz;
   }
   s.bed.n = static_cast<int>(spheres.size());
   for (const Body& b : spheres) {
-    s.bed.x.push_back(b.x); s.bed.y.push_back(b.y); s.bed.z.push_back(b.z);
+    s.bed.x.push_back(b.x);
+    s.bed.y.push_back(b.y);
+    s.bed.z.push_back(b.z);
   }
   prepare_state(m, s);
   return s;

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "setup/scene.hpp"
-#include "scene_builder.hpp"
 #include "physics/body_forces.hpp"
 #include "physics/contacts.hpp"
+#include "scene_builder.hpp"
+#include "setup/scene.hpp"
 
 using namespace bedload;
 using namespace bedload::test;
@@ -24,9 +24,8 @@ struct Impact {
 };
 
 // Runs until the contact has ended; v_rel is the normal approach speed.
-Impact run_impact(const Model& m, State& s, double v_before,
-                  double (*normal_speed)(const State&), bool (*touching)(const State&),
-                  bool pair) {
+Impact run_impact(const Model& m, State& s, double v_before, double (*normal_speed)(const State&),
+                  bool (*touching)(const State&), bool pair) {
   long long in_contact = 0;
   bool started = false;
   for (int i = 0; i < 200000; ++i) {
@@ -102,9 +101,10 @@ TEST(Contact, DefaultModeGivesEveryContactTheCalibratedRestitution) {
 }
 
 TEST(Contact, BedrockRestitutionModeGivesThePapersEAtBedrock) {
-  const Derived d = derive(vacuum_params({{"contact.damping_mode", "bedrock_restitution"}, {"contact.restitution", 0.3}}));
+  const Derived d = derive(vacuum_params(
+      {{"contact.damping_mode", "bedrock_restitution"}, {"contact.restitution", 0.3}}));
   EXPECT_NEAR(d.pebble_plane.restitution, 0.3, 1e-12);
-  EXPECT_NEAR(d.pebble_plane.gamma, 1.158e4, 5.0);        // doc/model.md
+  EXPECT_NEAR(d.pebble_plane.gamma, 1.158e4, 5.0);         // doc/model.md
   EXPECT_NEAR(d.pebble_plane.duration, 2.72e-4, 0.01e-4);  // doc/model.md
   EXPECT_NEAR(d.pebble_pebble.restitution, 0.16, 0.005);
 }
@@ -131,9 +131,12 @@ namespace {
 // Largest relative energy error, sampled between contacts, of an elastic
 // bouncing scene (Gamma = 0, no friction, no fluid, gravity on) over 1 s.
 double elastic_energy_error(double dt, long long* bounces) {
-  const Params p = vacuum_params({{"contact.damping_mode", "literal"}, {"contact.damping", 0.0},
-                                  {"contact.friction", 0.0}, {"contact.tangential_damping", 0.0},
-                                  {"gravity", 9.8}, {"time.dt", dt}});
+  const Params p = vacuum_params({{"contact.damping_mode", "literal"},
+                                  {"contact.damping", 0.0},
+                                  {"contact.friction", 0.0},
+                                  {"contact.tangential_damping", 0.0},
+                                  {"gravity", 9.8},
+                                  {"time.dt", dt}});
   const Model m = model_of(p);
   State s = custom_state(m, {{0.50, 0.50, 0.20, 0.3, 0.0, 0.0},
                              {0.70, 0.52, 0.35, -0.4, 0.1, 0.0},
@@ -175,8 +178,8 @@ TEST(Contact, ElasticCollisionsConserveTotalEnergy) {
 TEST(Contact, PairContactsConserveLinearMomentum) {
   // oblique collision with friction and rotation: internal forces only
   const Model m = model_of(vacuum_params());
-  State s = custom_state(m, {{0.9, 0.5, 0.5, 0.7, 0.1, 0.05, 3, -2, 1},
-                             {1.0, 0.53, 0.51, -0.6, 0.0, 0.0, -1, 4, 0}});
+  State s = custom_state(
+      m, {{0.9, 0.5, 0.5, 0.7, 0.1, 0.05, 3, -2, 1}, {1.0, 0.53, 0.51, -0.6, 0.0, 0.0, -1, 4, 0}});
   const double px0 = s.peb.vx[0] + s.peb.vx[1], py0 = s.peb.vy[0] + s.peb.vy[1],
                pz0 = s.peb.vz[0] + s.peb.vz[1];
   for (int i = 0; i < 10000; ++i) step(m, s);
@@ -217,13 +220,15 @@ State forces_of(const Model& m, State s) {
 // but -0, which no addition makes). The accumulators compare bit for bit.
 std::string first_difference(const State& a, const State& b) {
   const char* names[] = {"fx", "fy", "fz", "tx", "ty", "tz"};
-  const std::vector<double>* va[] = {&a.peb.fx, &a.peb.fy, &a.peb.fz, &a.peb.tx, &a.peb.ty, &a.peb.tz};
-  const std::vector<double>* vb[] = {&b.peb.fx, &b.peb.fy, &b.peb.fz, &b.peb.tx, &b.peb.ty, &b.peb.tz};
+  const std::vector<double>* va[] = {&a.peb.fx, &a.peb.fy, &a.peb.fz,
+                                     &a.peb.tx, &a.peb.ty, &a.peb.tz};
+  const std::vector<double>* vb[] = {&b.peb.fx, &b.peb.fy, &b.peb.fz,
+                                     &b.peb.tx, &b.peb.ty, &b.peb.tz};
   for (int k = 0; k < 6; ++k)
     for (size_t i = 0; i < va[k]->size(); ++i)
       if ((*va[k])[i] != (*vb[k])[i])
-        return std::string(names[k]) + "[" + std::to_string(i) + "]: " + std::to_string((*va[k])[i]) + " vs " +
-               std::to_string((*vb[k])[i]);
+        return std::string(names[k]) + "[" + std::to_string(i) +
+               "]: " + std::to_string((*va[k])[i]) + " vs " + std::to_string((*vb[k])[i]);
   if (a.peb.on_bed != b.peb.on_bed) return "on_bed";
   if (std::memcmp(&a.acc, &b.acc, sizeof a.acc) != 0) return "accumulators";
   return "";
@@ -232,7 +237,8 @@ std::string first_difference(const State& a, const State& b) {
 // against every contact within the fixed 25 dt evaluated.
 std::string margin_changes_bits(const Model& m, const State& s) {
   State unbounded = s;
-  for (double& v : unbounded.peb.speed) v = std::numeric_limits<double>::infinity();  // margin = the fixed 25 dt
+  for (double& v : unbounded.peb.speed)
+    v = std::numeric_limits<double>::infinity();  // margin = the fixed 25 dt
   Model unfiltered = m;
   unfiltered.approach.per_speed = std::numeric_limits<double>::infinity();  // keeps every contact
   return first_difference(forces_of(m, s), forces_of(unfiltered, unbounded));
@@ -242,10 +248,13 @@ std::string margin_changes_bits(const Model& m, const State& s) {
 TEST(Contact, SpeedBoundedMarginLeavesOutOnlyExactZeros) {
   // Pairs farther apart than (|v_i| + |v_j|) dt / 2, or than |(v_i - v_j) . n| dt / 2,
   // cannot carry an edge-weighted force, so the per-pair margin (contact_margin)
-  // and the approach filter must give the same forces as the fixed 25 dt margin. A sigma = 4 pile dropped in the flow at dt = 1e-5 (fast
-  // approaches, many pairs within 25 dt but beyond their bound), checked every 500 steps.
-  const nlohmann::json in = {{"sediment", {{"sigma", 4.0}}}, {"box", {{"length_x", 0.6}, {"width_y", 0.6}}},
-                             {"flow", {{"shields", 0.083}}}, {"time", {{"dt", 1e-5}}}};
+  // and the approach filter must give the same forces as the fixed 25 dt margin. A sigma = 4 pile
+  // dropped in the flow at dt = 1e-5 (fast approaches, many pairs within 25 dt but beyond their
+  // bound), checked every 500 steps.
+  const nlohmann::json in = {{"sediment", {{"sigma", 4.0}}},
+                             {"box", {{"length_x", 0.6}, {"width_y", 0.6}}},
+                             {"flow", {{"shields", 0.083}}},
+                             {"time", {{"dt", 1e-5}}}};
   const Params p = params_from_resolved(resolve_manifest(in, "test"), "test");
   const Model m = make_model(p);
   State s = make_initial_state(p, m.d);
@@ -256,16 +265,18 @@ TEST(Contact, SpeedBoundedMarginLeavesOutOnlyExactZeros) {
     ASSERT_EQ(margin_changes_bits(m, s), "") << "step " << s.step;
     for (size_t q = 0; q < s.nl.pi.size(); ++q) {
       const int i = s.nl.pi[q], j = s.nl.pj[q];
-      const double dx = s.peb.x[j] - s.peb.x[i] + s.nl.psx[q], dy = s.peb.y[j] - s.peb.y[i] + s.nl.psy[q],
-                   dz = s.peb.z[j] - s.peb.z[i];
+      const double dx = s.peb.x[j] - s.peb.x[i] + s.nl.psx[q],
+                   dy = s.peb.y[j] - s.peb.y[i] + s.nl.psy[q], dz = s.peb.z[j] - s.peb.z[i];
       const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - 2 * p.radius;
       const double reach = contact_margin(m.edge_margin, p.dt, s.peb.speed[i] + s.peb.speed[j]);
       in_band += gap > reach && gap < m.edge_margin;
       in_contact += gap < 0;
       // within the scan's reach but dropped by the approach filter
       const double vn = ((s.peb.px[i] - s.peb.px[j]) * dx + (s.peb.py[i] - s.peb.py[j]) * dy +
-                         (s.peb.pz[i] - s.peb.pz[j]) * dz) / (gap + 2 * p.radius);
-      dropped += gap < reach && gap > 1.01 * (m.approach.per_speed * std::fabs(vn) + m.approach.floor);
+                         (s.peb.pz[i] - s.peb.pz[j]) * dz) /
+                        (gap + 2 * p.radius);
+      dropped +=
+          gap < reach && gap > 1.01 * (m.approach.per_speed * std::fabs(vn) + m.approach.floor);
     }
   }
   EXPECT_GT(in_band, 100) << "the scene never put pairs in the band the check is about";
@@ -282,13 +293,18 @@ TEST(Contact, SpeedBoundedMarginKeepsTheHalfStepBeforeAFastContact) {
   const double r = p.radius, v = 1.0, reach = v * p.dt;  // half of 2 v dt
   for (double f : {0.5, 0.98, 1.02, 3.0}) {
     const double gap = f * reach;
-    State s = custom_state(m, {{0.5, 0.5, 0.5, v, 0, 0}, {0.5 + 2 * r + gap, 0.5, 0.5, -v, 0, 0},
-                               {1.5, 0.5, r + 0.5 * gap, 0, 0, -v}, {1.0, 0.2, 0.3 + 0.5 * gap, 0, 0, -v}},
+    State s = custom_state(m,
+                           {{0.5, 0.5, 0.5, v, 0, 0},
+                            {0.5 + 2 * r + gap, 0.5, 0.5, -v, 0, 0},
+                            {1.5, 0.5, r + 0.5 * gap, 0, 0, -v},
+                            {1.0, 0.2, 0.3 + 0.5 * gap, 0, 0, -v}},
                            {{1.0, 0.2, 0.3 - 2 * r}});
     ASSERT_EQ(margin_changes_bits(m, s), "") << f;
     s.acc = Accumulators{};
     pair_forces(m, s);
-    if (f < 1) EXPECT_GT(s.acc.pair_damping_work, 0) << f;  // the weighted damping acts
-    else EXPECT_EQ(s.acc.pair_damping_work, 0) << f;
+    if (f < 1)
+      EXPECT_GT(s.acc.pair_damping_work, 0) << f;  // the weighted damping acts
+    else
+      EXPECT_EQ(s.acc.pair_damping_work, 0) << f;
   }
 }

@@ -51,19 +51,20 @@ double value(const fit::Result& r, const std::string& name, double* err) {
   return 0;
 }
 
-#define EXPECT_WITHIN_3_SIGMA(r, name, truth)                                          \
-  do {                                                                                  \
-    double e_;                                                                          \
-    const double v_ = value(r, name, &e_);                                              \
-    EXPECT_LT(std::fabs(v_ - (truth)), 3 * e_) << name << " = " << v_ << " +- " << e_;  \
-    EXPECT_LT(e_, 0.5 * std::fabs(truth) + 1e-12) << name << " error implausibly large";  \
+#define EXPECT_WITHIN_3_SIGMA(r, name, truth)                                            \
+  do {                                                                                   \
+    double e_;                                                                           \
+    const double v_ = value(r, name, &e_);                                               \
+    EXPECT_LT(std::fabs(v_ - (truth)), 3 * e_) << name << " = " << v_ << " +- " << e_;   \
+    EXPECT_LT(e_, 0.5 * std::fabs(truth) + 1e-12) << name << " error implausibly large"; \
   } while (0)
 
 }  // namespace
 
 TEST(Fits, PowerLawRecoversExponentInLogLogSpace) {
   Noise nz(1);
-  const Points p = synth(range(0.005, 0.1, 12), [](double x) { return 900 * std::pow(x, 1.5); }, 0.05, nz);
+  const Points p = synth(
+      range(0.005, 0.1, 12), [](double x) { return 900 * std::pow(x, 1.5); }, 0.05, nz);
   const fit::Result r = laws::fit_power_law(p, "eq22_power_law", "synthetic");
   EXPECT_EQ(r.space, "log-log");
   EXPECT_WITHIN_3_SIGMA(r, "n", 1.5);
@@ -77,7 +78,8 @@ TEST(Fits, PowerLawStandardErrorsHaveTheRightCoverage) {
   const int trials = 400;
   for (int s = 0; s < trials; ++s) {
     Noise nz(100 + s);
-    const Points p = synth(range(0.005, 0.1, 10), [](double x) { return 50 * std::pow(x, 1.5); }, 0.1, nz);
+    const Points p = synth(
+        range(0.005, 0.1, 10), [](double x) { return 50 * std::pow(x, 1.5); }, 0.1, nz);
     const fit::Result r = laws::fit_power_law(p, "eq22_power_law", "coverage");
     double e;
     const double n = value(r, "n", &e);
@@ -106,7 +108,8 @@ TEST(Fits, ThresholdFitRecoversThetaCWithZeroFluxPoints) {
 
 TEST(Fits, CoverSaturationRecoversQtAndSigma0) {
   Noise nz(3);
-  const Points p = synth(range(0.1, 4, 15), [](double s) { return laws::cover_saturation(s, 60, 0.9); }, 0.03, nz);
+  const Points p = synth(
+      range(0.1, 4, 15), [](double s) { return laws::cover_saturation(s, 60, 0.9); }, 0.03, nz);
   const fit::Result r = laws::fit_cover_saturation(p, "synthetic");
   EXPECT_WITHIN_3_SIGMA(r, "Q_t", 60.0);
   EXPECT_WITHIN_3_SIGMA(r, "sigma0", 0.9);
@@ -127,7 +130,8 @@ TEST(Fits, AffineRecoversSlopeAndIntercept) {
 
 TEST(Fits, ToolCoverRecoversTable2LikeParametersAndBeatsForcedP1) {
   Noise nz(5);
-  const Points p = synth(range(0.1, 3.0, 25), [](double s) { return laws::tool_cover(s, 5000, 2.7, 0.19); }, 0.05, nz);
+  const Points p = synth(
+      range(0.1, 3.0, 25), [](double s) { return laws::tool_cover(s, 5000, 2.7, 0.19); }, 0.05, nz);
   const fit::Result r = laws::fit_tool_cover(p, "synthetic");
   EXPECT_WITHIN_3_SIGMA(r, "p", 2.7);
   EXPECT_WITHIN_3_SIGMA(r, "gamma", 0.19);
@@ -140,7 +144,8 @@ TEST(Fits, ToolCoverRecoversTable2LikeParametersAndBeatsForcedP1) {
 TEST(Fits, CoverTailRecoversPhiPrimeAboveSigmaOne) {
   Noise nz(6);
   const double s0 = 0.7;
-  const Points p = synth(range(0.2, 4, 20), [&](double s) { return laws::cover_tail(s, 0.8, 4.65, s0); }, 0.04, nz);
+  const Points p = synth(
+      range(0.2, 4, 20), [&](double s) { return laws::cover_tail(s, 0.8, 4.65, s0); }, 0.04, nz);
   const fit::Result r = laws::fit_cover_tail(p, s0, 1.0, "synthetic");
   EXPECT_WITHIN_3_SIGMA(r, "phi_prime", 4.65);
   EXPECT_WITHIN_3_SIGMA(r, "ln_A", std::log(0.8));
@@ -151,7 +156,8 @@ TEST(Fits, CoverTailRecoversPhiPrimeAboveSigmaOne) {
 TEST(Fits, MeyerPeterMullerMatchesItsFormula) {
   const laws::Scene s;
   // 8 rho_s sqrt(1.5 g d^3) (0.083 - 0.047)^1.5 with d = 0.1 m
-  EXPECT_NEAR(laws::mpm(0.083, 0.047, s), 8 * 2500 * std::sqrt(1.5 * 9.8 * 1e-3) * std::pow(0.036, 1.5), 1e-9);
+  EXPECT_NEAR(laws::mpm(0.083, 0.047, s),
+              8 * 2500 * std::sqrt(1.5 * 9.8 * 1e-3) * std::pow(0.036, 1.5), 1e-9);
   EXPECT_EQ(laws::mpm(0.04, 0.047, s), 0.0);
   EXPECT_GT(laws::mpm(0.04, 0.012, s), 0.0);
 }
@@ -168,14 +174,16 @@ TEST(Fits, ComparisonModelsAndMillMapping) {
   EXPECT_DOUBLE_EQ(laws::linear_cover(0.25), 0.75);
   EXPECT_DOUBLE_EQ(laws::linear_cover(1.5), 0.0);
   EXPECT_DOUBLE_EQ(laws::exponential_cover(0.5, 2.0), std::exp(-1.0));
-  EXPECT_NEAR(laws::mill_sigma(0.15, 2500, 0.0057, 0.2), 6 * 0.15 / (2500 * M_PI * 0.0057 * 0.04), 1e-12);
+  EXPECT_NEAR(laws::mill_sigma(0.15, 2500, 0.0057, 0.2), 6 * 0.15 / (2500 * M_PI * 0.0057 * 0.04),
+              1e-12);
 }
 
 // ---- hard cases ---------------------------------------------------------------
 
 TEST(FitsHard, PowerLawJustAboveThresholdStillFitsOrFailsClearly) {
   Noise nz(7);
-  const Points p = synth(range(1e-5, 2e-4, 8), [](double x) { return 900 * std::pow(x, 1.5); }, 0.05, nz);
+  const Points p = synth(
+      range(1e-5, 2e-4, 8), [](double x) { return 900 * std::pow(x, 1.5); }, 0.05, nz);
   const fit::Result r = laws::fit_power_law(p, "eq22_power_law", "near-threshold");
   EXPECT_WITHIN_3_SIGMA(r, "n", 1.5);
 }
@@ -198,7 +206,8 @@ TEST(FitsHard, SingleSigmaPointCannotFitTwoParameters) {
     laws::fit_cover_saturation({{0.5}, {10}, {1}}, "theta=0.083");
     FAIL() << "no exception";
   } catch (const fit::FitError& e) {
-    EXPECT_NE(std::string(e.what()).find("only 1 points for 2 parameters"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("only 1 points for 2 parameters"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -214,7 +223,8 @@ TEST(FitsHard, NaNInInputIsRejectedWithItsIndex) {
 
 TEST(FitsHard, DuplicatedPointsGiveTheSameFit) {
   Noise nz(8);
-  Points p = synth(range(0.005, 0.1, 8), [](double x) { return 900 * std::pow(x, 1.5); }, 0.05, nz);
+  Points p = synth(
+      range(0.005, 0.1, 8), [](double x) { return 900 * std::pow(x, 1.5); }, 0.05, nz);
   const fit::Result r = laws::fit_power_law(p, "eq22_power_law", "once");
   Points d = p;
   d.x.insert(d.x.end(), p.x.begin(), p.x.end());
@@ -231,7 +241,8 @@ TEST(FitsHard, DegenerateParametersAreReportedQuickly) {
   const auto t0 = std::chrono::steady_clock::now();
   EXPECT_THROW(laws::fit_affine(p, "eq24_sigma0_affine", "degenerate"), fit::FitError);
   // and a nearly degenerate one: x spread by 1e-9
-  Points q{{0.05, 0.05 + 1e-9, 0.05 + 2e-9, 0.05 + 3e-9}, {1.0, 1.1, 0.9, 1.05}, {0.1, 0.1, 0.1, 0.1}};
+  Points q{
+      {0.05, 0.05 + 1e-9, 0.05 + 2e-9, 0.05 + 3e-9}, {1.0, 1.1, 0.9, 1.05}, {0.1, 0.1, 0.1, 0.1}};
   try {
     laws::fit_affine(q, "eq24_sigma0_affine", "nearly");
     FAIL() << "no exception";
@@ -277,7 +288,8 @@ TEST(FitsChain, AnalyzeRecoversThresholdAndSigma0) {
     if (f["law"] == "eq24_sigma0_affine" && f["ok"] == true) {
       found = true;
       const double a = f["parameters"]["slope"]["value"], ae = f["parameters"]["slope"]["stderr"];
-      const double b = f["parameters"]["intercept"]["value"], be = f["parameters"]["intercept"]["stderr"];
+      const double b = f["parameters"]["intercept"]["value"],
+                   be = f["parameters"]["intercept"]["stderr"];
       EXPECT_LT(std::fabs(a), 3 * ae) << a << " +- " << ae;
       EXPECT_LT(std::fabs(b - 0.6), 3 * be) << b << " +- " << be;
     }
@@ -323,11 +335,12 @@ TEST(Ensemble, ShiftedMeanFailsAndUnsteadyQuantitiesAreListedUnguarded) {
     for (double x : v) m += x;
     m /= v.size();
     for (double x : v) ss += (x - m) * (x - m);
-    return json{{"values", v}, {"mean", m}, {"sd", std::sqrt(ss / (v.size() - 1))}, {"n", v.size()},
-                {"guarded", true}, {"why", ""}};
+    return json{{"values", v},   {"mean", m},       {"sd", std::sqrt(ss / (v.size() - 1))},
+                {"n", v.size()}, {"guarded", true}, {"why", ""}};
   };
-  json base = {{"quantities", {{"a", quantity({1.00, 1.02, 0.98, 1.01, 0.99})},
-                               {"b", quantity({2.0, 2.1, 1.9, 2.05, 1.95})}}}};
+  json base = {{"quantities",
+                {{"a", quantity({1.00, 1.02, 0.98, 1.01, 0.99})},
+                 {"b", quantity({2.0, 2.1, 1.9, 2.05, 1.95})}}}};
   base["quantities"]["c"] = {{"guarded", false}, {"why", "spread over seeds 80 % of the mean"}};
   json same = base, moved = base;
   moved["quantities"]["a"] = quantity({1.10, 1.12, 1.08, 1.11, 1.09});  // +10 %, 14 sd of the mean

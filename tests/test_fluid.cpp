@@ -6,10 +6,10 @@
 #include <cstring>
 #include <limits>
 
-#include "setup/scene.hpp"
-#include "scene_builder.hpp"
 #include "physics/body_forces.hpp"
 #include "physics/solid_fraction.hpp"
+#include "scene_builder.hpp"
+#include "setup/scene.hpp"
 
 using namespace bedload;
 using namespace bedload::test;
@@ -66,8 +66,8 @@ TEST(Fluid, StokesBranchFollowsExponentialApproach) {
 
 TEST(Fluid, MixedDragReachesTheQuadraticRootTerminalSpeed) {
   // both terms matter: eta = 2 Pa s, rho_w = 1000
-  const Model m =
-      model_of(vacuum_params({{"gravity", 9.8}, {"fluid.density", 1000.0}, {"fluid.viscosity", 2.0}}));
+  const Model m = model_of(
+      vacuum_params({{"gravity", 9.8}, {"fluid.density", 1000.0}, {"fluid.viscosity", 2.0}}));
   const double a = 6 * kPi * 2.0 * 0.05, b = 0.2 * 1000 * kPi * 0.05 * 0.05;
   const double vt = terminal_speed(m.d.weight, a, b);
   State s = custom_state(m, {{1.0, 0.5, 1.9, 0, 0, -vt}});
@@ -132,16 +132,19 @@ TEST(Fluid, BranchFreeLookupEqualsPlainInterpolationBitForBit) {
     const double t = s - static_cast<double>(i);
     return f.speed[idx] + t * (f.speed[idx + 1] - f.speed[idx]);
   };
-  std::vector<double> zs = {-1.0, -0.0, 0.0, 1e-300, std::nan(""), 1e300, std::numeric_limits<double>::infinity()};
+  std::vector<double> zs = {
+      -1.0, -0.0, 0.0, 1e-300, std::nan(""), 1e300, std::numeric_limits<double>::infinity()};
   for (double z = -0.01; z < 0.4; z += 0.0000917) zs.push_back(z);
-  for (long i = 0; i < f.nodes + 3; ++i) zs.push_back(i / f.inv_dz);  // node points and the top edge
+  for (long i = 0; i < f.nodes + 3; ++i)
+    zs.push_back(i / f.inv_dz);  // node points and the top edge
   for (int pass = 0; pass < 3; ++pass) {
     if (pass == 1)
       for (int k = 0; k < slices; k += 3) f.set_slice(k, false);
     if (pass == 2) f.set_slice(slices - 1, false);
     for (double z : zs) {
       const double a = f.at(z), b = plain(z);
-      ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "z = " << z << " pass " << pass << ": " << a << " vs " << b;
+      ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0)
+          << "z = " << z << " pass " << pass << ": " << a << " vs " << b;
     }
   }
 }
@@ -151,7 +154,9 @@ TEST(Fluid, VectorisedLoadsEqualTheScalarFormulaBitForBit) {
   // by hand (step.cpp); each lane must give the bits of the scalar formula
   // below, also for z <= 0, at table nodes, above the table, for NaN, and in
   // the tail (203 pebbles), with the flow masked in places (feedback).
-  const Params p = vacuum_params({{"fluid.density", 1000.0}, {"fluid.viscosity", 1e-3}, {"gravity", 9.81},
+  const Params p = vacuum_params({{"fluid.density", 1000.0},
+                                  {"fluid.viscosity", 1e-3},
+                                  {"gravity", 9.81},
                                   {"flow.shields", 0.083}});
   const Model m = model_of(p);
   std::vector<Body> bodies;
@@ -160,20 +165,23 @@ TEST(Fluid, VectorisedLoadsEqualTheScalarFormulaBitForBit) {
     seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
     return lo + (hi - lo) * static_cast<double>(seed >> 11) * 0x1p-53;
   };
-  std::vector<double> zs = {-0.3, -0.0, 0.0, 1e-300, 1e300, std::numeric_limits<double>::infinity(), std::nan(""),
-                            p.box_z, 2 * p.box_z};
+  std::vector<double> zs = {-0.3,         -0.0,    0.0,
+                            1e-300,       1e300,   std::numeric_limits<double>::infinity(),
+                            std::nan(""), p.box_z, 2 * p.box_z};
   State probe = custom_state(m, {});
   const double dz = 1.0 / probe.flow.inv_dz;
   for (int k = 0; k < 90; ++k) zs.push_back(k * 7 * dz);  // table nodes
   while (zs.size() < 203) zs.push_back(uniform(-0.01, 0.5));
   for (size_t i = 0; i < zs.size(); ++i)
-    bodies.push_back({uniform(0, p.box_x), uniform(0, p.box_y), 1.0, uniform(-2, 2), uniform(-2, 2), uniform(-2, 2),
-                      uniform(-50, 50), uniform(-50, 50), uniform(-50, 50)});
+    bodies.push_back({uniform(0, p.box_x), uniform(0, p.box_y), 1.0, uniform(-2, 2), uniform(-2, 2),
+                      uniform(-2, 2), uniform(-50, 50), uniform(-50, 50), uniform(-50, 50)});
   State s = custom_state(m, bodies);
   for (size_t i = 0; i < zs.size(); ++i) s.peb.z[i] = zs[i];
   s.nl.near_plane.clear();  // fluid loads alone
   const int slices = static_cast<int>(s.flow.nodes / (FlowProfile::kNodes + 1));
-  auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0 || (std::isnan(a) && std::isnan(b)); };
+  auto same = [](double a, double b) {
+    return std::memcmp(&a, &b, sizeof a) == 0 || (std::isnan(a) && std::isnan(b));
+  };
   for (int pass = 0; pass < 2; ++pass) {
     if (pass == 1)
       for (int k = 1; k < slices; k += 4) s.flow.set_slice(k, false);
@@ -182,12 +190,17 @@ TEST(Fluid, VectorisedLoadsEqualTheScalarFormulaBitForBit) {
     for (int i = 0; i < b.n; ++i) {
       const double ux = s.flow.at(b.z[i]) - b.px[i], uy = -b.py[i], uz = -b.pz[i];
       const double c = drag_factor(m.drag, ux, uy, uz);
-      const double want[6] = {c * ux, c * uy, c * uz - m.d.weight, -m.rot_drag * b.pwx[i], -m.rot_drag * b.pwy[i],
+      const double want[6] = {c * ux,
+                              c * uy,
+                              c * uz - m.d.weight,
+                              -m.rot_drag * b.pwx[i],
+                              -m.rot_drag * b.pwy[i],
                               -m.rot_drag * b.pwz[i]};
       const double got[6] = {b.fx[i], b.fy[i], b.fz[i], b.tx[i], b.ty[i], b.tz[i]};
       for (int k = 0; k < 6; ++k)
-        ASSERT_TRUE(same(got[k], want[k])) << "pebble " << i << " z = " << b.z[i] << " component " << k << " pass "
-                                           << pass << ": " << got[k] << " vs " << want[k];
+        ASSERT_TRUE(same(got[k], want[k]))
+            << "pebble " << i << " z = " << b.z[i] << " component " << k << " pass " << pass << ": "
+            << got[k] << " vs " << want[k];
       ASSERT_EQ(b.on_bed[i], 0);
     }
   }
@@ -199,8 +212,8 @@ TEST(Fluid, ShieldsAndShearVelocityRoundTrip) {
     EXPECT_NEAR(shields_of(us, 1000, 2500, 9.8, 0.05), th, 1e-15);
   }
   // Eq. 13 by hand at Theta = 0.083
-  EXPECT_NEAR(u_star_of(0.083, 1000, 2500, 9.8, 0.05), std::sqrt(0.083 * 2 * 1500 * 9.8 * 0.05 / 1000),
-              1e-15);
+  EXPECT_NEAR(u_star_of(0.083, 1000, 2500, 9.8, 0.05),
+              std::sqrt(0.083 * 2 * 1500 * 9.8 * 0.05 / 1000), 1e-15);
 }
 
 TEST(Fluid, SliceVolumesOfOneSphereSumToItsVolume) {
@@ -220,8 +233,11 @@ TEST(Fluid, SliceVolumesOfOneSphereSumToItsVolume) {
 
 TEST(Fluid, FlowStopsWhereSolidFractionReachesPhiB) {
   // a dense layer of pebbles: 171 in one lattice layer, centres at z = 0.3
-  Params p = vacuum_params({{"flow.feedback", "two_region"}, {"flow.shields", 0.083}, {"gravity", 9.8},
-                            {"fluid.density", 1000.0}, {"fluid.viscosity", 1e-3}});
+  Params p = vacuum_params({{"flow.feedback", "two_region"},
+                            {"flow.shields", 0.083},
+                            {"gravity", 9.8},
+                            {"fluid.density", 1000.0},
+                            {"fluid.viscosity", 1e-3}});
   const Model m = model_of(p);
   std::vector<Body> layer;
   for (int i = 0; i < 20; ++i)
@@ -249,7 +265,8 @@ TEST(Fluid, SolidFractionMomentMethodMatchesTheSliceSweep) {
   bodies.push_back({0.5, 0.5, 0.049});
   bodies.push_back({0.5, 0.5, 1.99});
   for (bool fixed : {false, true}) {
-    const json common = {{"flow.feedback", "two_region"}, {"flow.feedback_counts_fixed", fixed},
+    const json common = {{"flow.feedback", "two_region"},
+                         {"flow.feedback_counts_fixed", fixed},
                          {"bedrock.chi", 0.36}};
     json a = common, b = common;
     a["flow.solid_fraction_moments"] = true;
@@ -271,8 +288,10 @@ TEST(Fluid, SkippedSolidFractionUpdatesNeverMissAMaskFlip) {
   // pebbles, dt = 1e-5): after every step the mask must equal the one an exact
   // update of the same positions gives, while most updates are skipped and
   // slices do flip.
-  const json in = {{"sediment", {{"sigma", 4.0}}}, {"box", {{"length_x", 0.6}, {"width_y", 0.6}}},
-                   {"flow", {{"shields", 0.083}, {"feedback", "two_region"}}}, {"time", {{"dt", 1e-5}}}};
+  const json in = {{"sediment", {{"sigma", 4.0}}},
+                   {"box", {{"length_x", 0.6}, {"width_y", 0.6}}},
+                   {"flow", {{"shields", 0.083}, {"feedback", "two_region"}}},
+                   {"time", {{"dt", 1e-5}}}};
   const Params p = params_from_resolved(resolve_manifest(in, "test"), "test");
   const Model m = make_model(p);
   State s = make_initial_state(p, m.d);

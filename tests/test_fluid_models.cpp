@@ -50,8 +50,10 @@ TEST(FluidModels, TheBuiltInOnesAreListedOnceInTheKeysOrder) {
 TEST(FluidModels, AToyModelFromOneFileRunsThroughTheManifest) {
   still_water();
   // chosen by name like the built-in ones; an unknown name is still refused with the list
-  const Params p = vacuum_params({{"flow.feedback", "still_water"}, {"flow.shields", 0.083},
-                                  {"fluid.density", 1000.0}, {"fluid.viscosity", 1e-3},
+  const Params p = vacuum_params({{"flow.feedback", "still_water"},
+                                  {"flow.shields", 0.083},
+                                  {"fluid.density", 1000.0},
+                                  {"fluid.viscosity", 1e-3},
                                   {"time.dt", 1e-5}});
   ASSERT_EQ(p.fluid_model, &still_water());
   try {
@@ -86,8 +88,10 @@ TEST(FluidModels, AToyModelFromOneFileRunsThroughTheManifest) {
   EXPECT_LT(s.peb.vx[0], 0.9 * v0) << "the pebble was not slowed";
 
   // under the log law (none) the flow drives it instead
-  Model flowing = model_of(vacuum_params({{"flow.feedback", "none"}, {"flow.shields", 0.083},
-                                          {"fluid.density", 1000.0}, {"fluid.viscosity", 1e-3},
+  Model flowing = model_of(vacuum_params({{"flow.feedback", "none"},
+                                          {"flow.shields", 0.083},
+                                          {"fluid.density", 1000.0},
+                                          {"fluid.viscosity", 1e-3},
                                           {"time.dt", 1e-5}}));
   flowing.d.u_star = u_star;
   State driven = custom_state(flowing, {{1.0, 0.5, 1.0, v0}});

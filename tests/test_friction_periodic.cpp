@@ -63,8 +63,8 @@ TEST(Periodic, PebbleCrossingTheBoundaryKeepsItsVelocity) {
 TEST(Periodic, ContactAcrossTheBoundaryActsLikeOneInside) {
   const Model m = model_of(vacuum_params());
   // the same oblique collision, once in the middle and once straddling x = 0 and y = 0
-  State in = custom_state(m, {{0.9, 0.5, 0.5, 0.7, 0.1, 0.05, 3, -2, 1},
-                              {1.0, 0.53, 0.51, -0.6, 0.0, 0.0, -1, 4, 0}});
+  State in = custom_state(
+      m, {{0.9, 0.5, 0.5, 0.7, 0.1, 0.05, 3, -2, 1}, {1.0, 0.53, 0.51, -0.6, 0.0, 0.0, -1, 4, 0}});
   State across = custom_state(m, {{1.96, 0.99, 0.5, 0.7, 0.1, 0.05, 3, -2, 1},
                                   {0.06, 0.02, 0.51, -0.6, 0.0, 0.0, -1, 4, 0}});
   for (int i = 0; i < 10000; ++i) {
@@ -92,8 +92,10 @@ TEST(Periodic, RoughnessSphereAcrossTheBoundaryIsFelt) {
 
 TEST(Periodic, PebbleBelowZ0FeelsNoFlowAndNoNaN) {
   // a pebble pushed into the plane below z0 (hard case): drag uses V = 0
-  const Model m = model_of(vacuum_params({{"flow.shields", 0.083}, {"fluid.density", 1000.0},
-                                          {"fluid.viscosity", 1e-3}, {"gravity", 9.8}}));
+  const Model m = model_of(vacuum_params({{"flow.shields", 0.083},
+                                          {"fluid.density", 1000.0},
+                                          {"fluid.viscosity", 1e-3},
+                                          {"gravity", 9.8}}));
   State s = custom_state(m, {{1.0, 0.5, 0.002}});
   EXPECT_EQ(s.flow.at(s.peb.z[0]), 0.0);
   for (int i = 0; i < 10; ++i) step(m, s);

@@ -7,15 +7,17 @@
 #include <cmath>
 
 #include "run/run.hpp"
-#include "setup/scene.hpp"
 #include "scene_builder.hpp"
+#include "setup/scene.hpp"
 
 using namespace bedload;
 using namespace bedload::test;
 using nlohmann::json;
 
 namespace {
-Params params_of(const json& in) { return params_from_resolved(resolve_manifest(in, "test"), "test"); }
+Params params_of(const json& in) {
+  return params_from_resolved(resolve_manifest(in, "test"), "test");
+}
 }  // namespace
 
 TEST(HardCase, PebblesStartedOverlappingSeparateWithAtMostTheStoredElasticEnergy) {
@@ -88,8 +90,12 @@ TEST(HardCase, LargestAcceptedTimeStepAtTheStrongestFlowStaysBounded) {
   // Theta = 0.11 (the paper's largest) at 0.98 of the stability bound
   Params probe = params_of({{"flow.shields", 0.11}});
   const double dt = 0.98 * stable_dt_bound(probe, derive(probe));
-  const Params p = params_of({{"flow.shields", 0.11}, {"sediment.sigma", 1.0}, {"time.dt", dt},
-                              {"time.duration", 0.6}, {"time.transient", 0.3}, {"output.window", 0.05},
+  const Params p = params_of({{"flow.shields", 0.11},
+                              {"sediment.sigma", 1.0},
+                              {"time.dt", dt},
+                              {"time.duration", 0.6},
+                              {"time.transient", 0.3},
+                              {"output.window", 0.05},
                               {"output.progress", false}});
   expect_bounded(p, "Theta 0.11 at 0.98 of the dt bound");
 }
@@ -100,8 +106,12 @@ TEST(HardCase, SigmaTenInTheDefaultBoxAtTheLargestTimeStepStaysBounded) {
   const Derived d = derive(probe);
   ASSERT_GT(d.n_pebbles, 2500);
   const double dt = 0.98 * stable_dt_bound(probe, d);
-  const Params p = params_of({{"flow.shields", 0.11}, {"sediment.sigma", 10.0}, {"time.dt", dt},
-                              {"time.duration", 0.6}, {"time.transient", 0.3}, {"output.window", 0.05},
+  const Params p = params_of({{"flow.shields", 0.11},
+                              {"sediment.sigma", 10.0},
+                              {"time.dt", dt},
+                              {"time.duration", 0.6},
+                              {"time.transient", 0.3},
+                              {"output.window", 0.05},
                               {"output.progress", false}});
   expect_bounded(p, "sigma 10, Theta 0.11, 0.98 of the dt bound");
 }

@@ -18,15 +18,18 @@ namespace {
 
 // fits.json with Eq. 25 branches at sigma 0.5 and 1: Phi_E = exp(ln_a) (Theta - 0.02)^n
 json synthetic_fits(double var_ln_a = 0, double var_n = 0, double theta_c_err = 0) {
-  json fits = {{"families", {{{"chi", 0.36}, {"h_b", 0.04}, {"theta_c", {{"value", 0.02}, {"stderr", theta_c_err}}}}}},
-               {"fits", json::array()}};
+  json fits = {
+      {"families",
+       {{{"chi", 0.36}, {"h_b", 0.04}, {"theta_c", {{"value", 0.02}, {"stderr", theta_c_err}}}}}},
+      {"fits", json::array()}};
   for (const auto& [sigma, ln_a, n] : {std::tuple{0.5, 8.0, 1.5}, std::tuple{1.0, 7.0, 1.2}})
-    fits["fits"].push_back({{"law", "eq25_power_law"},
-                            {"subset", "chi=0.36,h_b=0.04,sigma=" + std::string(sigma == 0.5 ? "0.5" : "1")},
-                            {"ok", true},
-                            {"parameters", {{"ln_a", {{"value", ln_a}}}, {"n", {{"value", n}}}}},
-                            {"parameter_order", {"ln_a", "n"}},
-                            {"covariance", {{var_ln_a, 0.0}, {0.0, var_n}}}});
+    fits["fits"].push_back(
+        {{"law", "eq25_power_law"},
+         {"subset", "chi=0.36,h_b=0.04,sigma=" + std::string(sigma == 0.5 ? "0.5" : "1")},
+         {"ok", true},
+         {"parameters", {{"ln_a", {{"value", ln_a}}}, {"n", {{"value", n}}}}},
+         {"parameter_order", {"ln_a", "n"}},
+         {"covariance", {{var_ln_a, 0.0}, {0.0, var_n}}}});
   return fits;
 }
 
@@ -66,7 +69,8 @@ json run(const std::vector<Condition>& cs, const json& fits, int draws = 200) {
 
 TEST(Longterm, ADeltaDistributionGivesTheInstantaneousRate) {
   const json j = run({{3.0, 0.06, 0.7}}, synthetic_fits());
-  EXPECT_NEAR(j["law"]["mean_m_per_yr"].get<double>(), per_year(phi_law(0.06, 0.7)), 1e-12 * per_year(phi_law(0.06, 0.7)));
+  EXPECT_NEAR(j["law"]["mean_m_per_yr"].get<double>(), per_year(phi_law(0.06, 0.7)),
+              1e-12 * per_year(phi_law(0.06, 0.7)));
   // on a run of the grid the grid route is that run's own rate
   const json g = run({{1.0, 0.04, 1.0}}, synthetic_fits());
   EXPECT_NEAR(g["grid"]["mean_m_per_yr"].get<double>(), per_year(phi_law(0.04, 1.0)), 1e-9);
@@ -101,8 +105,10 @@ TEST(Longterm, AGaussianErrorOfLnAGivesTheLognormalSpread) {
   const double expect = central * std::exp(s * s / 2) * std::sqrt(std::exp(s * s) - 1);
   EXPECT_NEAR(j["law"]["stderr_m_per_yr"].get<double>(), expect, 0.02 * expect);
   // and its 68 % interval is that of ln a: central e^{-s} to central e^{+s}
-  EXPECT_NEAR(j["law"]["interval_68_m_per_yr"][0].get<double>(), central * std::exp(-s), 0.01 * central);
-  EXPECT_NEAR(j["law"]["interval_68_m_per_yr"][1].get<double>(), central * std::exp(s), 0.01 * central);
+  EXPECT_NEAR(j["law"]["interval_68_m_per_yr"][0].get<double>(), central * std::exp(-s),
+              0.01 * central);
+  EXPECT_NEAR(j["law"]["interval_68_m_per_yr"][1].get<double>(), central * std::exp(s),
+              0.01 * central);
 }
 
 TEST(Longterm, TimeOutsideTheRunsIsReportedNotExtrapolated) {
@@ -120,7 +126,8 @@ TEST(Longterm, ConditionsFileErrorsNameTheLine) {
     read_conditions(path);
     FAIL() << "a bad number was accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(":4: 'high' is not a number (theta)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(":4: 'high' is not a number (theta)"), std::string::npos)
+        << e.what();
   }
   std::ofstream(path) << "time,theta,sigma\n1,0.05,0.5\n";
   EXPECT_THROW(read_conditions(path), std::invalid_argument);

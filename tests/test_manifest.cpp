@@ -30,8 +30,8 @@ std::string error_of(const json& in) {
 TEST(Manifest, EmptyManifestGivesThePaperDefaults) {
   const Params p = params_from_resolved(resolve_manifest(json::object(), "m"), "m");
   const Derived d = derive(p);
-  EXPECT_EQ(d.n_bedrock, 92);               // chi = 0.36
-  EXPECT_EQ(d.n_pebbles, 153);              // sigma = 0.6 -> 254.6 * 0.6
+  EXPECT_EQ(d.n_bedrock, 92);   // chi = 0.36
+  EXPECT_EQ(d.n_pebbles, 153);  // sigma = 0.6 -> 254.6 * 0.6
   EXPECT_NEAR(d.mass, 1.309, 1e-3);
   EXPECT_NEAR(d.weight, 7.70, 0.01);
   EXPECT_NEAR(d.z_roughness, -0.01, 1e-15);
@@ -107,7 +107,8 @@ std::string source_file(const std::string& rel) {
 TEST(Manifest, TheDocsKeyTablesAreTheCodesTable) {
   for (const char* doc : {"README.md", "doc/manifest.md"}) {
     const std::string text = source_file(doc);
-    EXPECT_EQ(splice_key_table(text, doc), text) << doc << ": its key table is not the engine's (make keys-table)";
+    EXPECT_EQ(splice_key_table(text, doc), text)
+        << doc << ": its key table is not the engine's (make keys-table)";
   }
 }
 
@@ -130,19 +131,26 @@ TEST(Manifest, EveryKeyButTheFidelityPresetSetsAParamsField) {
     json v;
     const json def = json::parse(k.fallback);
     switch (k.type) {
-      case KeyType::Boolean: v = !def.get<bool>(); break;
+      case KeyType::Boolean:
+        v = !def.get<bool>();
+        break;
       case KeyType::Choice: {
         std::stringstream ss(choices_of(k));
         for (std::string c; std::getline(ss, c, '|');)
-          if (c != def.get<std::string>()) { v = c; break; }
+          if (c != def.get<std::string>()) {
+            v = c;
+            break;
+          }
         break;
       }
-      default: v = def.get<double>() == k.max ? k.min : (k.max > 1e6 ? def.get<double>() + 1 : k.max);
+      default:
+        v = def.get<double>() == k.max ? k.min : (k.max > 1e6 ? def.get<double>() + 1 : k.max);
     }
     Params p;
     std::memcpy(static_cast<void*>(&p), &base, sizeof(Params));  // the same bytes, padding included
     k.store(p, v);
-    EXPECT_NE(std::memcmp(&p, &base, sizeof(Params)), 0) << k.name << " = " << v.dump() << " changes no field";
+    EXPECT_NE(std::memcmp(&p, &base, sizeof(Params)), 0)
+        << k.name << " = " << v.dump() << " changes no field";
   }
 }
 
@@ -161,12 +169,14 @@ TEST(Study, SeedPerPointGivesEveryPointItsOwnStableSeed) {
   wider["sweep"]["sediment.sigma"] = {0.3, 0.6, 1.0};
   auto seed_of = [](const std::vector<StudyPoint>& ps, double theta, double sigma) {
     for (const auto& p : ps)
-      if (p.manifest["flow.shields"] == theta && p.manifest["sediment.sigma"] == sigma) return p.manifest["seed"].get<long long>();
+      if (p.manifest["flow.shields"] == theta && p.manifest["sediment.sigma"] == sigma)
+        return p.manifest["seed"].get<long long>();
     return -1LL;
   };
   const auto more = expand_study(wider, "studies/a.json");
   for (double th : {0.03, 0.06})
-    for (double sg : {0.3, 0.6}) EXPECT_EQ(seed_of(more, th, sg), seed_of(points, th, sg)) << th << " " << sg;
+    for (double sg : {0.3, 0.6})
+      EXPECT_EQ(seed_of(more, th, sg), seed_of(points, th, sg)) << th << " " << sg;
   // another study's points get other seeds; without the key every point has seed 1
   EXPECT_NE(expand_study(study, "studies/b.json")[0].manifest["seed"], points[0].manifest["seed"]);
   json shared = study;
@@ -190,19 +200,21 @@ TEST(Docs, TheDefaultsTheDocsNameAreTheKeyTables) {
     const json def = json::parse(k.fallback);
     if (def.is_string()) return v == def.get<std::string>();
     try {
-      return json::parse(v) == def || (def.is_number() && json::parse(v).is_number() &&
-                                       std::fabs(json::parse(v).get<double>() - def.get<double>()) < 1e-12);
+      return json::parse(v) == def ||
+             (def.is_number() && json::parse(v).is_number() &&
+              std::fabs(json::parse(v).get<double>() - def.get<double>()) < 1e-12);
     } catch (...) {
       return false;
     }
   };
-  const std::regex key_then_default(R"(`([a-z_]+(?:\.[a-z_]+)*) = ([^`]+)`\)?\s+\(\**(?:the )?default)");
+  const std::regex key_then_default(
+      R"(`([a-z_]+(?:\.[a-z_]+)*) = ([^`]+)`\)?\s+\(\**(?:the )?default)");
   const std::regex default_then_key(R"([Dd]efault\**:?\s+\(`([a-z_]+(?:\.[a-z_]+)*) = ([^`]+)`)");
   const std::regex choice_then_default(R"(`([a-z_]+)`\s+\(\**(?:the )?default)");
   int checked = 0;
-  for (const char* doc : {"README.md", "doc/model.md", "doc/manifest.md", "doc/numerics.md", "doc/speed.md",
-                          "doc/fitting.md", "doc/tests.md", "pipeline/README.md", "bench/lammps/README.md",
-                          "reference_data/README.md"}) {
+  for (const char* doc : {"README.md", "doc/model.md", "doc/manifest.md", "doc/numerics.md",
+                          "doc/speed.md", "doc/fitting.md", "doc/tests.md", "pipeline/README.md",
+                          "bench/lammps/README.md", "reference_data/README.md"}) {
     const std::string text = source_file(doc);
     for (const std::regex* re : {&key_then_default, &default_then_key})
       for (std::sregex_iterator it(text.begin(), text.end(), *re), end; it != end; ++it) {
@@ -212,10 +224,12 @@ TEST(Docs, TheDefaultsTheDocsNameAreTheKeyTables) {
         EXPECT_TRUE(same(*k, (*it)[2])) << doc << " calls `" << (*it)[1] << " = " << (*it)[2]
                                         << "` the default; the key table says " << k->fallback;
       }
-    for (std::sregex_iterator it(text.begin(), text.end(), choice_then_default), end; it != end; ++it) {
+    for (std::sregex_iterator it(text.begin(), text.end(), choice_then_default), end; it != end;
+         ++it) {
       const std::string value = (*it)[1];
       for (const KeySpec& k : manifest_keys()) {
-        if (k.type != KeyType::Choice || ("|" + choices_of(k) + "|").find("|" + value + "|") == std::string::npos)
+        if (k.type != KeyType::Choice ||
+            ("|" + choices_of(k) + "|").find("|" + value + "|") == std::string::npos)
           continue;
         ++checked;
         EXPECT_EQ(json::parse(k.fallback).get<std::string>(), value)

@@ -21,8 +21,11 @@ constexpr double kPi = 3.14159265358979323846;
 
 // the paper's water and flow, no pebbles unless placed
 Params flow_params(json extra = json::object()) {
-  json in = {{"fluid.density", 1000.0}, {"fluid.viscosity", 1e-3}, {"gravity", 9.8},
-             {"flow.shields", 0.083},   {"flow.feedback", "momentum_balance"}};
+  json in = {{"fluid.density", 1000.0},
+             {"fluid.viscosity", 1e-3},
+             {"gravity", 9.8},
+             {"flow.shields", 0.083},
+             {"flow.feedback", "momentum_balance"}};
   for (auto it = extra.begin(); it != extra.end(); ++it) in[it.key()] = it.value();
   return vacuum_params(in);
 }
@@ -31,13 +34,15 @@ Params flow_params(json extra = json::object()) {
 double worst_log_law_error(const Model& m, const State& s) {
   double worst = 0;
   for (int k = 0; k < s.column.slices; ++k)
-    worst = std::max(worst, std::fabs(s.column.u[k] - log_profile((k + 0.5) * m.d.slice, m.d.u_star, m.p.kappa, m.d.z0)));
+    worst = std::max(worst, std::fabs(s.column.u[k] - log_profile((k + 0.5) * m.d.slice, m.d.u_star,
+                                                                  m.p.kappa, m.d.z0)));
   return worst;
 }
 
 // pebbles held in place (never integrated): every interval, their drag at
 // rest is deposited and the fluid solved, until the speeds stop changing
-void settle_fluid_over_fixed_pebbles(const Model& m, State& s, double interval, bool inertia, int intervals) {
+void settle_fluid_over_fixed_pebbles(const Model& m, State& s, double interval, bool inertia,
+                                     int intervals) {
   for (int it = 0; it < intervals; ++it) {
     const std::vector<double> before = s.column.u;
     for (int i = 0; i < s.peb.n; ++i) {
@@ -49,7 +54,8 @@ void settle_fluid_over_fixed_pebbles(const Model& m, State& s, double interval, 
     solve_fluid(m, s, interval, inertia);
     fill_drag_table(m, s);
     double change = 0;
-    for (int k = 0; k < s.column.slices; ++k) change = std::max(change, std::fabs(s.column.u[k] - before[k]));
+    for (int k = 0; k < s.column.slices; ++k)
+      change = std::max(change, std::fabs(s.column.u[k] - before[k]));
     if (change < 1e-12) return;
   }
   ADD_FAILURE() << "the fluid over a fixed bed did not settle in " << intervals << " intervals";
@@ -61,7 +67,8 @@ std::vector<Body> packed_bed(const Params& p, int layers) {
   const double r = p.radius, a = 2 * r;
   for (int l = 0; l < layers; ++l)
     for (int i = 0; i < static_cast<int>(p.box_x / a); ++i)
-      for (int j = 0; j < static_cast<int>(p.box_y / a); ++j) bed.push_back({(i + 0.5) * a, (j + 0.5) * a, r + l * a});
+      for (int j = 0; j < static_cast<int>(p.box_y / a); ++j)
+        bed.push_back({(i + 0.5) * a, (j + 0.5) * a, r + l * a});
   return bed;
 }
 }  // namespace
@@ -80,7 +87,8 @@ TEST(MomentumBalance, VolumeSharesAreTheExactCapVolumesAndAddUpToOne) {
       sum += w[q];
       // the slab's share by direct quadrature of the cross-section pi (r^2 - (z - c)^2)
       const int k = k0 + q;
-      const double lo = q == 0 ? c - r : std::max(k * h, c - r), hi = q == count - 1 ? c + r : std::min((k + 1) * h, c + r);
+      const double lo = q == 0 ? c - r : std::max(k * h, c - r),
+                   hi = q == count - 1 ? c + r : std::min((k + 1) * h, c + r);
       double v = 0;
       const int n = 2000;
       for (int i = 0; i < n; ++i) {
@@ -115,7 +123,8 @@ TEST(MomentumBalance, FixedPackedBedStopsTheFluidInsideAndCarriesTheLogLawAbove)
     const double r = m.p.radius, h = m.d.slice, top = 6 * r, u_star = m.d.u_star;
     const double tau_top = 1000 * u_star * u_star;
     // inside the bed, below the top layer's centres: the fluid is all but at rest
-    for (int k = 0; (k + 1) * h <= 5 * r; ++k) EXPECT_LT(std::fabs(s.column.u[k]), 0.05 * u_star) << "slice " << k;
+    for (int k = 0; (k + 1) * h <= 5 * r; ++k)
+      EXPECT_LT(std::fabs(s.column.u[k]), 0.05 * u_star) << "slice " << k;
     // steady: the stress at the wall plus the drag carried equals rho U*^2
     double drag = 0;
     for (int k = 0; k < s.column.slices; ++k) drag += s.column.drag[k] * h;
@@ -134,11 +143,15 @@ TEST(MomentumBalance, FixedPackedBedStopsTheFluidInsideAndCarriesTheLogLawAbove)
       }
       const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx), icpt = (sy - slope * sx) / n;
       double rms = 0;
-      for (int k = k_lo; k <= k_hi; ++k) rms += std::pow(s.column.u[k] - icpt - slope * std::log((k + 0.5) * h - d), 2);
+      for (int k = k_lo; k <= k_hi; ++k)
+        rms += std::pow(s.column.u[k] - icpt - slope * std::log((k + 0.5) * h - d), 2);
       if (rms < best_rms) best_rms = rms, best_d = d, best_slope = slope;
     }
-    std::printf("inertia %d: log-law origin d = %.3f m (bed top %.3f m), slope %.4f (U*/kappa %.4f), u at top+R %.3f m/s\n",
-                inertia, best_d, top, best_slope, u_star / m.p.kappa, s.column.u[static_cast<int>((top + r) / h)]);
+    std::printf(
+        "inertia %d: log-law origin d = %.3f m (bed top %.3f m), slope %.4f (U*/kappa %.4f), u at "
+        "top+R %.3f m/s\n",
+        inertia, best_d, top, best_slope, u_star / m.p.kappa,
+        s.column.u[static_cast<int>((top + r) / h)]);
     EXPECT_NEAR(best_slope, u_star / m.p.kappa, 0.01 * u_star / m.p.kappa);
     EXPECT_GT(best_d, top - 1.5 * r);
     EXPECT_LT(best_d, top + 0.2 * r);
@@ -151,7 +164,8 @@ TEST(MomentumBalance, SteadyStateDoesNotDependOnTheFluidInterval) {
   State a = custom_state(m, bed), b = custom_state(m, bed);
   settle_fluid_over_fixed_pebbles(m, a, 0.01, false, 100);
   settle_fluid_over_fixed_pebbles(m, b, 0.005, false, 100);
-  for (int k = 0; k < a.column.slices; ++k) EXPECT_NEAR(a.column.u[k], b.column.u[k], 1e-9) << "slice " << k;
+  for (int k = 0; k < a.column.slices; ++k)
+    EXPECT_NEAR(a.column.u[k], b.column.u[k], 1e-9) << "slice " << k;
 }
 
 TEST(MomentumBalance, TheFluidLosesExactlyTheMomentumThePebblesGain) {
@@ -160,8 +174,8 @@ TEST(MomentumBalance, TheFluidLosesExactlyTheMomentumThePebblesGain) {
   std::uniform_real_distribution<double> x(0, 2), y(0, 1), z(0.0, 1.9);
   std::vector<Body> pebbles;
   for (int i = 0; i < 300; ++i) pebbles.push_back({x(rng), y(rng), z(rng)});
-  pebbles.push_back({0.3, 0.3, 0.001});          // below z0, partly below z = 0
-  pebbles.push_back({2.0, 1.0, 0.5});             // on the periodic boundary
+  pebbles.push_back({0.3, 0.3, 0.001});  // below z0, partly below z = 0
+  pebbles.push_back({2.0, 1.0, 0.5});    // on the periodic boundary
   State s = custom_state(m, pebbles);
   std::uniform_real_distribution<double> force(-5, 20);
   double given = 0;
@@ -174,7 +188,8 @@ TEST(MomentumBalance, TheFluidLosesExactlyTheMomentumThePebblesGain) {
   const double acc_before = s.acc.drag_impulse;
   deposit_drag(m, s);
   double spread = 0, volume = 0;
-  for (int k = 0; k < s.column.slices; ++k) spread += s.column.impulse[k], volume += s.column.volume[k];
+  for (int k = 0; k < s.column.slices; ++k)
+    spread += s.column.impulse[k], volume += s.column.volume[k];
   EXPECT_NEAR(spread, given, 1e-13 * std::fabs(given));
   EXPECT_NEAR(s.acc.drag_impulse - acc_before, given, 1e-13 * std::fabs(given));
   EXPECT_NEAR(volume, s.peb.n * 4.0 / 3.0 * kPi * std::pow(m.p.radius, 3), 1e-12);
@@ -186,8 +201,11 @@ TEST(MomentumBalance, TheBudgetIsTheMomentumTheDragGaveAPebble) {
   // only x force, so the budget's impulse is m (v_x(T) - v_x(0)) (to the
   // half step at Verlet's ends)
   for (const char* feedback : {"two_region", "momentum_balance", "none"}) {
-    Params p = flow_params({{"flow.feedback", feedback}, {"time.dt", 1e-5}, {"output.window", 0.05},
-                            {"time.duration", 0.3}, {"time.transient", 0.0}});
+    Params p = flow_params({{"flow.feedback", feedback},
+                            {"time.dt", 1e-5},
+                            {"output.window", 0.05},
+                            {"time.duration", 0.3},
+                            {"time.transient", 0.0}});
     const Model m = model_of(p);
     State s = custom_state(m, {{1.0, 0.5, 1.8}});
     Recorder rec = make_recorder(m, s);
@@ -212,9 +230,14 @@ TEST(MomentumBalance, TheBudgetIsTheMomentumTheDragGaveAPebble) {
 TEST(MomentumBalance, AThickMovingBedKeepsItsFluidBoundedAndItsStressBalanced) {
   // sigma = 4 (1019 pebbles) at Theta = 0.083: the bed falls, packs and is eroded
   for (bool inertia : {false, true}) {
-    Params p = flow_params({{"fluid.viscosity", 1e-3}, {"sediment.count", -1}, {"sediment.sigma", 4.0},
-                            {"bedrock.chi", 0.36}, {"time.dt", 5e-6}, {"time.duration", 1.2},
-                            {"time.transient", 0.6}, {"flow.fluid_inertia", inertia},
+    Params p = flow_params({{"fluid.viscosity", 1e-3},
+                            {"sediment.count", -1},
+                            {"sediment.sigma", 4.0},
+                            {"bedrock.chi", 0.36},
+                            {"time.dt", 5e-6},
+                            {"time.duration", 1.2},
+                            {"time.transient", 0.6},
+                            {"flow.fluid_inertia", inertia},
                             {"output.snapshot_interval", 0.0}});
     RunOptions opt;
     const RunResult r = run_simulation(p, opt);
@@ -225,15 +248,18 @@ TEST(MomentumBalance, AThickMovingBedKeepsItsFluidBoundedAndItsStressBalanced) {
       EXPECT_LT(u, 1.2 * u_max) << "inertia " << inertia;
     }
     const auto& w = r.recorder.series;
-    for (size_t i = 0; i < w.t_end.size(); ++i) EXPECT_GT(w.bed_fluid_stress[i], -0.01) << "window " << i;
+    for (size_t i = 0; i < w.t_end.size(); ++i)
+      EXPECT_GT(w.bed_fluid_stress[i], -0.01) << "window " << i;
     // the column is recorded at every window's end
     EXPECT_EQ(w.fluid_u.size(), w.t_end.size() * r.state.column.u.size());
     EXPECT_EQ(w.fluid_stress.size(), w.t_end.size() * (r.state.column.u.size() + 1));
     if (!inertia) {
-      // the steady balance: grains and wall carry rho U*^2 (window means of a statistically steady bed)
+      // the steady balance: grains and wall carry rho U*^2 (window means of a statistically steady
+      // bed)
       double sum = 0;
       int n = 0;
-      for (size_t i = w.t_end.size() / 2; i < w.t_end.size(); ++i) sum += w.drag_budget[i] + w.bed_fluid_stress[i], ++n;
+      for (size_t i = w.t_end.size() / 2; i < w.t_end.size(); ++i)
+        sum += w.drag_budget[i] + w.bed_fluid_stress[i], ++n;
       EXPECT_NEAR(sum / n, 1.0, 0.05);
     }
   }

@@ -5,8 +5,8 @@
 #include <cstring>
 
 #include "bench_scene.hpp"
-#include "setup/scene.hpp"
 #include "scene_builder.hpp"
+#include "setup/scene.hpp"
 
 using namespace bedload;
 
@@ -26,7 +26,8 @@ long long pairs_missing_from_near_lists(const Model& m, const State& s) {
     const bool listed = t < nl.near_pi.size() && nl.near_pi[t] == i && nl.near_pj[t] == j &&
                         nl.near_psx[t] == nl.psx[q] && nl.near_psy[t] == nl.psy[q];
     t += listed;
-    const double dx = b.x[j] - b.x[i] + nl.psx[q], dy = b.y[j] - b.y[i] + nl.psy[q], dz = b.z[j] - b.z[i];
+    const double dx = b.x[j] - b.x[i] + nl.psx[q], dy = b.y[j] - b.y[i] + nl.psy[q],
+                 dz = b.z[j] - b.z[i];
     const double reach = 2 * r + contact_margin(em, dt, b.speed[i] + b.speed[j]);
     missing += !listed && dx * dx + dy * dy + dz * dz < reach * reach;
   }
@@ -86,8 +87,8 @@ TEST(Neighbors, NearListsHoldEveryPairWithinReachAndChangeNoBit) {
     list_entries += s.nl.pi.size();
   }
   EXPECT_EQ(all.nl.near_pi.size(), all.nl.pi.size());  // the reference really scanned everything
-  for (auto field : {&Pebbles::x, &Pebbles::y, &Pebbles::z, &Pebbles::vx, &Pebbles::vy, &Pebbles::vz,
-                     &Pebbles::wx, &Pebbles::wy, &Pebbles::wz})
+  for (auto field : {&Pebbles::x, &Pebbles::y, &Pebbles::z, &Pebbles::vx, &Pebbles::vy,
+                     &Pebbles::vz, &Pebbles::wx, &Pebbles::wy, &Pebbles::wz})
     EXPECT_TRUE(same_bits(s.peb.*field, all.peb.*field));
   EXPECT_EQ(s.acc.bed_damping_work, all.acc.bed_damping_work);
   EXPECT_EQ(s.acc.pair_damping_work, all.acc.pair_damping_work);
@@ -128,8 +129,11 @@ TEST(Neighbors, NearListsCatchTheHalfStepBeforeAFastContact) {
   const int phases = 200;  // gaps 0.25 v dt apart over more than a redraw period (about 24 steps)
   for (int f = 0; f < phases; ++f) {
     const double gap = 2e-4 + f * 0.25 * v * p.dt;
-    State s = custom_state(m, {{0.5, 0.5, 0.5, v, 0, 0}, {0.5 + 2 * r + gap, 0.5, 0.5, -v, 0, 0},
-                               {1.5, 0.5, r + gap, 0, 0, -v}, {1.0, 0.2, 0.3 + gap, 0, 0, -v}},
+    State s = custom_state(m,
+                           {{0.5, 0.5, 0.5, v, 0, 0},
+                            {0.5 + 2 * r + gap, 0.5, 0.5, -v, 0, 0},
+                            {1.5, 0.5, r + gap, 0, 0, -v},
+                            {1.0, 0.2, 0.3 + gap, 0, 0, -v}},
                            {{1.0, 0.2, 0.3 - 2 * r}});
     for (int k = 0; k < 200; ++k) {
       step(m, s);
@@ -152,10 +156,12 @@ TEST(Neighbors, ContactCountsFollowTheReachAndTheApproachFilter) {
   const double r = m.p.radius, u = 0.1, dt = m.p.dt;
   const double gap = 0.5 * kReachPerSpeed * dt * 2 * u;  // half the reach of the speeds
   const double z = 0.3;
-  const State s = test::custom_state(
-      m, {{0.3, 0.5, z}, {0.3 + 2 * r - 1e-3 * r, 0.5, z},
-          {0.6, 0.5, z, 0, u}, {0.6 + 2 * r + gap, 0.5, z, 0, -u},
-          {0.9, 0.5, z, u}, {0.9 + 2 * r + gap, 0.5, z, -u}});
+  const State s = test::custom_state(m, {{0.3, 0.5, z},
+                                         {0.3 + 2 * r - 1e-3 * r, 0.5, z},
+                                         {0.6, 0.5, z, 0, u},
+                                         {0.6 + 2 * r + gap, 0.5, z, 0, -u},
+                                         {0.9, 0.5, z, u},
+                                         {0.9 + 2 * r + gap, 0.5, z, -u}});
   const nlohmann::json c = pair_counts(m, s);
   const double n = 6;
   EXPECT_DOUBLE_EQ(c["list"].get<double>(), 3 / n);

@@ -52,9 +52,12 @@ namespace {
 
 // The damping work recorded on the bedrock while one pebble drops onto the
 // plane at speed v (no fluid, no gravity unless g is given), over `steps`.
-double bed_work(const char* mode, double duration, double v, double g, long steps, double z0 = 0.0505) {
-  Params p = vacuum_params({{"output.impact_energy", mode}, {"output.impact_duration", duration},
-                            {"gravity", g}, {"time.dt", 1e-6}});
+double bed_work(const char* mode, double duration, double v, double g, long steps,
+                double z0 = 0.0505) {
+  Params p = vacuum_params({{"output.impact_energy", mode},
+                            {"output.impact_duration", duration},
+                            {"gravity", g},
+                            {"time.dt", 1e-6}});
   const Model m = model_of(p);
   State s = custom_state(m, {{1.0, 0.5, z0, 0, 0, -v}});
   for (long k = 0; k < steps; ++k) step(m, s);
@@ -96,15 +99,19 @@ TEST(Fluid, LogOriginFollowsTheTopOfTheDenseRegion) {
   std::vector<std::uint8_t> on(f.nodes / (FlowProfile::kNodes + 1), 1);
   f.set_origin(0.2, on);
   for (double h : {0.001, 0.01, 0.05, 0.3, 1.0})
-    EXPECT_NEAR(f.at(0.2 + h), log_profile(h, 0.3, 0.41, 0.05 / 15), 1e-4 * (1 + log_profile(h, 0.3, 0.41, 0.05 / 15)));
+    EXPECT_NEAR(f.at(0.2 + h), log_profile(h, 0.3, 0.41, 0.05 / 15),
+                1e-4 * (1 + log_profile(h, 0.3, 0.41, 0.05 / 15)));
   EXPECT_EQ(f.at(0.2 + 0.003), 0.0);
   EXPECT_EQ(f.at(0.1), 0.0);
   // in a run: a dense monolayer (centres at z = R) stops the flow in its middle
   // slices; the origin sits at the top of the highest of them, less the depth
   for (double depth : {0.0, 0.5}) {
-    Params p = vacuum_params({{"flow.feedback", "two_region"}, {"flow.log_origin", "bed_surface"},
-                              {"flow.log_origin_depth", depth}, {"flow.shields", 0.05},
-                              {"fluid.density", 1000.0}, {"gravity", 9.8}});
+    Params p = vacuum_params({{"flow.feedback", "two_region"},
+                              {"flow.log_origin", "bed_surface"},
+                              {"flow.log_origin_depth", depth},
+                              {"flow.shields", 0.05},
+                              {"fluid.density", 1000.0},
+                              {"gravity", 9.8}});
     const Model m = model_of(p);
     std::vector<Body> layer;
     for (int i = 0; i < 20; ++i)
@@ -131,8 +138,11 @@ TEST(Fluid, ColumnSolidFractionSpreadsEachPebbleOverItsHeight) {
   double total[2] = {0, 0}, peak[2] = {0, 0};
   int idx = 0;
   for (const char* shape : {"exact_caps", "column"}) {
-    Params p = vacuum_params({{"flow.feedback", "two_region"}, {"flow.solid_fraction_shape", shape}, {"flow.shields", 0.05},
-                              {"fluid.density", 1000.0}, {"gravity", 9.8}});
+    Params p = vacuum_params({{"flow.feedback", "two_region"},
+                              {"flow.solid_fraction_shape", shape},
+                              {"flow.shields", 0.05},
+                              {"fluid.density", 1000.0},
+                              {"gravity", 9.8}});
     const Model m = model_of(p);
     State s = custom_state(m, layer);
     for (double v : s.phi) {
@@ -144,6 +154,6 @@ TEST(Fluid, ColumnSolidFractionSpreadsEachPebbleOverItsHeight) {
   const double volume = 200 * 4.0 / 3.0 * M_PI * 0.05 * 0.05 * 0.05;
   EXPECT_NEAR(total[0], volume, 1e-9 * volume);
   EXPECT_NEAR(total[1], volume, 1e-9 * volume);
-  EXPECT_NEAR(peak[0], sigma, 0.01 * sigma);              // 1 - (h/R)^2 averaged over the middle slice: 0.993
+  EXPECT_NEAR(peak[0], sigma, 0.01 * sigma);  // 1 - (h/R)^2 averaged over the middle slice: 0.993
   EXPECT_NEAR(peak[1], 2.0 / 3.0 * sigma, 1e-9 * sigma);  // every slice the column fills
 }

@@ -36,7 +36,8 @@ std::string slurp(const std::string& path) {
 struct Scratch {
   fs::path dir;
   explicit Scratch(const std::string& name) {
-    dir = fs::temp_directory_path() / ("bedload-reliability-" + name + "-" + std::to_string(getpid()));
+    dir = fs::temp_directory_path() /
+          ("bedload-reliability-" + name + "-" + std::to_string(getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
   }
@@ -67,7 +68,9 @@ int run_cli(const std::vector<std::string>& args, int kill_after_ms = -1, int si
   return status;
 }
 
-int exit_code(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status); }
+int exit_code(int status) {
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
 
 // The file's bytes with the wall-clock datasets (/provenance/timing/*) zeroed.
 std::string masked_bytes(const std::string& path) {
@@ -76,7 +79,8 @@ std::string masked_bytes(const std::string& path) {
   const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   EXPECT_GE(f, 0) << path;
   int masked = 0;
-  for (const char* name : {"started_utc", "finished_utc", "wall_s", "ns_per_particle_step", "resumed_from_step"}) {
+  for (const char* name :
+       {"started_utc", "finished_utc", "wall_s", "ns_per_particle_step", "resumed_from_step"}) {
     const hid_t d = H5Dopen2(f, (std::string("/provenance/timing/") + name).c_str(), H5P_DEFAULT);
     EXPECT_GE(d, 0) << name;
     const haddr_t at = H5Dget_offset(d);
@@ -97,7 +101,8 @@ std::string masked_bytes(const std::string& path) {
 json untimed_summary(const std::string& path) {
   json j = json::parse(slurp(path));
   for (const char* k : {"wall_s", "ns_per_particle_step", "output_h5"}) j.erase(k);
-  for (const char* k : {"wall_s", "started_utc", "finished_utc", "resumed_from_step"}) j["provenance"].erase(k);
+  for (const char* k : {"wall_s", "started_utc", "finished_utc", "resumed_from_step"})
+    j["provenance"].erase(k);
   return j;
 }
 
@@ -105,13 +110,12 @@ json untimed_summary(const std::string& path) {
 // snapshots; long enough to be killed at several points.
 void write_scene(const std::string& path, double duration, bool adaptive = false,
                  const std::string& feedback = "momentum_balance") {
-  std::ofstream(path) << json{{"sediment.sigma", 1.0},        {"flow.shields", 0.06},
-                              {"flow.feedback", feedback},
-                              {"time.duration", duration},      {"time.transient", 0.2},
-                              {"time.dt", 2e-5},                {"output.window", 0.05},
-                              {"output.snapshot_interval", 0.25}, {"time.adaptive", adaptive},
-                              {"output.progress", false}}
-                            .dump();
+  std::ofstream(path) << json{{"sediment.sigma", 1.0},     {"flow.shields", 0.06},
+                              {"flow.feedback", feedback}, {"time.duration", duration},
+                              {"time.transient", 0.2},     {"time.dt", 2e-5},
+                              {"output.window", 0.05},     {"output.snapshot_interval", 0.25},
+                              {"time.adaptive", adaptive}, {"output.progress", false}}
+                             .dump();
 }
 
 void expect_same_run(const Scratch& s, const std::string& a, const std::string& b) {
@@ -133,7 +137,8 @@ TEST(Output, SameManifestAndSeedGiveTheSameBytesOutsideTheTimingDatasets) {
   const std::string a = slurp(s / "a.h5"), b = slurp(s / "b.h5");
   ASSERT_EQ(a.size(), b.size());
   EXPECT_NE(a, b) << "the timing datasets should differ (different start times)";
-  EXPECT_TRUE(masked_bytes(s / "a.h5") == masked_bytes(s / "b.h5")) << "bytes differ outside /provenance/timing";
+  EXPECT_TRUE(masked_bytes(s / "a.h5") == masked_bytes(s / "b.h5"))
+      << "bytes differ outside /provenance/timing";
   EXPECT_EQ(untimed_summary(s / "a.summary.json"), untimed_summary(s / "b.summary.json"));
 }
 
@@ -144,10 +149,11 @@ TEST(Resume, KillsHalfwayThroughCheckpointWritesResumeBitForBit) {
   ASSERT_EQ(exit_code(run_cli({"run", m, "--out", s / "ref.h5", "--checkpoint-every", "0.1"})), 0);
   for (int k : {1, 4, 9}) {
     const std::string name = "k" + std::to_string(k);
-    const std::vector<std::string> args = {"run", m, "--out", s / (name + ".h5"), "--checkpoint-every", "0.1",
-                                           "--resume"};
+    const std::vector<std::string> args = {
+        "run", m, "--out", s / (name + ".h5"), "--checkpoint-every", "0.1", "--resume"};
     const int st = run_cli(args, -1, 0, {"BEDLOAD_FAULT_KILL_IN_CHECKPOINT=" + std::to_string(k)});
-    ASSERT_TRUE(WIFSIGNALED(st) && WTERMSIG(st) == SIGKILL) << "checkpoint " << k << ": status " << st;
+    ASSERT_TRUE(WIFSIGNALED(st) && WTERMSIG(st) == SIGKILL)
+        << "checkpoint " << k << ": status " << st;
     EXPECT_TRUE(fs::exists(s / (name + ".h5.checkpoint.tmp"))) << "killed inside the write";
     EXPECT_FALSE(fs::exists(s / (name + ".h5"))) << "no final file from a killed run";
     // the second life is killed in its own first checkpoint write, the third finishes
@@ -162,7 +168,8 @@ TEST(Resume, TheTwoRegionRuleResumesBitForBitToo) {
   const std::string m = s / "m.json";
   write_scene(m, 0.8, false, "two_region");
   ASSERT_EQ(exit_code(run_cli({"run", m, "--out", s / "ref.h5", "--checkpoint-every", "0.1"})), 0);
-  const std::vector<std::string> args = {"run", m, "--out", s / "a.h5", "--checkpoint-every", "0.1", "--resume"};
+  const std::vector<std::string> args = {
+      "run", m, "--out", s / "a.h5", "--checkpoint-every", "0.1", "--resume"};
   ASSERT_TRUE(WIFSIGNALED(run_cli(args, -1, 0, {"BEDLOAD_FAULT_KILL_IN_CHECKPOINT=4"})));
   ASSERT_EQ(exit_code(run_cli(args)), 0);
   expect_same_run(s, "ref", "a");
@@ -173,7 +180,8 @@ TEST(Resume, AdaptiveRunKilledInACheckpointResumesBitForBit) {
   const std::string m = s / "m.json";
   write_scene(m, 1.5, true);
   ASSERT_EQ(exit_code(run_cli({"run", m, "--out", s / "ref.h5", "--checkpoint-every", "0.05"})), 0);
-  const std::vector<std::string> args = {"run", m, "--out", s / "a.h5", "--checkpoint-every", "0.05", "--resume"};
+  const std::vector<std::string> args = {
+      "run", m, "--out", s / "a.h5", "--checkpoint-every", "0.05", "--resume"};
   ASSERT_TRUE(WIFSIGNALED(run_cli(args, -1, 0, {"BEDLOAD_FAULT_KILL_IN_CHECKPOINT=12"})));
   ASSERT_EQ(exit_code(run_cli(args)), 0);
   expect_same_run(s, "ref", "a");
@@ -188,7 +196,8 @@ TEST(Resume, SigkillAtRandomTimesThenResumeIsBitForBit) {
   const int wall_ms = static_cast<int>(
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   std::mt19937 rng(std::random_device{}());
-  const std::vector<std::string> args = {"run", m, "--out", s / "a.h5", "--checkpoint-every", "0.1", "--resume"};
+  const std::vector<std::string> args = {
+      "run", m, "--out", s / "a.h5", "--checkpoint-every", "0.1", "--resume"};
   int kills = 0;
   for (int life = 0; life < 6; ++life) {  // kill each life at a random moment of its first 60 %
     const int at = std::uniform_int_distribution<int>(20, std::max(40, wall_ms * 6 / 10))(rng);
@@ -210,7 +219,8 @@ TEST(Resume, SigintWritesACheckpointAndPartialNamesOnly) {
   const std::string m = s / "m.json";
   write_scene(m, 3.0);
   ASSERT_EQ(exit_code(run_cli({"run", m, "--out", s / "ref.h5", "--checkpoint-every", "0"})), 0);
-  const std::vector<std::string> args = {"run", m, "--out", s / "a.h5", "--checkpoint-every", "0", "--resume"};
+  const std::vector<std::string> args = {
+      "run", m, "--out", s / "a.h5", "--checkpoint-every", "0", "--resume"};
   const int st = run_cli(args, 150, SIGINT);
   ASSERT_EQ(exit_code(st), 4) << "SIGINT: checkpoint, partial results, exit 4";
   EXPECT_TRUE(fs::exists(s / "a.partial.h5"));
@@ -234,16 +244,18 @@ TEST(Resume, ARunKilledBetweenItsOutputsHasNoSummaryAndIsRedone) {
   ASSERT_EQ(exit_code(run_cli({"run", m, "--out", s / "ref.h5", "--checkpoint-every", "0.1"})), 0);
   for (const std::string stage : {"h5", "xmf", "series"}) {
     const std::string name = "after_" + stage;
-    const std::vector<std::string> args = {"run", m, "--out", s / (name + ".h5"), "--checkpoint-every", "0.1",
-                                           "--resume"};
+    const std::vector<std::string> args = {
+        "run", m, "--out", s / (name + ".h5"), "--checkpoint-every", "0.1", "--resume"};
     const int st = run_cli(args, -1, 0, {"BEDLOAD_FAULT_KILL_AFTER=" + stage});
     ASSERT_TRUE(WIFSIGNALED(st) && WTERMSIG(st) == SIGKILL) << stage << ": status " << st;
     EXPECT_TRUE(fs::exists(s / (name + ".h5"))) << "killed after the " << stage << " output";
-    EXPECT_FALSE(fs::exists(s / (name + ".summary.json"))) << "killed after " << stage << ": a summary says done";
-    EXPECT_TRUE(fs::exists(s / (name + ".h5.checkpoint"))) << "the checkpoint outlives a kill before the summary";
+    EXPECT_FALSE(fs::exists(s / (name + ".summary.json")))
+        << "killed after " << stage << ": a summary says done";
+    EXPECT_TRUE(fs::exists(s / (name + ".h5.checkpoint")))
+        << "the checkpoint outlives a kill before the summary";
     ASSERT_EQ(exit_code(run_cli(args)), 0) << stage;
-    EXPECT_TRUE(fs::exists(s / (name + ".series.dat")) && fs::exists(s / (name + ".profiles.dat")) &&
-                fs::exists(s / (name + ".xmf")));
+    EXPECT_TRUE(fs::exists(s / (name + ".series.dat")) &&
+                fs::exists(s / (name + ".profiles.dat")) && fs::exists(s / (name + ".xmf")));
     expect_same_run(s, "ref", name);
   }
 }
@@ -253,8 +265,10 @@ TEST(Resume, ACheckpointOfAnotherManifestIsSetAsideNotUsed) {
   const std::string m = s / "m.json";
   write_scene(m, 0.6);
   ASSERT_EQ(exit_code(run_cli({"run", m, "--out", s / "ref.h5", "--set", "seed=2"})), 0);
-  const std::vector<std::string> a = {"run", m, "--out", s / "a.h5", "--checkpoint-every", "0.1", "--resume"};
-  ASSERT_TRUE(WIFSIGNALED(run_cli(a, -1, 0, {"BEDLOAD_FAULT_KILL_IN_CHECKPOINT=3"})));  // seed 1's checkpoint
+  const std::vector<std::string> a = {"run", m,         "--out", s / "a.h5", "--checkpoint-every",
+                                      "0.1", "--resume"};
+  ASSERT_TRUE(WIFSIGNALED(
+      run_cli(a, -1, 0, {"BEDLOAD_FAULT_KILL_IN_CHECKPOINT=3"})));  // seed 1's checkpoint
   std::vector<std::string> b = a;
   b.insert(b.end(), {"--set", "seed=2"});
   ASSERT_EQ(exit_code(run_cli(b)), 0);
@@ -276,7 +290,8 @@ TEST(BadEnvironment, UnwritableOutputFailsBeforeTheFirstStep) {
   Scratch s("unwritable");
   const std::string m = s / "m.json";
   write_scene(m, 1e5);  // a day of simulation: the test times out if it starts
-  for (const std::string& out : std::vector<std::string>{"/nonexistent/dir/x.h5", "/proc/bedload-x.h5", s / "m.json/x.h5"}) {
+  for (const std::string& out :
+       std::vector<std::string>{"/nonexistent/dir/x.h5", "/proc/bedload-x.h5", s / "m.json/x.h5"}) {
     const std::string cmd = kExe + " run " + m + " --out " + out + " --quiet 2>&1";
     FILE* p = popen(cmd.c_str(), "r");
     std::string msg;
@@ -293,7 +308,8 @@ TEST(BadEnvironment, FullDiskGivesAMessageAndNoFileUnderTheFinalName) {
   const std::string m = s / "m.json";
   write_scene(m, 0.6);
   // a 64 kB file-size limit: every write beyond it fails as on a full disk
-  const std::string cmd = "ulimit -f 64 && " + kExe + " run " + m + " --out " + (s / "a.h5") + " --quiet 2>&1";
+  const std::string cmd =
+      "ulimit -f 64 && " + kExe + " run " + m + " --out " + (s / "a.h5") + " --quiet 2>&1";
   FILE* p = popen(("sh -c '" + cmd + "'").c_str(), "r");
   std::string msg;
   char buf[512];
@@ -347,7 +363,8 @@ TEST(BadEnvironment, TruncatedAndForeignFilesAreNamedNotRead) {
 namespace {
 std::vector<hsize_t> h5_dims(hid_t f, const std::string& path) {
   std::vector<hsize_t> d;
-  if (H5Lexists(f, path.c_str(), H5P_DEFAULT) <= 0) return d;  // (parents checked by the caller's path)
+  if (H5Lexists(f, path.c_str(), H5P_DEFAULT) <= 0)
+    return d;  // (parents checked by the caller's path)
   const hid_t set = H5Dopen2(f, path.c_str(), H5P_DEFAULT);
   if (set < 0) return d;
   const hid_t sp = H5Dget_space(set);
@@ -368,7 +385,9 @@ std::vector<hsize_t> numbers(const std::string& s) {
 TEST(Output, XdmfPointsOnlyAtDatasetsThatExistWithTheShapesItStates) {
   Scratch s("xdmf");
   const std::string m = std::string(BEDLOAD_SOURCE_DIR) + "/tests/cases/tiny_run.json";
-  ASSERT_EQ(exit_code(run_cli({"run", m, "--out", s / "a.h5", "--quiet", "--set", "output.snapshot_interval=0.02"})), 0);
+  ASSERT_EQ(exit_code(run_cli({"run", m, "--out", s / "a.h5", "--quiet", "--set",
+                               "output.snapshot_interval=0.02"})),
+            0);
   const std::string x = slurp(s / "a.xmf");
   ASSERT_FALSE(x.empty()) << "no a.xmf beside a.h5";
   EXPECT_NE(x.find("<Xdmf Version=\"2.0\""), std::string::npos);
@@ -376,21 +395,27 @@ TEST(Output, XdmfPointsOnlyAtDatasetsThatExistWithTheShapesItStates) {
   const hid_t f = H5Fopen((s / "a.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(f, 0);
   // every HDF item: <DataItem Dimensions="D" ... Format="HDF">FILE:PATH</DataItem>
-  const std::regex hdf(R"re(<DataItem Dimensions="([0-9 ]+)"[^>]*Format="HDF">([^:<]+):([^<]+)</DataItem>)re");
+  const std::regex hdf(
+      R"re(<DataItem Dimensions="([0-9 ]+)"[^>]*Format="HDF">([^:<]+):([^<]+)</DataItem>)re");
   int items = 0;
-  for (auto it = std::sregex_iterator(x.begin(), x.end(), hdf); it != std::sregex_iterator(); ++it, ++items) {
+  for (auto it = std::sregex_iterator(x.begin(), x.end(), hdf); it != std::sregex_iterator();
+       ++it, ++items) {
     const std::string file = (*it)[2], path = (*it)[3];
     EXPECT_EQ(file, "a.h5") << "points at another file";
-    EXPECT_EQ(h5_dims(f, path), numbers((*it)[1])) << path << ": missing, or not of the stated shape";
+    EXPECT_EQ(h5_dims(f, path), numbers((*it)[1]))
+        << path << ": missing, or not of the stated shape";
   }
   // every hyperslab selects inside its dataset: start + count <= dims
-  const std::regex slab(R"re(Format="XML">([0-9 ]+)</DataItem>\s*<DataItem Dimensions="([0-9 ]+)"[^>]*Format="HDF">)re");
+  const std::regex slab(R"re(Format="XML">([0-9 ]+)</DataItem>\s*)re"
+                        R"re(<DataItem Dimensions="([0-9 ]+)"[^>]*Format="HDF">)re");
   int slabs = 0;
-  for (auto it = std::sregex_iterator(x.begin(), x.end(), slab); it != std::sregex_iterator(); ++it, ++slabs) {
+  for (auto it = std::sregex_iterator(x.begin(), x.end(), slab); it != std::sregex_iterator();
+       ++it, ++slabs) {
     const auto sel = numbers((*it)[1]), dims = numbers((*it)[2]);
     ASSERT_EQ(sel.size(), 9u);
     ASSERT_EQ(dims.size(), 3u);
-    for (int d = 0; d < 3; ++d) EXPECT_LE(sel[d] + sel[3 + d] * (sel[6 + d] - 1), dims[d] - 1) << "dimension " << d;
+    for (int d = 0; d < 3; ++d)
+      EXPECT_LE(sel[d] + sel[3 + d] * (sel[6 + d] - 1), dims[d] - 1) << "dimension " << d;
   }
   // one grid per snapshot, at the snapshot's time
   std::vector<hsize_t> frames = h5_dims(f, "/particles/pebbles/position/time");
@@ -402,13 +427,16 @@ TEST(Output, XdmfPointsOnlyAtDatasetsThatExistWithTheShapesItStates) {
   H5Fclose(f);
   const std::regex time_re(R"re(<Time Value="([^"]+)"/>)re");
   std::vector<double> xt;
-  for (auto it = std::sregex_iterator(x.begin(), x.end(), time_re); it != std::sregex_iterator(); ++it)
+  for (auto it = std::sregex_iterator(x.begin(), x.end(), time_re); it != std::sregex_iterator();
+       ++it)
     xt.push_back(std::stod((*it)[1]));
   ASSERT_EQ(xt.size(), t.size());
   EXPECT_GE(t.size(), 3u);
   for (size_t k = 0; k < t.size(); ++k) EXPECT_NEAR(xt[k], t[k], 1e-9);
-  EXPECT_EQ(slabs, static_cast<int>(3 * t.size())) << "position, velocity, angular velocity per frame";
-  EXPECT_EQ(items, static_cast<int>(4 * t.size()) + 2) << "three slabs and the radius per frame, bedrock position and radius";
+  EXPECT_EQ(slabs, static_cast<int>(3 * t.size()))
+      << "position, velocity, angular velocity per frame";
+  EXPECT_EQ(items, static_cast<int>(4 * t.size()) + 2)
+      << "three slabs and the radius per frame, bedrock position and radius";
 }
 
 // One binary, a kernel per instruction set (engine/kernel_dispatch.hpp): every kernel this CPU
@@ -416,8 +444,9 @@ TEST(Output, XdmfPointsOnlyAtDatasetsThatExistWithTheShapesItStates) {
 TEST(Kernels, EveryKernelGivesTheSameBits) {
   Scratch s("kernels");
   const std::string m = s / "m.json";
-  std::ofstream(m) << json{{"sediment.count", 50}, {"box.length_x", 0.4}, {"box.width_y", 0.4},
-                           {"time.dt", 1e-5},       {"time.duration", 0.3}, {"time.transient", 0.1},
+  std::ofstream(m) << json{{"sediment.count", 50},    {"box.length_x", 0.4},
+                           {"box.width_y", 0.4},      {"time.dt", 1e-5},
+                           {"time.duration", 0.3},    {"time.transient", 0.1},
                            {"output.progress", false}}
                           .dump();
   auto without_kernel = [&](const std::string& name) {
@@ -429,21 +458,26 @@ TEST(Kernels, EveryKernelGivesTheSameBits) {
   int compared = 0;
   for (const std::string feedback : {"momentum_balance", "two_region"}) {
     const std::string base = "baseline_" + feedback;
-    ASSERT_EQ(exit_code(run_cli({"run", m, "--out", s / (base + ".h5"), "--quiet", "--set", "flow.feedback=" + feedback}, -1, 0,
-                                {"BEDLOAD_KERNEL=baseline"})), 0);
+    ASSERT_EQ(exit_code(run_cli({"run", m, "--out", s / (base + ".h5"), "--quiet", "--set",
+                                 "flow.feedback=" + feedback},
+                                -1, 0, {"BEDLOAD_KERNEL=baseline"})),
+              0);
     EXPECT_EQ(json::parse(slurp(s / (base + ".summary.json")))["provenance"]["isa"], "baseline");
     for (const std::string kernel : {"avx2", "avx512"}) {
       const std::string name = kernel + "_" + feedback;
-      const int st = run_cli({"run", m, "--out", s / (name + ".h5"), "--quiet", "--set", "flow.feedback=" + feedback}, -1, 0,
-                             {"BEDLOAD_KERNEL=" + kernel});
+      const int st = run_cli(
+          {"run", m, "--out", s / (name + ".h5"), "--quiet", "--set", "flow.feedback=" + feedback},
+          -1, 0, {"BEDLOAD_KERNEL=" + kernel});
       if (exit_code(st) != 0) {
         std::printf("kernel %s: not run here (this CPU or build lacks it)\n", kernel.c_str());
         continue;
       }
       EXPECT_EQ(json::parse(slurp(s / (name + ".summary.json")))["provenance"]["isa"], kernel);
       EXPECT_EQ(without_kernel(name), without_kernel(base)) << kernel << ", " << feedback;
-      EXPECT_EQ(slurp(s / (name + ".series.dat")), slurp(s / (base + ".series.dat"))) << kernel << ", " << feedback;
-      EXPECT_EQ(slurp(s / (name + ".profiles.dat")), slurp(s / (base + ".profiles.dat"))) << kernel << ", " << feedback;
+      EXPECT_EQ(slurp(s / (name + ".series.dat")), slurp(s / (base + ".series.dat")))
+          << kernel << ", " << feedback;
+      EXPECT_EQ(slurp(s / (name + ".profiles.dat")), slurp(s / (base + ".profiles.dat")))
+          << kernel << ", " << feedback;
       ++compared;
     }
   }

@@ -1,20 +1,18 @@
 // Scene construction, hard bed states, determinism, observables.
 #include <gtest/gtest.h>
 
-#include <sstream>
-
-#include <map>
-
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <map>
+#include <sstream>
 
 #include "run/reference_scenes.hpp"
 #include "run/run.hpp"
+#include "scene_builder.hpp"
 #include "setup/physics_stamp.hpp"
 #include "setup/scene.hpp"
-#include "scene_builder.hpp"
 
 using namespace bedload;
 using namespace bedload::test;
@@ -39,7 +37,8 @@ TEST(Scene, RoughnessPlacementHitsChiWithoutOverlaps) {
     EXPECT_NEAR(b.n * M_PI * 0.05 * 0.05 / 2.0, chi, 0.01);
     for (int i = 0; i < b.n; ++i)
       for (int j = i + 1; j < b.n; ++j) {
-        const double dx = periodic_dist(b.x[j] - b.x[i], 2.0), dy = periodic_dist(b.y[j] - b.y[i], 1.0);
+        const double dx = periodic_dist(b.x[j] - b.x[i], 2.0),
+                     dy = periodic_dist(b.y[j] - b.y[i], 1.0);
         ASSERT_GE(dx * dx + dy * dy, 0.01 - 1e-12) << chi;
       }
   }
@@ -83,12 +82,14 @@ TEST(Scene, StaggeredLatticeShiftsOddLayersByHalfASpacingInsideTheBox) {
     const int layer = static_cast<int>(std::lround((st.peb.z[i] - 0.08) / a));
     // site centres sit at odd multiples of the half spacing, even ones after the shift
     const double ux = st.peb.x[i] / hx, uy = st.peb.y[i] / hy;
-    const bool on_shifted = std::fabs(ux - 2 * std::round(ux / 2)) < 1e-9 && std::fabs(uy - 2 * std::round(uy / 2)) < 1e-9;
+    const bool on_shifted = std::fabs(ux - 2 * std::round(ux / 2)) < 1e-9 &&
+                            std::fabs(uy - 2 * std::round(uy / 2)) < 1e-9;
     EXPECT_EQ(on_shifted, layer % 2 == 1) << "pebble " << i << " layer " << layer;
     shifted += on_shifted;
     for (int j = i + 1; j < st.peb.n; ++j) {
       const double dx = periodic_dist(st.peb.x[j] - st.peb.x[i], 2.0),
-                   dy = periodic_dist(st.peb.y[j] - st.peb.y[i], 1.0), dz = st.peb.z[j] - st.peb.z[i];
+                   dy = periodic_dist(st.peb.y[j] - st.peb.y[i], 1.0),
+                   dz = st.peb.z[j] - st.peb.z[i];
       ASSERT_GE(dx * dx + dy * dy + dz * dz, 0.01);
     }
   }
@@ -197,14 +198,16 @@ TEST(PhysicsStamp, IsTheHashOfWhatTheEngineDoes) {
 TEST(PhysicsStamp, MovesWithAPhysicalConstant) {
   const std::string keys = physics_keys_text();
   // one constant of the physics changed for the reference scenes: other bits, another stamp
-  const std::string fp = stored_fingerprints(), changed = fingerprints_now({"contact.friction=0.5"});
+  const std::string fp = stored_fingerprints(),
+                    changed = fingerprints_now({"contact.friction=0.5"});
   EXPECT_NE(changed, fp);
   EXPECT_NE(physics_stamp_of(changed, keys), physics_stamp());
   // one key's default changed, even where the reference scenes would not feel it
   std::string other_keys = keys;
   const size_t at = other_keys.find("output.cover_threshold=0.1\n");
   ASSERT_NE(at, std::string::npos) << keys;
-  other_keys.replace(at, std::string("output.cover_threshold=0.1").size(), "output.cover_threshold=0.2");
+  other_keys.replace(at, std::string("output.cover_threshold=0.1").size(),
+                     "output.cover_threshold=0.2");
   EXPECT_NE(physics_stamp_of(fp, other_keys), physics_stamp());
 }
 
@@ -286,8 +289,12 @@ TEST(Observables, MserFindsTheEndOfARampTransient) {
 
 TEST(Observables, AdaptiveRunStopsAtTheTargetErrorAndRecordsTheTransient) {
   const Params p = params_of({{"sediment", {{"sigma", 0.3}}},
-                              {"time", {{"dt", 1e-5}, {"duration", 30.0}, {"transient", 0.5},
-                                        {"adaptive", true}, {"target_rel_error", 0.05}}},
+                              {"time",
+                               {{"dt", 1e-5},
+                                {"duration", 30.0},
+                                {"transient", 0.5},
+                                {"adaptive", true},
+                                {"target_rel_error", 0.05}}},
                               {"output", {{"progress", false}, {"snapshot_interval", 0.0}}}});
   const RunResult r = run_simulation(p, {});
   ASSERT_EQ(r.status, "completed");

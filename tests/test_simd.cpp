@@ -22,7 +22,8 @@ double lane_of(__m512d v, int l) {
 }
 
 template <int kWindow>
-std::string window_mismatch(const std::vector<double>& a, const std::vector<double>& b, const std::vector<int>& k) {
+std::string window_mismatch(const std::vector<double>& a, const std::vector<double>& b,
+                            const std::vector<int>& k) {
   const double* const arrays[2] = {a.data(), b.data()};
   __m512d out[2];
   load8_increasing<kWindow>(arrays, k.data(), static_cast<int>(a.size()), out);
@@ -40,8 +41,11 @@ TEST(Simd, WindowLoadsEqualTheIndexedElements) {
 #else
   const int n = 48;
   std::vector<double> a(n), b(n);
-  for (int i = 0; i < n; ++i) { a[i] = 1.0 + i; b[i] = -0.5 * i - 100.0; }
-  const std::vector<std::vector<int>> cases = {
+  for (int i = 0; i < n; ++i) {
+    a[i] = 1.0 + i;
+    b[i] = -0.5 * i - 100.0;
+  }
+  const std::vector<std::vector<int> > cases = {
       {3, 3, 4, 7, 9, 12, 15, 18},       // span 15: the 16 window
       {0, 1, 2, 3, 4, 5, 6, 16},         // span 16: out of the 16 window, inside the 32
       {0, 5, 16, 17, 20, 31, 31, 31},    // span 31: both halves of the 32 window

@@ -2,15 +2,14 @@
 // sigma (for laws in Theta) and by Theta (for laws in sigma).
 #include "lib/analyze.hpp"
 
-#include "core/number_text.hpp"
-
-#include <map>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <map>
 #include <sstream>
+
+#include "core/number_text.hpp"
 
 namespace analysis {
 
@@ -21,7 +20,6 @@ namespace {
 constexpr int kOnsetPoints = 4;  // transport points used by the threshold fit
 
 double round_to(double v, double q) { return std::round(v / q) * q; }
-
 
 json json_number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
@@ -34,7 +32,8 @@ struct DatTable {
   void block(const std::string& title) { s << "\n\n# " << title << "\nNaN NaN NaN\n"; }
   void comment(const std::string& text) { s << "# " << text << "\n"; }
   void row(const std::vector<double>& v) {
-    for (size_t i = 0; i < v.size(); ++i) s << (i ? " " : "") << (std::isfinite(v[i]) ? format_number("%.10g", v[i]) : "NaN");
+    for (size_t i = 0; i < v.size(); ++i)
+      s << (i ? " " : "") << (std::isfinite(v[i]) ? format_number("%.10g", v[i]) : "NaN");
     s << "\n";
   }
 };
@@ -61,8 +60,8 @@ struct Family {
 
 // the keys, besides the swept ones and the roughness, whose values differ among the runs
 std::vector<std::string> varying_keys(const Table& t) {
-  static const std::vector<std::string> not_family = {"flow.shields", "sediment.sigma", "sediment.count", "seed",
-                                                      "bedrock.chi", "bedrock.height"};
+  static const std::vector<std::string> not_family = {
+      "flow.shields", "sediment.sigma", "sediment.count", "seed", "bedrock.chi", "bedrock.height"};
   std::vector<std::string> keys;
   if (t.runs.empty() || !t.runs[0].parameters.is_object()) return keys;
   for (auto it = t.runs[0].parameters.begin(); it != t.runs[0].parameters.end(); ++it) {
@@ -80,7 +79,10 @@ std::string family_extra(const Run& r, const std::vector<std::string>& keys) {
   std::string s;
   for (const auto& k : keys) {
     const json v = r.parameters.value(k, json());
-    s += "," + k + "=" + (v.is_number() ? format_number("%g", v.get<double>()) : v.is_string() ? v.get<std::string>() : v.dump());
+    s += "," + k + "=" +
+         (v.is_number()   ? format_number("%g", v.get<double>())
+          : v.is_string() ? v.get<std::string>()
+                          : v.dump());
   }
   return s;
 }
@@ -89,15 +91,22 @@ std::string family_extra(const Run& r, const std::vector<std::string>& keys) {
 
 json result_json(const fit::Result& r) {
   json p = json::object();
-  for (size_t i = 0; i < r.names.size(); ++i) p[r.names[i]] = {{"value", r.value[i]}, {"stderr", r.stderr_[i]}};
-  return {{"law", r.law},       {"subset", r.subset},
-          {"space", r.space},   {"ok", true},
-          {"parameters", p},    {"covariance", r.covariance},
+  for (size_t i = 0; i < r.names.size(); ++i)
+    p[r.names[i]] = {{"value", r.value[i]}, {"stderr", r.stderr_[i]}};
+  return {{"law", r.law},
+          {"subset", r.subset},
+          {"space", r.space},
+          {"ok", true},
+          {"parameters", p},
+          {"covariance", r.covariance},
           {"parameter_order", r.names},
-          {"chi2", r.chi2},     {"dof", r.dof},
+          {"chi2", r.chi2},
+          {"dof", r.dof},
           {"reduced_chi2", r.dof > 0 ? json(r.reduced_chi2()) : json(nullptr)},
-          {"n_points", r.n_points}, {"iterations", r.iterations},
-          {"solver_status", r.status}, {"max_correlation", r.max_correlation},
+          {"n_points", r.n_points},
+          {"iterations", r.iterations},
+          {"solver_status", r.status},
+          {"max_correlation", r.max_correlation},
           {"notes", r.notes}};
 }
 
@@ -105,8 +114,12 @@ namespace {
 
 // The tables the chain writes for the figures (one DatTable each).
 struct Tables {
-  DatTable runs{"theta excess sigma chi h_b Q_s Q_s_err Phi_E Phi_E_err cover cover_err F F_err incision_m_per_yr incision_err"};
-  DatTable mpm{"theta Q_mpm_0.047 Q_mpm_theta_c Q_mpm_0.012 theta_c   (Eq. 21, kg/(m s); 0.012: the paper's Theta_c, Sect. 4.1)"};
+  DatTable runs{
+      "theta excess sigma chi h_b Q_s Q_s_err Phi_E Phi_E_err cover cover_err F F_err "
+      "incision_m_per_yr incision_err"};
+  DatTable mpm{
+      "theta Q_mpm_0.047 Q_mpm_theta_c Q_mpm_0.012 theta_c   (Eq. 21, kg/(m s); 0.012: the paper's "
+      "Theta_c, Sect. 4.1)"};
   DatTable n_of_sigma{"sigma f f_err n n_err   (Eq. 22, Fig. 6 inset / 7b)"};
   DatTable qs_theta{"excess Q_s Q_s_err theta   blocks: sigma"};
   DatTable qs_sigma{"sigma Q_s Q_s_err   blocks: theta (data); then eq23 curves"};
@@ -116,7 +129,9 @@ struct Tables {
   DatTable phi_sigma{"sigma Phi_E Phi_E_err   blocks: theta; then eq27 curves"};
   DatTable max_phi{"excess max_Phi_E err sigma_at_max   (Fig. 11 inset)"};
   DatTable c11{"excess Phi_E   affine fit of the Fig. 11 inset, from its zero (Theta_i) up"};
-  DatTable table2{"theta excess Psi Psi_err p p_err gamma gamma_err sigma_m sigma_m_err reduced_chi2 reduced_chi2_p1   (Table 2)"};
+  DatTable table2{
+      "theta excess Psi Psi_err p p_err gamma gamma_err sigma_m sigma_m_err reduced_chi2 "
+      "reduced_chi2_p1   (Table 2)"};
   DatTable cover{"sigma F F_err C C_err   blocks: theta (Eq. 32, Fig. 15); then eq33 curves"};
   DatTable table3{"theta excess A A_err phi_prime phi_prime_err sigma0   (Table 3)"};
   DatTable fig14{"sigma F_linear F_exponential F_eq33   blocks: theta (Eqs. 2, 3, 33)"};
@@ -129,7 +144,8 @@ struct Tables {
   DatTable eq27_by_family;
   explicit Tables(const std::string& first_extra_key)
       : eq27_by_family((first_extra_key.empty() ? std::string("family") : first_extra_key) +
-                       " theta p p_err gamma gamma_err sigma_m sigma_m_err   (Eq. 27 per family; written when a "
+                       " theta p p_err gamma gamma_err sigma_m sigma_m_err   (Eq. 27 per family; "
+                       "written when a "
                        "parameter besides Theta and sigma varies)") {}
 };
 
@@ -147,8 +163,10 @@ struct Groups {
       by_sigma[round_to(r.sigma_nominal, 1e-4)].push_back(r);
       by_theta[round_to(r.theta, 1e-6)].push_back(r);
     }
-    for (auto& [k, v] : by_sigma) std::sort(v.begin(), v.end(), [](auto& a, auto& b) { return a.theta < b.theta; });
-    for (auto& [k, v] : by_theta) std::sort(v.begin(), v.end(), [](auto& a, auto& b) { return a.sigma < b.sigma; });
+    for (auto& [k, v] : by_sigma)
+      std::sort(v.begin(), v.end(), [](auto& a, auto& b) { return a.theta < b.theta; });
+    for (auto& [k, v] : by_theta)
+      std::sort(v.begin(), v.end(), [](auto& a, auto& b) { return a.sigma < b.sigma; });
   }
 };
 
@@ -157,9 +175,11 @@ struct Groups {
 // fit dominates, and the combined error is never less than the scatter of the
 // estimates.
 struct CombinedThreshold {
-  double value = std::nan(""), err = std::nan(""), formal_err = std::nan(""), scatter_err = std::nan("");
+  double value = std::nan(""), err = std::nan(""), formal_err = std::nan(""),
+         scatter_err = std::nan("");
 };
-CombinedThreshold combine_thresholds(const std::vector<double>& values, const std::vector<double>& errors) {
+CombinedThreshold combine_thresholds(const std::vector<double>& values,
+                                     const std::vector<double>& errors) {
   CombinedThreshold c;
   if (values.empty()) return c;
   double wsum = 0, wv = 0;
@@ -194,7 +214,10 @@ struct AcrossTheta {
 class Chain {
  public:
   Chain(const Table& t, const Options& opt)
-      : t_(t), opt_(opt), extra_keys_(varying_keys(t)), tables_(extra_keys_.empty() ? "" : extra_keys_[0]) {}
+      : t_(t),
+        opt_(opt),
+        extra_keys_(varying_keys(t)),
+        tables_(extra_keys_.empty() ? "" : extra_keys_[0]) {}
 
   Output run() {
     describe_inputs();
@@ -219,7 +242,8 @@ class Chain {
       doc()["fits"].push_back(result_json(r));
       return r;
     } catch (const fit::FitError& e) {
-      doc()["fits"].push_back({{"law", law}, {"subset", subset}, {"ok", false}, {"problem", e.what()}});
+      doc()["fits"].push_back(
+          {{"law", law}, {"subset", subset}, {"ok", false}, {"problem", e.what()}});
       ++out_.failures;
       return std::nullopt;
     }
@@ -247,20 +271,25 @@ class Chain {
     for (const Run& r : t_.runs) {
       const std::string extra = family_extra(r, extra_keys_);
       auto it = std::find_if(fams.begin(), fams.end(), [&](const Family& f) {
-        return std::fabs(f.chi - r.chi) < 1e-9 && std::fabs(f.h_b - r.h_b) < 1e-9 && f.extra == extra;
+        return std::fabs(f.chi - r.chi) < 1e-9 && std::fabs(f.h_b - r.h_b) < 1e-9 &&
+               f.extra == extra;
       });
-      if (it == fams.end()) fams.push_back({r.chi, r.h_b, extra, {r}});
-      else it->runs.push_back(r);
+      if (it == fams.end())
+        fams.push_back({r.chi, r.h_b, extra, {r}});
+      else
+        it->runs.push_back(r);
     }
     return fams;
   }
 
   void fit_family(const Family& fam) {
-    const std::string tag = "chi=" + format_number("%g", fam.chi) + ",h_b=" + format_number("%g", fam.h_b) + fam.extra;
+    const std::string tag =
+        "chi=" + format_number("%g", fam.chi) + ",h_b=" + format_number("%g", fam.h_b) + fam.extra;
     json fj = {{"chi", fam.chi}, {"h_b", fam.h_b}, {"runs", fam.runs.size()}};
     if (!extra_keys_.empty()) {
       fj["family"] = tag;
-      for (const auto& k : extra_keys_) fj["parameters"][k] = fam.runs[0].parameters.value(k, json());
+      for (const auto& k : extra_keys_)
+        fj["parameters"][k] = fam.runs[0].parameters.value(k, json());
       tables_.table2.comment("family: " + tag);
     }
     const Groups g(fam);
@@ -275,7 +304,8 @@ class Chain {
     run_tables(fam, g, theta_c);
     if (have_threshold) {
       const laws::Points m = laws_in_theta(tag, g, theta_c);
-      attempt([&] { return laws::fit_affine(m, "eq25_m_linear_in_sigma", tag); }, "eq25_m_linear_in_sigma", tag);
+      attempt([&] { return laws::fit_affine(m, "eq25_m_linear_in_sigma", tag); },
+              "eq25_m_linear_in_sigma", tag);
     }
     const AcrossTheta across = laws_in_sigma(fam, tag, g, theta_c);
     if (have_threshold) laws_across_theta(tag, across, theta_c, theta_c_err, fj);
@@ -286,8 +316,8 @@ class Chain {
   // every point up to the 4th with sustained transport (Q_s > 3 standard
   // errors); far above threshold Eq. 22 is only approximate and would pull
   // Theta_c (FitsChain test)
-  bool threshold_at_sigma(const std::string& tag, double s, const std::vector<Run>& rs, json& e, double& theta_c,
-                          double& err) {
+  bool threshold_at_sigma(const std::string& tag, double s, const std::vector<Run>& rs, json& e,
+                          double& theta_c, double& err) {
     laws::Points p;
     double first = std::nan("");
     int sustained = 0;
@@ -313,7 +343,8 @@ class Chain {
   }
 
   // Theta_c: per sigma, Q = a (Theta - Theta_c)^n near onset, then combined over sigma
-  bool threshold_of_motion(const std::string& tag, const Groups& g, json& fj, double& theta_c, double& theta_c_err) {
+  bool threshold_of_motion(const std::string& tag, const Groups& g, json& fj, double& theta_c,
+                           double& theta_c_err) {
     json tc = {{"per_sigma", json::array()}};
     std::vector<double> tc_values, tc_errors;
     for (const auto& [s, rs] : g.by_sigma) {
@@ -343,8 +374,9 @@ class Chain {
           "sustained transport (Q_s > 3 standard errors); per-sigma errors floored at their "
           "median, combined error at least the scatter of the estimates";
     } else {
-      fj["problem"] = "no threshold: no sigma has 4 or more Theta points with a converged fit; "
-                      "give --theta-c";
+      fj["problem"] =
+          "no threshold: no sigma has 4 or more Theta points with a converged fit; "
+          "give --theta-c";
       return false;
     }
     tc["value"] = theta_c;
@@ -355,7 +387,8 @@ class Chain {
 
   // per run: Eq. 32's F and Eq. 34's incision; MPM (Eq. 21) per Theta
   void run_tables(const Family& fam, const Groups& g, double theta_c) {
-    const laws::Scene scene{fam.runs[0].rho_s, fam.runs[0].rho_w, fam.runs[0].g, fam.runs[0].radius};
+    const laws::Scene scene{fam.runs[0].rho_s, fam.runs[0].rho_w, fam.runs[0].g,
+                            fam.runs[0].radius};
     for (const Run& r : fam.runs) {
       const double ex = r.theta - theta_c;
       double F = std::nan(""), Fe = std::nan("");
@@ -369,7 +402,8 @@ class Chain {
                         r.cover, r.cover_err, F, Fe, inc, inc_e});
     }
     for (const auto& [th, rs] : g.by_theta)
-      tables_.mpm.row({th, laws::mpm(th, 0.047, scene), laws::mpm(th, theta_c, scene), laws::mpm(th, 0.012, scene), theta_c});
+      tables_.mpm.row({th, laws::mpm(th, 0.047, scene), laws::mpm(th, theta_c, scene),
+                       laws::mpm(th, 0.012, scene), theta_c});
   }
 
   // Eq. 22 and Eq. 25 per sigma, in Theta - Theta_c; returns m(sigma) for its affine fit
@@ -381,8 +415,12 @@ class Chain {
       tables_.qs_theta.block(tag + " sigma = " + format_number("%g", s));
       tables_.phi_theta.block(tag + " sigma = " + format_number("%g", s));
       for (const Run& r : rs) {
-        q.x.push_back(r.theta - theta_c); q.y.push_back(r.q_s); q.sigma.push_back(r.q_s_err);
-        e.x.push_back(r.theta - theta_c); e.y.push_back(r.phi_e); e.sigma.push_back(r.phi_e_err);
+        q.x.push_back(r.theta - theta_c);
+        q.y.push_back(r.q_s);
+        q.sigma.push_back(r.q_s_err);
+        e.x.push_back(r.theta - theta_c);
+        e.y.push_back(r.phi_e);
+        e.sigma.push_back(r.phi_e_err);
         tables_.qs_theta.row({r.theta - theta_c, r.q_s, r.q_s_err, r.theta});
         tables_.phi_theta.row({r.theta - theta_c, r.phi_e, r.phi_e_err, r.theta});
       }
@@ -398,29 +436,37 @@ class Chain {
 
   // Eq. 22 at one sigma: Q_s = f (Theta - Theta_c)^n
   void transport_law(const std::string& sub, const laws::Points& q, double s, double xmax) {
-    auto r = attempt([&] { return laws::fit_power_law(q, "eq22_power_law", sub); }, "eq22_power_law", sub);
+    auto r = attempt([&] { return laws::fit_power_law(q, "eq22_power_law", sub); },
+                     "eq22_power_law", sub);
     if (!r) return;
     double la_e, n_e;
     const double la = par(*r, "ln_a", &la_e), n = par(*r, "n", &n_e);
     tables_.n_of_sigma.row({s, std::exp(la), std::exp(la) * la_e, n, n_e});
     if (xmax > 0)
-      for (double x : log_grid(1e-3, xmax, 40)) tables_.c22.row({x, laws::power_law(x, std::exp(la), n)});
+      for (double x : log_grid(1e-3, xmax, 40))
+        tables_.c22.row({x, laws::power_law(x, std::exp(la), n)});
   }
 
   // Eq. 25 at one sigma: Phi_E = Phi_1 (Theta - Theta_c)^m; m joins m(sigma)
-  void energy_law(const std::string& sub, const laws::Points& e, double s, double xmax, laws::Points& m_of_sigma) {
-    auto r = attempt([&] { return laws::fit_power_law(e, "eq25_power_law", sub); }, "eq25_power_law", sub);
+  void energy_law(const std::string& sub, const laws::Points& e, double s, double xmax,
+                  laws::Points& m_of_sigma) {
+    auto r = attempt([&] { return laws::fit_power_law(e, "eq25_power_law", sub); },
+                     "eq25_power_law", sub);
     if (!r) return;
     double la_e, m_e;
     const double la = par(*r, "ln_a", &la_e), m = par(*r, "n", &m_e);
     tables_.m_of_sigma.row({s, std::exp(la), std::exp(la) * la_e, m, m_e});
-    m_of_sigma.x.push_back(s); m_of_sigma.y.push_back(m); m_of_sigma.sigma.push_back(m_e);
+    m_of_sigma.x.push_back(s);
+    m_of_sigma.y.push_back(m);
+    m_of_sigma.sigma.push_back(m_e);
     if (xmax > 0)
-      for (double x : log_grid(1e-3, xmax, 40)) tables_.c25.row({x, laws::power_law(x, std::exp(la), m)});
+      for (double x : log_grid(1e-3, xmax, 40))
+        tables_.c25.row({x, laws::power_law(x, std::exp(la), m)});
   }
 
   // Eqs. 23, 27, 32-33 per Theta, in sigma
-  AcrossTheta laws_in_sigma(const Family& fam, const std::string& tag, const Groups& g, double theta_c) {
+  AcrossTheta laws_in_sigma(const Family& fam, const std::string& tag, const Groups& g,
+                            double theta_c) {
     AcrossTheta across;
     for (const auto& [th, rs] : g.by_theta) {
       const double ex = th - theta_c;
@@ -431,15 +477,26 @@ class Chain {
       tables_.cover.block(tag + " theta = " + format_number("%g", th));
       double best = -1, best_err = 0, best_sigma = 0;
       for (const Run& r : rs) {
-        q.x.push_back(r.sigma); q.y.push_back(r.q_s); q.sigma.push_back(r.q_s_err);
-        e.x.push_back(r.sigma); e.y.push_back(r.phi_e); e.sigma.push_back(r.phi_e_err);
+        q.x.push_back(r.sigma);
+        q.y.push_back(r.q_s);
+        q.sigma.push_back(r.q_s_err);
+        e.x.push_back(r.sigma);
+        e.y.push_back(r.phi_e);
+        e.sigma.push_back(r.phi_e_err);
         tables_.qs_sigma.row({r.sigma, r.q_s, r.q_s_err});
         tables_.phi_sigma.row({r.sigma, r.phi_e, r.phi_e_err});
-        if (r.phi_e > best) { best = r.phi_e; best_err = r.phi_e_err; best_sigma = r.sigma; }
+        if (r.phi_e > best) {
+          best = r.phi_e;
+          best_err = r.phi_e_err;
+          best_sigma = r.sigma;
+        }
         if (ex > 0 && r.q_s > 0) {
           const double F = laws::cover_function(r.phi_e, r.q_s, ex, r.g);
-          const double Fe = F * std::sqrt(std::pow(r.phi_e_err / r.phi_e, 2) + std::pow(r.q_s_err / r.q_s, 2));
-          f.x.push_back(r.sigma); f.y.push_back(F); f.sigma.push_back(Fe);
+          const double Fe =
+              F * std::sqrt(std::pow(r.phi_e_err / r.phi_e, 2) + std::pow(r.q_s_err / r.q_s, 2));
+          f.x.push_back(r.sigma);
+          f.y.push_back(F);
+          f.sigma.push_back(Fe);
           tables_.cover.row({r.sigma, F, Fe, r.cover, r.cover_err});
         }
       }
@@ -448,10 +505,12 @@ class Chain {
       tables_.c33.block(tag + " theta = " + format_number("%g", th));
       double smax = 0;
       for (double v : q.x) smax = std::max(smax, v);
-      if (ex <= 0) continue;  // below the threshold: no transport laws
+      if (ex <= 0) continue;                        // below the threshold: no transport laws
       const bool excess_known = std::isfinite(ex);  // false without a threshold
       if (excess_known && best > 0 && rs.size() >= 2) {
-        across.max_phi_e.x.push_back(ex); across.max_phi_e.y.push_back(best); across.max_phi_e.sigma.push_back(best_err);
+        across.max_phi_e.x.push_back(ex);
+        across.max_phi_e.y.push_back(best);
+        across.max_phi_e.sigma.push_back(best_err);
         tables_.max_phi.row({ex, best, best_err, best_sigma});
       }
       const double sigma0 = cover_saturation(sub, q, ex, smax, across);
@@ -462,51 +521,64 @@ class Chain {
   }
 
   // Eq. 23 at one Theta; returns sigma0 (NaN when the fit failed)
-  double cover_saturation(const std::string& sub, const laws::Points& q, double ex, double smax, AcrossTheta& across) {
-    auto r = attempt([&] { return laws::fit_cover_saturation(q, sub); }, "eq23_cover_saturation", sub);
+  double cover_saturation(const std::string& sub, const laws::Points& q, double ex, double smax,
+                          AcrossTheta& across) {
+    auto r =
+        attempt([&] { return laws::fit_cover_saturation(q, sub); }, "eq23_cover_saturation", sub);
     if (!r) return std::nan("");
     double s0e, qte;
     const double sigma0 = par(*r, "sigma0", &s0e);
     const double qt = par(*r, "Q_t", &qte);
-    across.sigma0.x.push_back(ex); across.sigma0.y.push_back(sigma0); across.sigma0.sigma.push_back(s0e);
-    across.q_t.x.push_back(ex); across.q_t.y.push_back(qt); across.q_t.sigma.push_back(qte);
+    across.sigma0.x.push_back(ex);
+    across.sigma0.y.push_back(sigma0);
+    across.sigma0.sigma.push_back(s0e);
+    across.q_t.x.push_back(ex);
+    across.q_t.y.push_back(qt);
+    across.q_t.sigma.push_back(qte);
     tables_.sigma0.row({ex, sigma0, s0e, qt, qte});
-    for (int i = 0; i <= 80; ++i) tables_.c23.row({smax * i / 80.0, laws::cover_saturation(smax * i / 80.0, qt, sigma0)});
+    for (int i = 0; i <= 80; ++i)
+      tables_.c23.row({smax * i / 80.0, laws::cover_saturation(smax * i / 80.0, qt, sigma0)});
     return sigma0;
   }
 
   // Eq. 27 at one Theta, free p and p = 1; Table 2
-  void tool_cover(const Family& fam, const std::string& sub, const laws::Points& e, double th, double ex, double smax) {
+  void tool_cover(const Family& fam, const std::string& sub, const laws::Points& e, double th,
+                  double ex, double smax) {
     auto tool = attempt([&] { return laws::fit_tool_cover(e, sub); }, "eq27_tool_cover", sub);
     const double one = 1.0;
-    auto tool1 = attempt([&] { return laws::fit_tool_cover(e, sub, &one); }, "eq27_tool_cover_p_fixed", sub);
+    auto tool1 =
+        attempt([&] { return laws::fit_tool_cover(e, sub, &one); }, "eq27_tool_cover_p_fixed", sub);
     if (!tool) return;
     double pe, ge, psie;
-    const double p = par(*tool, "p", &pe), g = par(*tool, "gamma", &ge), psi = par(*tool, "Psi", &psie);
+    const double p = par(*tool, "p", &pe), g = par(*tool, "gamma", &ge),
+                 psi = par(*tool, "Psi", &psie);
     const size_t ip = 1, ig = 2;
     const double var = g * g * pe * pe + p * p * ge * ge + 2 * p * g * tool->covariance[ip][ig];
     // sigma_m = p gamma, recorded with the fit for the checks
     for (auto& fj : doc()["fits"])
       if (fj["law"] == "eq27_tool_cover" && fj["subset"] == sub)
-        fj["derived"] = {{"sigma_m", {{"value", p * g}, {"stderr", std::sqrt(std::max(0.0, var))}}}};
+        fj["derived"] = {
+            {"sigma_m", {{"value", p * g}, {"stderr", std::sqrt(std::max(0.0, var))}}}};
     for (int i = 1; i <= 80; ++i) {
       const double x = smax * i / 80.0;
-      tables_.c27.row({x, laws::tool_cover(x, psi, p, g),
-                       tool1 ? laws::tool_cover(x, tool1->value[0], 1.0, tool1->value[1]) : std::nan("")});
+      tables_.c27.row(
+          {x, laws::tool_cover(x, psi, p, g),
+           tool1 ? laws::tool_cover(x, tool1->value[0], 1.0, tool1->value[1]) : std::nan("")});
     }
     tables_.table2.row({th, ex, psi, psie, p, pe, g, ge, p * g, std::sqrt(std::max(0.0, var)),
                         tool->reduced_chi2(), tool1 ? tool1->reduced_chi2() : std::nan("")});
     if (!extra_keys_.empty()) {
       const json v = fam.runs[0].parameters.value(extra_keys_[0], json());
-      tables_.eq27_by_family.row({v.is_number() ? v.get<double>() : std::nan(""), th, p, pe, g, ge, p * g,
-                                  std::sqrt(std::max(0.0, var))});
+      tables_.eq27_by_family.row({v.is_number() ? v.get<double>() : std::nan(""), th, p, pe, g, ge,
+                                  p * g, std::sqrt(std::max(0.0, var))});
     }
   }
 
   // Eq. 33 at one Theta (Table 3) and the cover models of Fig. 14
-  void cover_tail(const std::string& tag, const std::string& sub, const laws::Points& f, double th, double ex,
-                  double smax, double sigma0) {
-    auto r = attempt([&] { return laws::fit_cover_tail(f, sigma0, opt_.tail_sigma_min, sub); }, "eq33_cover_tail", sub);
+  void cover_tail(const std::string& tag, const std::string& sub, const laws::Points& f, double th,
+                  double ex, double smax, double sigma0) {
+    auto r = attempt([&] { return laws::fit_cover_tail(f, sigma0, opt_.tail_sigma_min, sub); },
+                     "eq33_cover_tail", sub);
     if (!r) return;
     double lae, ppe;
     const double la = par(*r, "ln_A", &lae), pp = par(*r, "phi_prime", &ppe);
@@ -518,15 +590,19 @@ class Chain {
     tables_.fig14.block(tag + " theta = " + format_number("%g", th));
     for (double s = 0.02; s <= 4.0001; s += 0.02) {
       const double ratio = 1 - std::exp(-s / sigma0);
-      tables_.fig14.row({s, laws::linear_cover(ratio), laws::exponential_cover(ratio, opt_.exp_cover_phi),
+      tables_.fig14.row({s, laws::linear_cover(ratio),
+                         laws::exponential_cover(ratio, opt_.exp_cover_phi),
                          laws::cover_tail(s, std::exp(la), pp, sigma0)});
     }
   }
 
   // Eq. 24, Fig. 8 (free and beta = 1.5) and the Fig. 11 inset with its zero, Theta_i
-  void laws_across_theta(const std::string& tag, const AcrossTheta& a, double theta_c, double theta_c_err, json& fj) {
-    attempt([&] { return laws::fit_affine(a.sigma0, "eq24_sigma0_affine", tag); }, "eq24_sigma0_affine", tag);
-    attempt([&] { return laws::fit_power_law(a.q_t, "fig8_qt_power_law", tag); }, "fig8_qt_power_law", tag);
+  void laws_across_theta(const std::string& tag, const AcrossTheta& a, double theta_c,
+                         double theta_c_err, json& fj) {
+    attempt([&] { return laws::fit_affine(a.sigma0, "eq24_sigma0_affine", tag); },
+            "eq24_sigma0_affine", tag);
+    attempt([&] { return laws::fit_power_law(a.q_t, "fig8_qt_power_law", tag); },
+            "fig8_qt_power_law", tag);
     const double beta = 1.5;
     attempt([&] { return laws::fit_power_law(a.q_t, "fig8_qt_power_law_beta_1.5", tag, &beta); },
             "fig8_qt_power_law_beta_1.5", tag);
@@ -534,8 +610,8 @@ class Chain {
   }
 
   // the Fig. 11 inset: max over sigma of Phi_E, affine in Theta - Theta_c, and its zero Theta_i
-  void impact_threshold(const std::string& tag, const laws::Points& max_phi_e, double theta_c, double theta_c_err,
-                        json& fj) {
+  void impact_threshold(const std::string& tag, const laws::Points& max_phi_e, double theta_c,
+                        double theta_c_err, json& fj) {
     auto r = attempt([&] { return laws::fit_affine(max_phi_e, "fig11_max_phi_e_affine", tag); },
                      "fig11_max_phi_e_affine", tag);
     if (!r) return;
@@ -551,15 +627,18 @@ class Chain {
       const double x = x0 + (xhi - x0) * i / 10.0;
       tables_.c11.row({x, b + s * x});
     }
-    fj["theta_i"] = {{"value", theta_c + x0},
-                     {"stderr", std::sqrt(std::max(0.0, var) + theta_c_err * theta_c_err)},
-                     {"excess", x0},
-                     {"method", "zero of the affine fit of max over sigma of Phi_E against Theta - Theta_c"}};
+    fj["theta_i"] = {
+        {"value", theta_c + x0},
+        {"stderr", std::sqrt(std::max(0.0, var) + theta_c_err * theta_c_err)},
+        {"excess", x0},
+        {"method", "zero of the affine fit of max over sigma of Phi_E against Theta - Theta_c"}};
   }
 
   void finish() {
-    doc()["rock"] = {{"tensile_strength_Pa", opt_.rock.tensile_strength}, {"young_Pa", opt_.rock.young},
-                     {"k_v", opt_.rock.k_v}, {"eps_v_J_per_m3", laws::eps_v(opt_.rock)}};
+    doc()["rock"] = {{"tensile_strength_Pa", opt_.rock.tensile_strength},
+                     {"young_Pa", opt_.rock.young},
+                     {"k_v", opt_.rock.k_v},
+                     {"eps_v_J_per_m3", laws::eps_v(opt_.rock)}};
     doc()["failures"] = out_.failures;
     auto& out = out_.tables;
     out["runs.dat"] = tables_.runs.s.str();

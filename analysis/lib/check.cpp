@@ -1,10 +1,10 @@
 // Band checks and the report (see check.hpp).
 #include "lib/check.hpp"
 
-#include "core/number_text.hpp"
-
 #include <cmath>
 #include <sstream>
+
+#include "core/number_text.hpp"
 
 namespace analysis {
 
@@ -59,7 +59,8 @@ std::vector<CheckRow> check_bands(const json& bands, const std::map<std::string,
     r.source = item.value("source", "");
     r.study = item.value("study", "");
     r.figure = item.value("figure", "");
-    r.paper = item.contains("paper") && item["paper"].is_number() ? item["paper"].get<double>() : std::nan("");
+    r.paper = item.contains("paper") && item["paper"].is_number() ? item["paper"].get<double>()
+                                                                  : std::nan("");
     auto it = fits.find(r.study);
     std::string why;
     if (it == fits.end()) {
@@ -77,7 +78,8 @@ std::vector<CheckRow> check_bands(const json& bands, const std::map<std::string,
       const double outside = r.value < lo ? lo - r.value : (r.value > hi ? r.value - hi : 0.0);
       if (r.stderr_ > 0.5 * (hi - lo) && !(outside > 2 * r.stderr_)) {
         r.verdict = "undetermined";
-        r.detail = "standard error " + number_text(r.stderr_) + " wider than the band's half-width " + number_text(0.5 * (hi - lo));
+        r.detail = "standard error " + number_text(r.stderr_) +
+                   " wider than the band's half-width " + number_text(0.5 * (hi - lo));
       }
     } else {
       const double pe = item.at("paper_error");
@@ -86,10 +88,12 @@ std::vector<CheckRow> check_bands(const json& bands, const std::map<std::string,
       r.verdict = std::fabs(r.value - r.paper) <= tol ? "pass" : "FAIL";
       if (r.stderr_ > 3 * pe && !(std::fabs(r.value - r.paper) - 3 * pe > 2 * r.stderr_)) {
         r.verdict = "undetermined";
-        r.detail = "standard error " + number_text(r.stderr_) + " more than 3 x the paper's error " + number_text(pe);
+        r.detail = "standard error " + number_text(r.stderr_) +
+                   " more than 3 x the paper's error " + number_text(pe);
       }
     }
-    if (item.contains("band_why")) r.detail += (r.detail.empty() ? "" : "; ") + item["band_why"].get<std::string>();
+    if (item.contains("band_why"))
+      r.detail += (r.detail.empty() ? "" : "; ") + item["band_why"].get<std::string>();
     rows.push_back(r);
   }
   return rows;
@@ -99,19 +103,27 @@ std::string report_markdown(const std::vector<CheckRow>& rows, const std::string
                             const std::string& preamble) {
   int pass = 0, fail = 0, undetermined = 0, missing = 0;
   for (const auto& r : rows)
-    (r.verdict == "pass" ? pass : r.verdict == "FAIL" ? fail : r.verdict == "undetermined" ? undetermined : missing)++;
+    (r.verdict == "pass"           ? pass
+     : r.verdict == "FAIL"         ? fail
+     : r.verdict == "undetermined" ? undetermined
+                                   : missing)++;
   std::ostringstream s;
   s << "# " << title << "\n\n" << preamble << "\n\n";
-  s << "**" << pass << " pass, " << fail << " fail, " << undetermined << " undetermined, " << missing
-    << " missing** (of " << rows.size() << "; undetermined: our standard error is wider than the band, so the "
+  s << "**" << pass << " pass, " << fail << " fail, " << undetermined << " undetermined, "
+    << missing << " missing** (of " << rows.size()
+    << "; undetermined: our standard error is wider than the band, so the "
        "value neither passes nor fails)\n\n";
-  s << "| id | quantity | paper | ours | band | verdict | figure | study | source | note |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  s << "| id | quantity | paper | ours | band | verdict | figure | study | source | note "
+       "|\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
-    s << "| " << r.id << " | " << r.what << " | " << (std::isfinite(r.paper) ? number_text(r.paper) : "—") << " | ";
-    if (r.verdict == "missing") s << "—";
-    else s << number_text(r.value) << " ± " << number_text(r.stderr_);
-    s << " | " << r.band_text << " | " << (r.verdict == "FAIL" ? "**FAIL**" : r.verdict) << " | " << r.figure << " | "
-      << r.study << " | " << r.source << " | " << r.detail << " |\n";
+    s << "| " << r.id << " | " << r.what << " | "
+      << (std::isfinite(r.paper) ? number_text(r.paper) : "—") << " | ";
+    if (r.verdict == "missing")
+      s << "—";
+    else
+      s << number_text(r.value) << " ± " << number_text(r.stderr_);
+    s << " | " << r.band_text << " | " << (r.verdict == "FAIL" ? "**FAIL**" : r.verdict) << " | "
+      << r.figure << " | " << r.study << " | " << r.source << " | " << r.detail << " |\n";
   }
   return s.str();
 }
@@ -129,7 +141,8 @@ std::string figures_markdown(const std::vector<CheckRow>& rows,
     }
     s << "### " << caption << "\n\n![" << fig << "](figures/" << fig << ".png)\n\n";
     if (match.empty() && miss.empty()) {
-      s << "No report item is read off this figure; compare it by eye with the paper's (grey, dashed where drawn).\n\n";
+      s << "No report item is read off this figure; compare it by eye with the paper's (grey, "
+           "dashed where drawn).\n\n";
     } else {
       s << "- Matches the paper: " << (match.empty() ? "nothing checked here" : match) << ".\n";
       s << "- Does not: " << (miss.empty() ? "nothing checked here" : miss) << ".\n\n";

@@ -1,8 +1,6 @@
 // Speed against error (see convergence.hpp).
 #include "lib/convergence.hpp"
 
-#include "lib/summaries.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +8,8 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+
+#include "lib/summaries.hpp"
 
 namespace analysis {
 
@@ -61,8 +61,10 @@ json convergence(const std::vector<std::string>& inputs, const std::string& knob
   std::ostringstream t;
   t << "# knob=" << knob << " reference=" << reference
     << "\n# value wall_s ns_per_particle_step dQ_s dQ_s_err dPhi_E dPhi_E_err dC dC_err seeds "
-       "dQ_s_scatter_err dPhi_E_scatter_err dC_scatter_err   (relative deviations from the reference; _err from "
-       "the runs' block errors, _scatter_err from the seed-to-seed spread, nan below 2 seeds; blocks: scenes)\n";
+       "dQ_s_scatter_err dPhi_E_scatter_err dC_scatter_err   (relative deviations from the "
+       "reference; _err from "
+       "the runs' block errors, _scatter_err from the seed-to-seed spread, nan below 2 seeds; "
+       "blocks: scenes)\n";
   for (const auto& [scene, byk] : groups) {
     auto ref = byk.find(reference);
     if (ref == byk.end()) continue;
@@ -71,14 +73,19 @@ json convergence(const std::vector<std::string>& inputs, const std::string& knob
     t << "\n\n# scene sigma=" << json::parse(scene).value("sediment.sigma", 0.0)
       << " theta=" << json::parse(scene).value("flow.shields", 0.0) << "\n";
     for (const auto& [kv, a] : byk) {
-      json pj = {{"value", kv}, {"seeds", a.n}, {"wall_s", a.wall / a.n}, {"ns_per_particle_step", a.ns / a.n}};
+      json pj = {{"value", kv},
+                 {"seeds", a.n},
+                 {"wall_s", a.wall / a.n},
+                 {"ns_per_particle_step", a.ns / a.n}};
       char line[512];
       int len = std::snprintf(line, sizeof line, "%.6g %.6g %.4g", kv, a.wall / a.n, a.ns / a.n);
       for (int o = 0; o < 3; ++o) {
         const double m = a.sum[o] / a.n, mr = r.sum[o] / r.n;
         const double e = std::sqrt(a.var[o]) / a.n, er = std::sqrt(r.var[o]) / r.n;
         const double rel = mr != 0 ? (m - mr) / std::fabs(mr) : std::nan("");
-        const double rel_err = mr != 0 ? (kv == reference ? er : std::sqrt(e * e + er * er)) / std::fabs(mr) : std::nan("");
+        const double rel_err =
+            mr != 0 ? (kv == reference ? er : std::sqrt(e * e + er * er)) / std::fabs(mr)
+                    : std::nan("");
         pj[kObs[o]] = {{"mean", m}, {"relative_deviation", rel}, {"relative_error", rel_err}};
         len += std::snprintf(line + len, sizeof line - len, " %.5g %.5g", rel, rel_err);
       }
@@ -87,7 +94,8 @@ json convergence(const std::vector<std::string>& inputs, const std::string& knob
       for (int o = 0; o < 3; ++o) {
         const double mr = r.sum[o] / r.n;
         const double va = seed_variance(a, o), vr = seed_variance(r, o);
-        const double sc = (kv == reference ? std::sqrt(vr / r.n) : std::sqrt(va / a.n + vr / r.n)) / std::fabs(mr);
+        const double sc = (kv == reference ? std::sqrt(vr / r.n) : std::sqrt(va / a.n + vr / r.n)) /
+                          std::fabs(mr);
         pj[kObs[o]]["relative_error_scatter"] = std::isfinite(sc) ? json(sc) : json(nullptr);
         len += std::snprintf(line + len, sizeof line - len, " %.5g", sc);
       }

@@ -1,13 +1,13 @@
 // Seed ensembles (see ensemble.hpp).
 #include "lib/ensemble.hpp"
 
-#include "core/number_text.hpp"
-
 #include <gsl/gsl_cdf.h>
 
 #include <cmath>
 #include <map>
 #include <sstream>
+
+#include "core/number_text.hpp"
 
 namespace analysis {
 
@@ -21,8 +21,8 @@ std::map<std::string, double> quantities_of(const json& fits) {
   for (const auto& fam : fits.at("families"))
     for (const char* key : {"theta_c", "theta_i"})
       if (fam.contains(key) && fam[key].contains("value") && fam[key]["value"].is_number())
-        q[std::string(key) + "@chi=" + number_text(fam.value("chi", 0.0)) + ",h_b=" + number_text(fam.value("h_b", 0.0))] =
-            fam[key]["value"].get<double>();
+        q[std::string(key) + "@chi=" + number_text(fam.value("chi", 0.0)) +
+          ",h_b=" + number_text(fam.value("h_b", 0.0))] = fam[key]["value"].get<double>();
   for (const auto& r : fits.at("fits")) {
     if (!r.at("ok").get<bool>()) continue;
     for (auto it = r["parameters"].begin(); it != r["parameters"].end(); ++it)
@@ -37,7 +37,8 @@ std::map<std::string, double> quantities_of(const json& fits) {
 // change of the physics moves before it moves a fitted exponent
 void add_observables(const Table& t, std::map<std::string, double>& q) {
   for (const Run& r : t.runs) {
-    const std::string at = "@sigma=" + number_text(r.sigma_nominal) + ",Theta=" + number_text(r.theta) + ",chi=" + number_text(r.chi) +
+    const std::string at = "@sigma=" + number_text(r.sigma_nominal) +
+                           ",Theta=" + number_text(r.theta) + ",chi=" + number_text(r.chi) +
                            ",h_b=" + number_text(r.h_b);
     q["run:Q_s" + at] = r.q_s;
     q["run:Phi_E" + at] = r.phi_e;
@@ -68,16 +69,23 @@ json ensemble_of(const Table& runs, const Options& opt) {
     for (double x : v) ss += (x - mean) * (x - mean);
     const double sd = n > 1 ? std::sqrt(ss / (n - 1)) : 0.0;
     std::string why;
-    if (n < n_seeds) why = "fitted in " + std::to_string(n) + " of " + std::to_string(n_seeds) + " seeds";
-    else if (n < kMinSeeds) why = "fewer than " + std::to_string(kMinSeeds) + " seeds";
-    else if (!(sd > 0)) why = "no spread over seeds (fixed, not fitted)";
+    if (n < n_seeds)
+      why = "fitted in " + std::to_string(n) + " of " + std::to_string(n_seeds) + " seeds";
+    else if (n < kMinSeeds)
+      why = "fewer than " + std::to_string(kMinSeeds) + " seeds";
+    else if (!(sd > 0))
+      why = "no spread over seeds (fixed, not fitted)";
     else if (sd > kMaxRelativeSpread * std::fabs(mean))
-      why = "spread over seeds " + number_text(sd / std::fabs(mean) * 100) + " % of the mean: the data do not determine it";
-    q[id] = {{"values", v}, {"mean", mean}, {"sd", sd}, {"n", n}, {"guarded", why.empty()}, {"why", why}};
+      why = "spread over seeds " + number_text(sd / std::fabs(mean) * 100) +
+            " % of the mean: the data do not determine it";
+    q[id] = {{"values", v}, {"mean", mean},           {"sd", sd},
+             {"n", n},      {"guarded", why.empty()}, {"why", why}};
   }
-  return {{"seeds", seeds}, {"quantities", q},
+  return {{"seeds", seeds},
+          {"quantities", q},
           {"rule", "guarded: fitted in every seed, at least " + std::to_string(kMinSeeds) +
-                       " seeds, spread over seeds at most " + number_text(kMaxRelativeSpread * 100) + " % of the mean"}};
+                       " seeds, spread over seeds at most " +
+                       number_text(kMaxRelativeSpread * 100) + " % of the mean"}};
 }
 
 double welch_p(double m1, double s1, int n1, double m2, double s2, int n2) {
@@ -98,7 +106,8 @@ Comparison compare_ensembles(const json& baseline, const json& now, double alpha
     if (it.value().at("guarded").get<bool>()) ++c.guarded;
   c.per_test_alpha = c.guarded ? alpha / c.guarded : alpha;
   std::ostringstream md, unguarded;
-  md << "| quantity | baseline mean ± sd (n) | now mean ± sd (n) | Welch p | verdict |\n|---|---|---|---|---|\n";
+  md << "| quantity | baseline mean ± sd (n) | now mean ± sd (n) | Welch p | verdict "
+        "|\n|---|---|---|---|---|\n";
   for (auto it = bq.begin(); it != bq.end(); ++it) {
     const json& b = it.value();
     if (!b.at("guarded").get<bool>()) {
@@ -106,15 +115,18 @@ Comparison compare_ensembles(const json& baseline, const json& now, double alpha
       c.rows.push_back({{"id", it.key()}, {"verdict", "unguarded"}, {"why", b.at("why")}});
       continue;
     }
-    json row = {{"id", it.key()}, {"baseline_mean", b["mean"]}, {"baseline_sd", b["sd"]}, {"baseline_n", b["n"]}};
+    json row = {{"id", it.key()},
+                {"baseline_mean", b["mean"]},
+                {"baseline_sd", b["sd"]},
+                {"baseline_n", b["n"]}};
     std::string verdict;
     double p = 0;
     if (!nq.contains(it.key()) || nq[it.key()]["n"].get<int>() < 2) {
       verdict = "FAIL (not fitted now)";
     } else {
       const json& n = nq[it.key()];
-      p = welch_p(b["mean"].get<double>(), b["sd"].get<double>(), b["n"].get<int>(), n["mean"].get<double>(),
-                  n["sd"].get<double>(), n["n"].get<int>());
+      p = welch_p(b["mean"].get<double>(), b["sd"].get<double>(), b["n"].get<int>(),
+                  n["mean"].get<double>(), n["sd"].get<double>(), n["n"].get<int>());
       row["now_mean"] = n["mean"];
       row["now_sd"] = n["sd"];
       row["now_n"] = n["n"];
@@ -123,18 +135,22 @@ Comparison compare_ensembles(const json& baseline, const json& now, double alpha
     }
     if (verdict != "pass") ++c.failed;
     row["verdict"] = verdict;
-    md << "| `" << it.key() << "` | " << number_text(b["mean"].get<double>()) << " ± " << number_text(b["sd"].get<double>()) << " ("
-       << b["n"].get<int>() << ") | "
-       << (row.contains("now_mean") ? number_text(row["now_mean"].get<double>()) + " ± " + number_text(row["now_sd"].get<double>()) +
-                                          " (" + std::to_string(row["now_n"].get<int>()) + ")"
+    md << "| `" << it.key() << "` | " << number_text(b["mean"].get<double>()) << " ± "
+       << number_text(b["sd"].get<double>()) << " (" << b["n"].get<int>() << ") | "
+       << (row.contains("now_mean") ? number_text(row["now_mean"].get<double>()) + " ± " +
+                                          number_text(row["now_sd"].get<double>()) + " (" +
+                                          std::to_string(row["now_n"].get<int>()) + ")"
                                     : std::string("—"))
-       << " | " << (row.contains("p") ? number_text(p) : std::string("—")) << " | " << verdict << " |\n";
+       << " | " << (row.contains("p") ? number_text(p) : std::string("—")) << " | " << verdict
+       << " |\n";
     c.rows.push_back(row);
   }
   std::ostringstream head;
-  head << "Welch's t-test per guarded quantity at alpha / m = " << number_text(alpha) << " / " << c.guarded << " = "
-       << number_text(c.per_test_alpha) << " (Bonferroni: the whole comparison raises a false alarm with probability at most "
-       << number_text(alpha) << "). " << c.failed << " of " << c.guarded << " guarded quantities fail.\n\n";
+  head << "Welch's t-test per guarded quantity at alpha / m = " << number_text(alpha) << " / "
+       << c.guarded << " = " << number_text(c.per_test_alpha)
+       << " (Bonferroni: the whole comparison raises a false alarm with probability at most "
+       << number_text(alpha) << "). " << c.failed << " of " << c.guarded
+       << " guarded quantities fail.\n\n";
   c.markdown = head.str() + md.str() + "\nUnguarded (listed, not checked):\n\n" + unguarded.str();
   return c;
 }

@@ -32,7 +32,8 @@ struct Comparison {
 // Welch's two-sample t-test of each guarded quantity's mean (baseline against
 // now) at alpha / (number of guarded quantities). A guarded quantity missing
 // from now fails.
-Comparison compare_ensembles(const nlohmann::json& baseline, const nlohmann::json& now, double alpha);
+Comparison compare_ensembles(const nlohmann::json& baseline, const nlohmann::json& now,
+                             double alpha);
 
 // Two-sided p-value of Welch's test for means m1, m2 with sample sd s1, s2 of n1, n2 values.
 double welch_p(double m1, double s1, int n1, double m2, double s2, int n2);

@@ -86,7 +86,7 @@ Result solve(const Problem& pb) {
   Data data{&pb, std::vector<double>(p)};
   gsl_multifit_nlinear_fdf fdf;
   fdf.f = residuals;
-  fdf.df = nullptr;   // finite-difference Jacobian
+  fdf.df = nullptr;  // finite-difference Jacobian
   fdf.fvv = nullptr;
   fdf.n = n;
   fdf.p = p;
@@ -108,7 +108,8 @@ Result solve(const Problem& pb) {
       gsl_vector_set(x0.get(), k, pb.start[k] * (attempt ? 1.001 : 1.0) + (attempt ? 1e-6 : 0.0));
     if (gsl_multifit_nlinear_init(x0.get(), &fdf, w.get()) != GSL_SUCCESS)
       fail(pb, "the model is not finite at the starting values");
-    status = gsl_multifit_nlinear_driver(max_iter, 1e-10, 1e-10, 1e-12, nullptr, nullptr, &info, w.get());
+    status = gsl_multifit_nlinear_driver(max_iter, 1e-10, 1e-10, 1e-12, nullptr, nullptr, &info,
+                                         w.get());
     iters = gsl_multifit_nlinear_niter(w.get());
     if (status == GSL_SUCCESS || iters > 1) break;
   }
@@ -156,8 +157,8 @@ Result solve(const Problem& pb) {
   }
   for (size_t a = 0; a < p; ++a)
     for (size_t b = a + 1; b < p; ++b)
-      r.max_correlation = std::max(
-          r.max_correlation, std::fabs(r.covariance[a][b] / (r.stderr_[a] * r.stderr_[b])));
+      r.max_correlation = std::max(r.max_correlation,
+                                   std::fabs(r.covariance[a][b] / (r.stderr_[a] * r.stderr_[b])));
   if (r.max_correlation > 0.9999) {
     std::ostringstream s;
     s << "parameters are degenerate (largest |correlation| = " << r.max_correlation

@@ -32,14 +32,14 @@ struct Problem {
 struct Result {
   std::string law, subset, space;
   std::vector<std::string> names;
-  std::vector<double> value, stderr_;          // stderr scaled by sqrt(chi2/dof) when dof > 0
+  std::vector<double> value, stderr_;           // stderr scaled by sqrt(chi2/dof) when dof > 0
   std::vector<std::vector<double>> covariance;  // scaled like stderr_
   double chi2 = 0;
   int dof = 0;
   int n_points = 0;
   int iterations = 0;
-  std::string status;            // "converged" (only status a Result carries)
-  double max_correlation = 0;    // largest |correlation| between two parameters
+  std::string status;              // "converged" (only status a Result carries)
+  double max_correlation = 0;      // largest |correlation| between two parameters
   std::vector<std::string> notes;  // e.g. points excluded and why
   double reduced_chi2() const { return dof > 0 ? chi2 / dof : 0.0; }
 };

@@ -11,10 +11,13 @@ double mpm(double theta, double theta_ref, const Scene& s) {
   const double d = 2 * s.radius;
   const double ex = theta - theta_ref;
   if (ex <= 0) return 0.0;
-  return 8 * s.rho_s * std::sqrt((s.rho_s - s.rho_w) / s.rho_w * s.g * d * d * d) * std::pow(ex, 1.5);
+  return 8 * s.rho_s * std::sqrt((s.rho_s - s.rho_w) / s.rho_w * s.g * d * d * d) *
+         std::pow(ex, 1.5);
 }
 
-double power_law(double excess, double a, double n) { return excess > 0 ? a * std::pow(excess, n) : 0.0; }
+double power_law(double excess, double a, double n) {
+  return excess > 0 ? a * std::pow(excess, n) : 0.0;
+}
 
 double cover_saturation(double sigma, double q_t, double sigma0) {
   return q_t * (1 - std::exp(-sigma / sigma0));
@@ -32,7 +35,9 @@ double cover_tail(double sigma, double a, double phi_prime, double sigma0) {
   return a * std::exp(-phi_prime * sigma / (3 * sigma0));
 }
 
-double eps_v(const Rock& r) { return r.k_v * r.tensile_strength * r.tensile_strength / (2 * r.young); }
+double eps_v(const Rock& r) {
+  return r.k_v * r.tensile_strength * r.tensile_strength / (2 * r.young);
+}
 double incision_rate(double phi_e, const Rock& r) { return phi_e / eps_v(r); }
 
 double linear_cover(double q) { return q < 1 ? 1 - q : 0.0; }
@@ -45,8 +50,11 @@ namespace {
 
 // Reject what no fit can use, before any starting value is computed.
 void check_points(const Points& p, const std::string& law, const std::string& subset) {
-  auto fail = [&](const std::string& why) { throw fit::FitError(law + " [" + subset + "]: " + why); };
-  if (p.x.size() != p.y.size() || p.x.size() != p.sigma.size()) fail("x, y and sigma differ in length");
+  auto fail = [&](const std::string& why) {
+    throw fit::FitError(law + " [" + subset + "]: " + why);
+  };
+  if (p.x.size() != p.y.size() || p.x.size() != p.sigma.size())
+    fail("x, y and sigma differ in length");
   for (size_t i = 0; i < p.x.size(); ++i)
     if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(p.sigma[i])) {
       std::ostringstream s;
@@ -85,7 +93,10 @@ fit::Result fit_threshold(const Points& pts, const std::string& subset) {
   std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return pts.x[a] < pts.x[b]; });
   double last_zero = pts.x[order.front()] - 1e-3, first_pos = pts.x[order.back()];
   for (size_t i : order)
-    if (pts.y[i] > 3 * pts.sigma[i] && pts.y[i] > 0) { first_pos = pts.x[i]; break; }
+    if (pts.y[i] > 3 * pts.sigma[i] && pts.y[i] > 0) {
+      first_pos = pts.x[i];
+      break;
+    }
   for (size_t i : order)
     if (pts.x[i] < first_pos && !(pts.y[i] > 3 * pts.sigma[i])) last_zero = pts.x[i];
   const double xc0 = 0.5 * (last_zero + first_pos);
@@ -117,14 +128,21 @@ fit::Result fit_power_law(const Points& pts, const std::string& law, const std::
   pb.space = "log-log";
   int below = 0, nonpos = 0;
   for (size_t i = 0; i < pts.x.size(); ++i) {
-    if (!(pts.x[i] > 0)) { ++below; continue; }
-    if (!(pts.y[i] > 0)) { ++nonpos; continue; }
+    if (!(pts.x[i] > 0)) {
+      ++below;
+      continue;
+    }
+    if (!(pts.y[i] > 0)) {
+      ++nonpos;
+      continue;
+    }
     pb.x.push_back(std::log(pts.x[i]));
     pb.y.push_back(std::log(pts.y[i]));
     pb.sigma.push_back(pts.sigma[i] / pts.y[i]);  // error of ln y
   }
   std::vector<std::string> notes;
-  if (below) notes.push_back(count_note(below, "at or below the threshold (log of Theta - Theta_c <= 0)"));
+  if (below)
+    notes.push_back(count_note(below, "at or below the threshold (log of Theta - Theta_c <= 0)"));
   if (nonpos) notes.push_back(count_note(nonpos, "zero or negative value (no log taken)"));
   if (n_fixed) {
     const double n = *n_fixed;
@@ -139,7 +157,8 @@ fit::Result fit_power_law(const Points& pts, const std::string& law, const std::
     pb.model = [n](double x, const std::vector<double>& p) { return p[0] + n * x; };
   } else {
     pb.names = {"ln_a", "n"};
-    pb.start = pb.x.size() >= 2 ? fit::linear_start(pb.x, pb.y, pb.sigma) : std::vector<double>{0, 1};
+    pb.start =
+        pb.x.size() >= 2 ? fit::linear_start(pb.x, pb.y, pb.sigma) : std::vector<double>{0, 1};
     pb.model = [](double x, const std::vector<double>& p) { return p[0] + p[1] * x; };
   }
   fit::Result r = fit::solve(pb);
@@ -179,7 +198,8 @@ fit::Result fit_affine(const Points& pts, const std::string& law, const std::str
   pb.x = pts.x;
   pb.y = pts.y;
   pb.sigma = pts.sigma;
-  pb.start = pts.x.size() >= 2 ? fit::linear_start(pts.x, pts.y, pts.sigma) : std::vector<double>{0, 0};
+  pb.start =
+      pts.x.size() >= 2 ? fit::linear_start(pts.x, pts.y, pts.sigma) : std::vector<double>{0, 0};
   pb.model = [](double x, const std::vector<double>& p) { return p[0] + p[1] * x; };
   return fit::solve(pb);
 }
@@ -193,7 +213,10 @@ fit::Result fit_tool_cover(const Points& pts, const std::string& subset, const d
   int nonpos = 0;
   std::vector<double> lx, ly, ls, xs;
   for (size_t i = 0; i < pts.x.size(); ++i) {
-    if (!(pts.x[i] > 0) || !(pts.y[i] > 0)) { ++nonpos; continue; }
+    if (!(pts.x[i] > 0) || !(pts.y[i] > 0)) {
+      ++nonpos;
+      continue;
+    }
     pb.x.push_back(pts.x[i]);
     pb.y.push_back(pts.y[i]);
     pb.sigma.push_back(pts.sigma[i]);
@@ -246,18 +269,23 @@ fit::Result fit_tool_cover(const Points& pts, const std::string& subset, const d
     const double pf = *p_fixed;
     pb.names = {"Psi", "gamma"};
     pb.start = {psi0, g0};
-    pb.model = [pf](double x, const std::vector<double>& p) { return tool_cover(x, p[0], pf, p[1]); };
+    pb.model = [pf](double x, const std::vector<double>& p) {
+      return tool_cover(x, p[0], pf, p[1]);
+    };
   } else {
     pb.names = {"Psi", "p", "gamma"};
     pb.start = {psi0, p0, g0};
-    pb.model = [](double x, const std::vector<double>& p) { return tool_cover(x, p[0], p[1], p[2]); };
+    pb.model = [](double x, const std::vector<double>& p) {
+      return tool_cover(x, p[0], p[1], p[2]);
+    };
   }
   fit::Result r = fit::solve(pb);
   if (nonpos) r.notes.push_back(count_note(nonpos, "sigma or Phi_E not positive"));
   return r;
 }
 
-fit::Result fit_cover_tail(const Points& pts, double sigma0, double sigma_min, const std::string& subset) {
+fit::Result fit_cover_tail(const Points& pts, double sigma0, double sigma_min,
+                           const std::string& subset) {
   check_points(pts, "eq33_cover_tail", subset);
   fit::Problem pb;
   pb.law = "eq33_cover_tail";
@@ -266,8 +294,14 @@ fit::Result fit_cover_tail(const Points& pts, double sigma0, double sigma_min, c
   pb.names = {"ln_A", "phi_prime"};
   int skipped = 0, nonpos = 0;
   for (size_t i = 0; i < pts.x.size(); ++i) {
-    if (!(pts.x[i] > sigma_min)) { ++skipped; continue; }
-    if (!(pts.y[i] > 0)) { ++nonpos; continue; }
+    if (!(pts.x[i] > sigma_min)) {
+      ++skipped;
+      continue;
+    }
+    if (!(pts.y[i] > 0)) {
+      ++nonpos;
+      continue;
+    }
     pb.x.push_back(pts.x[i]);
     pb.y.push_back(std::log(pts.y[i]));
     pb.sigma.push_back(pts.sigma[i] / pts.y[i]);

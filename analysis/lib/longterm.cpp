@@ -26,15 +26,17 @@ struct Normal {
     z ^= z >> 31;
     return (static_cast<double>(z >> 11) + 0.5) * 0x1.0p-53;  // (0, 1)
   }
-  double operator()() { return std::sqrt(-2 * std::log(uniform())) * std::cos(6.283185307179586 * uniform()); }
+  double operator()() {
+    return std::sqrt(-2 * std::log(uniform())) * std::cos(6.283185307179586 * uniform());
+  }
 };
 
 // inverse of the standard normal CDF (Acklam's rational approximation, |error| < 1.2e-9)
 double normal_quantile(double p) {
-  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
+  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,  -2.759285104469687e+02,
                              1.383577518672690e+02,  -3.066479806614716e+01, 2.506628277459239e+00};
   static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
-                             6.680131188771972e+01,  -1.328068155288572e+01};
+                             6.680131188771972e+01, -1.328068155288572e+01};
   static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
                              -2.549732539343734e+00, 4.374664141464968e+00,  2.938163982698783e+00};
   static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
@@ -52,17 +54,23 @@ double normal_quantile(double p) {
 }
 
 // linear interpolation in x over sorted xs; nullopt outside [xs.front, xs.back]
-std::optional<double> interpolate(const std::vector<double>& xs, const std::vector<double>& ys, double x) {
+std::optional<double> interpolate(const std::vector<double>& xs, const std::vector<double>& ys,
+                                  double x) {
   if (xs.empty() || x < xs.front() - 1e-12 || x > xs.back() + 1e-12) return std::nullopt;
   if (xs.size() == 1) return ys[0];
-  const size_t j = std::min<size_t>(xs.size() - 2, std::upper_bound(xs.begin(), xs.end(), x) - xs.begin() - 1);
+  const size_t j =
+      std::min<size_t>(xs.size() - 2, std::upper_bound(xs.begin(), xs.end(), x) - xs.begin() - 1);
   const double f = std::clamp((x - xs[j]) / (xs[j + 1] - xs[j]), 0.0, 1.0);
   return ys[j] + f * (ys[j + 1] - ys[j]);
 }
 
-double parameter(const json& fit, const std::string& name) { return fit.at("parameters").at(name).at("value").get<double>(); }
+double parameter(const json& fit, const std::string& name) {
+  return fit.at("parameters").at(name).at("value").get<double>();
+}
 
-double per_year(double phi_e, const laws::Rock& rock) { return laws::incision_rate(phi_e, rock) * laws::kSecondsPerYear; }
+double per_year(double phi_e, const laws::Rock& rock) {
+  return laws::incision_rate(phi_e, rock) * laws::kSecondsPerYear;
+}
 
 // of the draws: mean, standard deviation, the 95 % and the 68 % central intervals (the
 // intervals are what to quote when a few draws of a nonlinear law go far out: the standard
@@ -112,7 +120,8 @@ std::vector<Condition> read_conditions(const std::string& path) {
         if (cells[k] == "sigma") col[2] = static_cast<int>(k);
       }
       if (col[0] < 0 || col[1] < 0 || col[2] < 0)
-        throw std::invalid_argument(path + ":" + std::to_string(no) + ": the header must name the columns duration, theta and sigma");
+        throw std::invalid_argument(path + ":" + std::to_string(no) +
+                                    ": the header must name the columns duration, theta and sigma");
       continue;
     }
     Condition c;
@@ -127,11 +136,16 @@ std::vector<Condition> read_conditions(const std::string& path) {
         used = 0;
       }
       if (at >= cells.size() || used != cells[at].size() || !std::isfinite(*field[k]))
-        throw std::invalid_argument(path + ":" + std::to_string(no) + ": '" + (at < cells.size() ? cells[at] : "") +
-                                    "' is not a number (" + (k == 0 ? "duration" : k == 1 ? "theta" : "sigma") + ")");
+        throw std::invalid_argument(path + ":" + std::to_string(no) + ": '" +
+                                    (at < cells.size() ? cells[at] : "") + "' is not a number (" +
+                                    (k == 0   ? "duration"
+                                     : k == 1 ? "theta"
+                                              : "sigma") +
+                                    ")");
     }
     if (c.duration < 0 || c.theta < 0 || c.sigma < 0)
-      throw std::invalid_argument(path + ":" + std::to_string(no) + ": duration, theta and sigma must be >= 0");
+      throw std::invalid_argument(path + ":" + std::to_string(no) +
+                                  ": duration, theta and sigma must be >= 0");
     out.push_back(c);
   }
   if (out.empty()) throw std::invalid_argument(path + ": no conditions");
@@ -140,33 +154,39 @@ std::vector<Condition> read_conditions(const std::string& path) {
 
 std::vector<Condition> discretise(const Parametric& p) {
   if (!(p.theta_median > 0) || !(p.theta_gsd >= 1) || p.bins < 1)
-    throw std::invalid_argument("lognormal Theta needs a median > 0 and a geometric standard deviation >= 1");
+    throw std::invalid_argument(
+        "lognormal Theta needs a median > 0 and a geometric standard deviation >= 1");
   auto quantiles = [&](double median, double gsd) {
     std::vector<double> v(p.bins);
-    for (int i = 0; i < p.bins; ++i) v[i] = median * std::pow(gsd, normal_quantile((i + 0.5) / p.bins));
+    for (int i = 0; i < p.bins; ++i)
+      v[i] = median * std::pow(gsd, normal_quantile((i + 0.5) / p.bins));
     return v;
   };
   const std::vector<double> theta = quantiles(p.theta_median, p.theta_gsd);
   std::vector<Condition> out;
   if (p.sigma_kind == Parametric::Sigma::Lognormal) {
-    if (!(p.sigma_median > 0) || !(p.sigma_gsd >= 1)) throw std::invalid_argument("lognormal sigma needs a median > 0 and gsd >= 1");
+    if (!(p.sigma_median > 0) || !(p.sigma_gsd >= 1))
+      throw std::invalid_argument("lognormal sigma needs a median > 0 and gsd >= 1");
     for (double t : theta)
       for (double s : quantiles(p.sigma_median, p.sigma_gsd)) out.push_back({1.0, t, s});
   } else {
     for (double t : theta)
-      out.push_back({1.0, t, p.sigma_kind == Parametric::Sigma::Tied ? p.tie_a * std::pow(t, p.tie_b) : p.sigma_value});
+      out.push_back({1.0, t,
+                     p.sigma_kind == Parametric::Sigma::Tied ? p.tie_a * std::pow(t, p.tie_b)
+                                                             : p.sigma_value});
   }
   return out;
 }
 
 std::optional<double> Eq25Surface::phi_e(double theta, double sigma) const {
-  if (branches.empty() || sigma < branches.front().sigma - 1e-9 || sigma > branches.back().sigma + 1e-9 ||
-      theta > theta_max + 1e-9)
+  if (branches.empty() || sigma < branches.front().sigma - 1e-9 ||
+      sigma > branches.back().sigma + 1e-9 || theta > theta_max + 1e-9)
     return std::nullopt;
   const double ex = theta - theta_c;
   if (ex <= 0) return 0.0;  // below the threshold of motion
   std::vector<double> s, v;
-  for (const auto& b : branches) s.push_back(b.sigma), v.push_back(std::exp(b.ln_a) * std::pow(ex, b.n));
+  for (const auto& b : branches)
+    s.push_back(b.sigma), v.push_back(std::exp(b.ln_a) * std::pow(ex, b.n));
   return interpolate(s, v, sigma);
 }
 
@@ -178,10 +198,12 @@ Eq25Surface eq25_surface(const json& fits, double theta_max) {
     out.theta_c = fam["theta_c"]["value"].get<double>();
     out.theta_c_err = fam["theta_c"].value("stderr", 0.0);
     char tag[128];
-    std::snprintf(tag, sizeof tag, "chi=%g,h_b=%g,sigma=", fam.at("chi").get<double>(), fam.at("h_b").get<double>());
+    std::snprintf(tag, sizeof tag, "chi=%g,h_b=%g,sigma=", fam.at("chi").get<double>(),
+                  fam.at("h_b").get<double>());
     for (const auto& f : fits.at("fits")) {
       const std::string sub = f.value("subset", "");
-      if (f.value("law", "") != "eq25_power_law" || !f.value("ok", false) || sub.rfind(tag, 0) != 0) continue;
+      if (f.value("law", "") != "eq25_power_law" || !f.value("ok", false) || sub.rfind(tag, 0) != 0)
+        continue;
       PowerLawBranch b;
       b.sigma = std::stod(sub.substr(std::string(tag).size()));
       b.ln_a = parameter(f, "ln_a");
@@ -189,22 +211,27 @@ Eq25Surface eq25_surface(const json& fits, double theta_max) {
       const auto& order = f.at("parameter_order");
       const auto& cov = f.at("covariance");
       const int ia = order[0] == "ln_a" ? 0 : 1, in = 1 - ia;
-      b.cov[0][0] = cov[ia][ia].get<double>(), b.cov[0][1] = b.cov[1][0] = cov[ia][in].get<double>();
+      b.cov[0][0] = cov[ia][ia].get<double>(),
+      b.cov[0][1] = b.cov[1][0] = cov[ia][in].get<double>();
       b.cov[1][1] = cov[in][in].get<double>();
       out.branches.push_back(b);
     }
     break;
   }
-  if (out.branches.empty()) throw std::invalid_argument("the fits hold no converged Eq. 25 power law (eq25_power_law)");
-  std::sort(out.branches.begin(), out.branches.end(), [](const auto& a, const auto& b) { return a.sigma < b.sigma; });
+  if (out.branches.empty())
+    throw std::invalid_argument("the fits hold no converged Eq. 25 power law (eq25_power_law)");
+  std::sort(out.branches.begin(), out.branches.end(),
+            [](const auto& a, const auto& b) { return a.sigma < b.sigma; });
   return out;
 }
 
 namespace {
 // along sigma in the two rows around theta, then along Theta; value(row) picks the column
 template <class Column>
-std::optional<double> on_grid(const std::vector<RunGrid::Row>& rows, double theta, double sigma, Column column) {
-  if (rows.empty() || theta < rows.front().theta - 1e-12 || theta > rows.back().theta + 1e-12) return std::nullopt;
+std::optional<double> on_grid(const std::vector<RunGrid::Row>& rows, double theta, double sigma,
+                              Column column) {
+  if (rows.empty() || theta < rows.front().theta - 1e-12 || theta > rows.back().theta + 1e-12)
+    return std::nullopt;
   size_t j = 0;
   while (j + 1 < rows.size() && rows[j + 1].theta <= theta + 1e-12) ++j;
   const auto a = interpolate(rows[j].sigma, column(rows[j]), sigma);
@@ -218,16 +245,19 @@ std::optional<double> on_grid(const std::vector<RunGrid::Row>& rows, double thet
 }  // namespace
 
 std::optional<double> RunGrid::phi_e(double theta, double sigma) const {
-  return on_grid(rows, theta, sigma, [](const Row& r) -> const std::vector<double>& { return r.phi_e; });
+  return on_grid(rows, theta, sigma,
+                 [](const Row& r) -> const std::vector<double>& { return r.phi_e; });
 }
 
 std::optional<double> RunGrid::q_s(double theta, double sigma) const {
-  return on_grid(rows, theta, sigma, [](const Row& r) -> const std::vector<double>& { return r.q_s; });
+  return on_grid(rows, theta, sigma,
+                 [](const Row& r) -> const std::vector<double>& { return r.q_s; });
 }
 
 std::optional<double> RunGrid::q_max(double theta) const {
   std::vector<double> t, q;
-  for (const Row& r : rows) t.push_back(r.theta), q.push_back(*std::max_element(r.q_s.begin(), r.q_s.end()));
+  for (const Row& r : rows)
+    t.push_back(r.theta), q.push_back(*std::max_element(r.q_s.begin(), r.q_s.end()));
   return interpolate(t, q, theta);
 }
 
@@ -245,7 +275,8 @@ RunGrid run_grid(const Table& runs) {
       q += r->q_s / rs.size();
     }
     const double theta = key.first * 1e-6;
-    if (g.rows.empty() || std::fabs(g.rows.back().theta - theta) > 1e-12) g.rows.push_back({theta, {}, {}, {}, {}});
+    if (g.rows.empty() || std::fabs(g.rows.back().theta - theta) > 1e-12)
+      g.rows.push_back({theta, {}, {}, {}, {}});
     g.rows.back().sigma.push_back(key.second * 1e-4);
     g.rows.back().phi_e.push_back(v / w);
     g.rows.back().phi_e_err.push_back(std::sqrt(1 / w));
@@ -275,7 +306,8 @@ CoverModels cover_models(double theta_c, const RunGrid& grid, const Table& runs,
   for (const Run& r : runs.runs) by_theta[std::llround(r.theta * 1e6)].push_back(&r);
   double w = 0, sum = 0;
   for (auto& [t, rs] : by_theta) {
-    const Run* low = *std::min_element(rs.begin(), rs.end(), [](auto a, auto b) { return a->sigma < b->sigma; });
+    const Run* low =
+        *std::min_element(rs.begin(), rs.end(), [](auto a, auto b) { return a->sigma < b->sigma; });
     const double ex = low->theta - c.theta_c;
     if (ex <= 0.01 || !(low->q_s > 0) || !(low->phi_e > 0)) continue;
     const double F = laws::cover_function(low->phi_e, low->q_s, ex, low->g);
@@ -317,9 +349,11 @@ RunGrid draw(const RunGrid& g, Normal& rng) {
   return d;
 }
 
-// duration-weighted mean of I over the conditions the route covers, and the share of time it does not
+// duration-weighted mean of I over the conditions the route covers, and the share of time it does
+// not
 template <class PhiOf>
-std::pair<double, double> weighted_mean(const std::vector<Condition>& cs, PhiOf phi, const laws::Rock& rock) {
+std::pair<double, double> weighted_mean(const std::vector<Condition>& cs, PhiOf phi,
+                                        const laws::Rock& rock) {
   double inside = 0, outside = 0, sum = 0;
   for (const Condition& c : cs) {
     const std::optional<double> v = phi(c);
@@ -334,9 +368,13 @@ std::pair<double, double> weighted_mean(const std::vector<Condition>& cs, PhiOf 
 }
 
 json route_json(double central, double outside, const Moments& m, const std::string& method) {
-  return {{"mean_m_per_yr", central}, {"mean_mm_per_yr", central * 1e3}, {"stderr_m_per_yr", m.sd},
-          {"interval_95_m_per_yr", {m.lo, m.hi}}, {"interval_68_m_per_yr", {m.lo68, m.hi68}},
-          {"time_outside_fraction", outside}, {"method", method}};
+  return {{"mean_m_per_yr", central},
+          {"mean_mm_per_yr", central * 1e3},
+          {"stderr_m_per_yr", m.sd},
+          {"interval_95_m_per_yr", {m.lo, m.hi}},
+          {"interval_68_m_per_yr", {m.lo68, m.hi68}},
+          {"time_outside_fraction", outside},
+          {"method", method}};
 }
 }  // namespace
 
@@ -347,8 +385,11 @@ json mean_incision(const std::vector<Condition>& cs, const Eq25Surface& law, con
     total += c.duration;
     if (c.theta <= law.theta_c) below += c.duration;
   }
-  if (!(total > 0)) throw std::invalid_argument("the conditions last no time (every duration is 0)");
-  auto law_phi = [&](const Eq25Surface& s) { return [&s](const Condition& c) { return s.phi_e(c.theta, c.sigma); }; };
+  if (!(total > 0))
+    throw std::invalid_argument("the conditions last no time (every duration is 0)");
+  auto law_phi = [&](const Eq25Surface& s) {
+    return [&s](const Condition& c) { return s.phi_e(c.theta, c.sigma); };
+  };
   auto grid_phi = [&](const RunGrid& g) {
     return [&g, &law](const Condition& c) -> std::optional<double> {
       if (c.theta <= law.theta_c) return 0.0;  // below the threshold: zero, as the law route
@@ -365,25 +406,35 @@ json mean_incision(const std::vector<Condition>& cs, const Eq25Surface& law, con
     const RunGrid g = draw(grid, rng);
     grid_draws.push_back(weighted_mean(cs, grid_phi(g), opt.rock).first);
   }
-  json out = {{"conditions", cs.size()},
-              {"duration_total", total},
-              {"time_below_threshold_fraction", below / total},
-              {"theta_c", law.theta_c},
-              {"eps_v_J_per_m3", laws::eps_v(opt.rock)},
-              {"draws", opt.draws},
-              {"law", route_json(law_mean, law_out, moments(law_draws),
-                                 "Eq. 25 fits (one power law in Theta - Theta_c per sigma, linear in sigma between them), "
-                                 "I = Phi_E / eps_v (Eq. 34); error: the fits' parameters and Theta_c drawn from their "
-                                 "Gaussians (fit covariance), standard deviation of the mean over the draws")},
-              {"grid", route_json(grid_mean, grid_out, moments(grid_draws),
-                                  "Phi_E of the runs, linear in sigma along each Theta of the run grid, then in Theta; "
-                                  "error: each run's Phi_E drawn from its standard error")}};
+  json out = {
+      {"conditions", cs.size()},
+      {"duration_total", total},
+      {"time_below_threshold_fraction", below / total},
+      {"theta_c", law.theta_c},
+      {"eps_v_J_per_m3", laws::eps_v(opt.rock)},
+      {"draws", opt.draws},
+      {"law",
+       route_json(
+           law_mean, law_out, moments(law_draws),
+           "Eq. 25 fits (one power law in Theta - Theta_c per sigma, linear in sigma between "
+           "them), "
+           "I = Phi_E / eps_v (Eq. 34); error: the fits' parameters and Theta_c drawn from their "
+           "Gaussians (fit covariance), standard deviation of the mean over the draws")},
+      {"grid",
+       route_json(
+           grid_mean, grid_out, moments(grid_draws),
+           "Phi_E of the runs, linear in sigma along each Theta of the run grid, then in Theta; "
+           "error: each run's Phi_E drawn from its standard error")}};
   json warnings = json::array();
-  for (const auto& [name, frac] : {std::pair<const char*, double>{"law", law_out}, {"grid", grid_out}})
+  for (const auto& [name, frac] :
+       {std::pair<const char*, double>{"law", law_out}, {"grid", grid_out}})
     if (frac > 0) {
       char w[256];
-      std::snprintf(w, sizeof w, "%s route: %.1f %% of the time lies outside what the runs cover (not extrapolated; "
-                                 "the mean is over the rest)", name, 100 * frac);
+      std::snprintf(
+          w, sizeof w,
+          "%s route: %.1f %% of the time lies outside what the runs cover (not extrapolated; "
+          "the mean is over the rest)",
+          name, 100 * frac);
       warnings.push_back(w);
     }
   if (cover.ok) {
@@ -392,14 +443,20 @@ json mean_incision(const std::vector<Condition>& cs, const Eq25Surface& law, con
       const auto [mean, out_frac] = weighted_mean(
           cs, [&](const Condition& c) { return cover.phi_e(kind, c.theta, c.sigma); }, opt.rock);
       models[kind == 0 ? "linear" : "exponential"] = {
-          {"mean_m_per_yr", mean}, {"mean_mm_per_yr", mean * 1e3}, {"time_outside_fraction", out_frac},
+          {"mean_m_per_yr", mean},
+          {"mean_mm_per_yr", mean * 1e3},
+          {"time_outside_fraction", out_frac},
           {"paper_cover_over_this", mean > 0 ? law_mean / mean : std::nan("")}};
     }
-    models["calibration"] = {{"K", cover.k}, {"K_stderr", cover.k_err}, {"exponential_phi", cover.phi},
-                             {"note", "Phi_E = K g Q_s (Theta - Theta_c) F, F = 1 - Q_s/Q_t (Sklar & Dietrich 2004) "
-                                      "or exp(-phi Q_s/Q_t) (Turowski et al. 2007); Q_s from the run grid, Q_t the "
-                                      "largest Q_s the runs reach at that Theta, K the runs' F at their smallest sigma; "
-                                      "central values"}};
+    models["calibration"] = {
+        {"K", cover.k},
+        {"K_stderr", cover.k_err},
+        {"exponential_phi", cover.phi},
+        {"note",
+         "Phi_E = K g Q_s (Theta - Theta_c) F, F = 1 - Q_s/Q_t (Sklar & Dietrich 2004) "
+         "or exp(-phi Q_s/Q_t) (Turowski et al. 2007); Q_s from the run grid, Q_t the "
+         "largest Q_s the runs reach at that Theta, K the runs' F at their smallest sigma; "
+         "central values"}};
     out["cover_models"] = models;
   } else {
     out["cover_models"] = {{"unavailable", cover.why}};
@@ -408,13 +465,17 @@ json mean_incision(const std::vector<Condition>& cs, const Eq25Surface& law, con
   out["warnings"] = warnings;
   if (table) {
     std::ostringstream t;
-    t << "# duration theta sigma I_law I_grid I_linear I_exponential   (m/yr; NaN: outside what the runs cover)\n";
+    t << "# duration theta sigma I_law I_grid I_linear I_exponential   (m/yr; NaN: outside what "
+         "the runs cover)\n";
     for (const Condition& c : cs) {
-      auto cell = [&](std::optional<double> v) { return v ? per_year(*v, opt.rock) : std::nan(""); };
+      auto cell = [&](std::optional<double> v) {
+        return v ? per_year(*v, opt.rock) : std::nan("");
+      };
       const auto lv = law.phi_e(c.theta, c.sigma);
-      const std::optional<double> gv = c.theta <= law.theta_c ? std::optional<double>(0.0) : grid.phi_e(c.theta, c.sigma);
-      t << c.duration << " " << c.theta << " " << c.sigma << " " << cell(lv) << " " << cell(gv) << " "
-        << (cover.ok ? cell(cover.phi_e(0, c.theta, c.sigma)) : std::nan("")) << " "
+      const std::optional<double> gv =
+          c.theta <= law.theta_c ? std::optional<double>(0.0) : grid.phi_e(c.theta, c.sigma);
+      t << c.duration << " " << c.theta << " " << c.sigma << " " << cell(lv) << " " << cell(gv)
+        << " " << (cover.ok ? cell(cover.phi_e(0, c.theta, c.sigma)) : std::nan("")) << " "
         << (cover.ok ? cell(cover.phi_e(1, c.theta, c.sigma)) : std::nan("")) << "\n";
     }
     *table = t.str();
@@ -422,8 +483,8 @@ json mean_incision(const std::vector<Condition>& cs, const Eq25Surface& law, con
   return out;
 }
 
-IncisionTable incision_table(const Eq25Surface& law, const std::vector<double>& theta, const std::vector<double>& sigma,
-                             const Options& opt) {
+IncisionTable incision_table(const Eq25Surface& law, const std::vector<double>& theta,
+                             const std::vector<double>& sigma, const Options& opt) {
   IncisionTable t;
   t.theta = theta;
   t.sigma = sigma;
@@ -443,7 +504,8 @@ IncisionTable incision_table(const Eq25Surface& law, const std::vector<double>& 
       t.phi_e[at] = *v;
       t.incision[at] = per_year(*v, opt.rock);
       std::vector<double> s;
-      for (const auto& d : draws) s.push_back(per_year(d.phi_e(theta[i], sigma[j]).value_or(0.0), opt.rock));
+      for (const auto& d : draws)
+        s.push_back(per_year(d.phi_e(theta[i], sigma[j]).value_or(0.0), opt.rock));
       t.incision_err[at] = moments(s).sd;
     }
   return t;

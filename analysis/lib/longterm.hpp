@@ -45,10 +45,10 @@ std::vector<Condition> read_conditions(const std::string& path);
 struct Parametric {
   double theta_median = 0, theta_gsd = 1;
   enum class Sigma { Fixed, Lognormal, Tied } sigma_kind = Sigma::Fixed;
-  double sigma_value = 0;                 // Fixed
+  double sigma_value = 0;                  // Fixed
   double sigma_median = 0, sigma_gsd = 1;  // Lognormal
-  double tie_a = 0, tie_b = 1;            // Tied: sigma = a Theta^b
-  int bins = 200;                         // per variable
+  double tie_a = 0, tie_b = 1;             // Tied: sigma = a Theta^b
+  int bins = 200;                          // per variable
 };
 std::vector<Condition> discretise(const Parametric& p);
 
@@ -59,7 +59,7 @@ struct PowerLawBranch {
 };
 struct Eq25Surface {
   double theta_c = 0, theta_c_err = 0;
-  double theta_max = 0;                 // largest Theta of the runs the fits used
+  double theta_max = 0;                  // largest Theta of the runs the fits used
   std::vector<PowerLawBranch> branches;  // by sigma, increasing
   // W/m^2; nullopt outside the sigma range of the branches or above theta_max
   std::optional<double> phi_e(double theta, double sigma) const;
@@ -76,7 +76,8 @@ struct RunGrid {
   std::vector<Row> rows;  // by Theta, increasing
   std::optional<double> phi_e(double theta, double sigma) const;
   std::optional<double> q_s(double theta, double sigma) const;
-  // the largest Q_s of the rows around theta (the transport capacity the runs reach), linear in Theta
+  // the largest Q_s of the rows around theta (the transport capacity the runs reach), linear in
+  // Theta
   std::optional<double> q_max(double theta) const;
 };
 RunGrid run_grid(const Table& runs);
@@ -84,7 +85,7 @@ RunGrid run_grid(const Table& runs);
 // The cover models, calibrated on the same runs.
 struct CoverModels {
   bool ok = false;
-  std::string why;                       // when not ok
+  std::string why;  // when not ok
   double theta_c = 0, k = 0, k_err = 0, phi = 1, g = 9.8;
   const RunGrid* grid = nullptr;
   // W/m^2 (0 at or below Theta_c, nullopt outside the grid); kind 0 linear, 1 exponential
@@ -93,25 +94,26 @@ struct CoverModels {
 CoverModels cover_models(double theta_c, const RunGrid& grid, const Table& runs, double exp_phi);
 
 struct Options {
-  int draws = 2000;           // samples for the errors
-  std::uint64_t seed = 1;     // of the sampling (the result is reproducible)
-  double exp_cover_phi = 1;   // phi of the exponential cover model
+  int draws = 2000;          // samples for the errors
+  std::uint64_t seed = 1;    // of the sampling (the result is reproducible)
+  double exp_cover_phi = 1;  // phi of the exponential cover model
   laws::Rock rock;
 };
 
 // The year's (or the record's) mean incision by every route, as JSON, and a
 // per-condition table (duration theta sigma I_law I_grid I_linear I_exponential, m/yr).
-nlohmann::json mean_incision(const std::vector<Condition>& conditions, const Eq25Surface& law, const RunGrid& grid,
-                             const CoverModels& cover, const Options& opt, std::string* table = nullptr);
+nlohmann::json mean_incision(const std::vector<Condition>& conditions, const Eq25Surface& law,
+                             const RunGrid& grid, const CoverModels& cover, const Options& opt,
+                             std::string* table = nullptr);
 
 // I(Theta, sigma) on a regular grid from the law route: value and sampled
 // standard error (NaN outside the runs' range), m/yr.
 struct IncisionTable {
-  std::vector<double> theta, sigma;                  // axes
-  std::vector<double> incision, incision_err;        // (theta x sigma), sigma fastest, m/yr
-  std::vector<double> phi_e;                         // W/m^2, same layout
+  std::vector<double> theta, sigma;            // axes
+  std::vector<double> incision, incision_err;  // (theta x sigma), sigma fastest, m/yr
+  std::vector<double> phi_e;                   // W/m^2, same layout
 };
-IncisionTable incision_table(const Eq25Surface& law, const std::vector<double>& theta, const std::vector<double>& sigma,
-                             const Options& opt);
+IncisionTable incision_table(const Eq25Surface& law, const std::vector<double>& theta,
+                             const std::vector<double>& sigma, const Options& opt);
 
 }  // namespace analysis::longterm

@@ -9,7 +9,8 @@
 namespace analysis {
 
 // Images are read relative to base_dir; a missing image becomes a visible note.
-std::string markdown_to_html(const std::string& markdown, const std::string& base_dir, const std::string& title);
+std::string markdown_to_html(const std::string& markdown, const std::string& base_dir,
+                             const std::string& title);
 
 std::string base64(const std::string& bytes);
 

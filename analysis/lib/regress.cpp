@@ -1,10 +1,10 @@
 // Fit regression (see regress.hpp).
 #include "lib/regress.hpp"
 
-#include "core/number_text.hpp"
-
 #include <cmath>
 #include <map>
+
+#include "core/number_text.hpp"
 
 namespace analysis {
 
@@ -14,9 +14,11 @@ namespace {
 
 std::map<std::string, json> fits_by_key(const json& doc) {
   std::map<std::string, json> m;
-  for (const auto& f : doc.at("fits")) m[f.value("law", std::string("?")) + " @ " + f.value("subset", std::string("?"))] = f;
+  for (const auto& f : doc.at("fits"))
+    m[f.value("law", std::string("?")) + " @ " + f.value("subset", std::string("?"))] = f;
   for (const auto& fam : doc.at("families")) {
-    const std::string k = "family chi=" + number_text(fam.value("chi", 0.0), 10) + ",h_b=" + number_text(fam.value("h_b", 0.0), 10);
+    const std::string k = "family chi=" + number_text(fam.value("chi", 0.0), 10) +
+                          ",h_b=" + number_text(fam.value("h_b", 0.0), 10);
     json t = json::object();
     for (const char* key : {"theta_c", "theta_i"})
       if (fam.contains(key)) t[key] = fam[key];
@@ -25,7 +27,8 @@ std::map<std::string, json> fits_by_key(const json& doc) {
   return m;
 }
 
-void compare_value(RegressResult& r, const std::string& what, const json& a, const json& b, double rtol) {
+void compare_value(RegressResult& r, const std::string& what, const json& a, const json& b,
+                   double rtol) {
   ++r.compared;
   if (a.is_number() != b.is_number()) {
     r.problems.push_back(what + ": recorded " + a.dump() + ", now " + b.dump());
@@ -65,7 +68,10 @@ RegressResult regress_fits(const json& recorded, const json& now, double rtol) {
     for (auto p = fa["parameters"].begin(); p != fa["parameters"].end(); ++p)
       for (const char* v : {"value", "stderr"})
         compare_value(r, key + " " + p.key() + " " + v, p.value().value(v, json()),
-                      fb["parameters"].contains(p.key()) ? fb["parameters"][p.key()].value(v, json()) : json(), rtol);
+                      fb["parameters"].contains(p.key())
+                          ? fb["parameters"][p.key()].value(v, json())
+                          : json(),
+                      rtol);
   }
   for (const auto& [key, fb] : b)
     if (!a.count(key)) r.problems.push_back(key + ": fitted now, not in the record");

@@ -10,8 +10,8 @@
 namespace analysis {
 
 struct RegressResult {
-  int compared = 0;                  // values compared
-  std::vector<std::string> problems; // "what: recorded vs now"
+  int compared = 0;                   // values compared
+  std::vector<std::string> problems;  // "what: recorded vs now"
 };
 
 // Every fit (by law and subset: ok flag, parameters and standard errors) and

@@ -1,13 +1,13 @@
 // Scoring a reading (see score.hpp).
 #include "lib/score.hpp"
 
-#include "core/number_text.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
+
+#include "core/number_text.hpp"
 
 namespace analysis {
 
@@ -23,10 +23,17 @@ const Run* scene(const Table& t, const json& at) {
 }
 
 void quantity(const Run& r, const std::string& q, double& v, double& e) {
-  if (q == "Q_s") { v = r.q_s; e = r.q_s_err; }
-  else if (q == "Phi_E") { v = r.phi_e; e = r.phi_e_err; }
-  else if (q == "cover") { v = r.cover; e = r.cover_err; }
-  else throw std::invalid_argument("unknown quantity '" + q + "' (Q_s, Phi_E, cover)");
+  if (q == "Q_s") {
+    v = r.q_s;
+    e = r.q_s_err;
+  } else if (q == "Phi_E") {
+    v = r.phi_e;
+    e = r.phi_e_err;
+  } else if (q == "cover") {
+    v = r.cover;
+    e = r.cover_err;
+  } else
+    throw std::invalid_argument("unknown quantity '" + q + "' (Q_s, Phi_E, cover)");
 }
 
 std::string scene_text(const json& at) {
@@ -39,7 +46,8 @@ std::string scene_text(const json& at) {
 double mpm_rescaled(const Run& r, double theta_c) {
   const double d = 2 * r.radius;
   const double x = std::max(r.theta - theta_c, 0.0);
-  return 8 * r.rho_s * std::sqrt((r.rho_s - r.rho_w) / r.rho_w * r.g * d * d * d) * std::pow(x, 1.5);
+  return 8 * r.rho_s * std::sqrt((r.rho_s - r.rho_w) / r.rho_w * r.g * d * d * d) *
+         std::pow(x, 1.5);
 }
 
 }  // namespace
@@ -50,7 +58,8 @@ double band_score(double value, double paper, double lo, double hi, bool log) {
     const double v = std::log10(value), p = std::log10(paper);
     return v >= p ? (v - p) / (std::log10(hi) - p) : (v - p) / (p - std::log10(lo));
   }
-  if (value >= paper) return hi > paper ? (value - paper) / (hi - paper) : (value > paper ? INFINITY : 0.0);
+  if (value >= paper)
+    return hi > paper ? (value - paper) / (hi - paper) : (value > paper ? INFINITY : 0.0);
   return paper > lo ? (value - paper) / (paper - lo) : -INFINITY;
 }
 
@@ -69,7 +78,8 @@ std::vector<ScoreRow> score_reading(const json& findings, const Table& runs) {
     const std::string kind = f.at("kind").get<std::string>();
     auto need = [&](const char* key) -> const Run* {
       const Run* r = scene(runs, f.at(key));
-      if (!r) row.detail += (row.detail.empty() ? "no run at " : "; no run at ") + scene_text(f.at(key));
+      if (!r)
+        row.detail += (row.detail.empty() ? "no run at " : "; no run at ") + scene_text(f.at(key));
       return r;
     };
     bool ok = false;
@@ -81,10 +91,18 @@ std::vector<ScoreRow> score_reading(const json& findings, const Table& runs) {
       double vb = 0, eb = 0;
       for (const json& at : den.at(0).is_array() ? den : json::array({den})) {
         const Run* r = scene(runs, at);
-        if (!r) { row.detail += (row.detail.empty() ? "no run at " : "; no run at ") + scene_text(at); b = nullptr; break; }
+        if (!r) {
+          row.detail += (row.detail.empty() ? "no run at " : "; no run at ") + scene_text(at);
+          b = nullptr;
+          break;
+        }
         double v, e;
         quantity(*r, f.at("quantity"), v, e);
-        if (!b || v > vb) { b = r; vb = v; eb = e; }
+        if (!b || v > vb) {
+          b = r;
+          vb = v;
+          eb = e;
+        }
       }
       if (a && b) {
         double va, ea;
@@ -146,13 +164,16 @@ std::vector<ScoreRow> score_reading(const json& findings, const Table& runs) {
     row.score = band_score(row.value, row.paper, row.lo, row.hi, row.log);
     // the error in score units: the band's half-width on the value's side
     const double up = band_score(row.value + row.err, row.paper, row.lo, row.hi, row.log);
-    const double down = band_score(std::max(row.value - row.err, row.log ? row.value * 1e-3 : -INFINITY), row.paper,
-                                   row.lo, row.hi, row.log);
+    const double down =
+        band_score(std::max(row.value - row.err, row.log ? row.value * 1e-3 : -INFINITY), row.paper,
+                   row.lo, row.hi, row.log);
     row.err_score = 0.5 * std::fabs(up - down);
     // undetermined: the error is wider than the band, and the value is not
     // more than two errors outside it
-    if (row.err_score > 1 && std::fabs(row.score) - 1 <= 2 * row.err_score) row.verdict = "undetermined";
-    else row.verdict = std::fabs(row.score) <= 1 ? "in band" : "out";
+    if (row.err_score > 1 && std::fabs(row.score) - 1 <= 2 * row.err_score)
+      row.verdict = "undetermined";
+    else
+      row.verdict = std::fabs(row.score) <= 1 ? "in band" : "out";
     rows.push_back(row);
   }
   return rows;
@@ -162,10 +183,14 @@ ReadingScore summarise(const std::string& name, std::vector<ScoreRow> rows) {
   ReadingScore s;
   s.name = name;
   for (const auto& r : rows) {
-    if (r.verdict == "in band") ++s.in_band;
-    else if (r.verdict == "out") ++s.out;
-    else if (r.verdict == "undetermined") ++s.undetermined;
-    else ++s.missing;
+    if (r.verdict == "in band")
+      ++s.in_band;
+    else if (r.verdict == "out")
+      ++s.out;
+    else if (r.verdict == "undetermined")
+      ++s.undetermined;
+    else
+      ++s.missing;
   }
   s.rows = std::move(rows);
   return s;
@@ -181,13 +206,14 @@ double median_abs_score(const ReadingScore& r) {
   return n % 2 ? a[n / 2] : 0.5 * (a[n / 2 - 1] + a[n / 2]);
 }
 
-namespace {
-}  // namespace
+namespace {}  // namespace
 
 std::string score_markdown(const std::vector<ReadingScore>& readings, const json& findings) {
   std::ostringstream o;
-  o << "Each cell: our value and its score, (ours - paper) / (paper to the band edge on that side), in log10 "
-       "where the band is logarithmic; |score| <= 1 is in band (**bold**), `?` marks a value whose standard "
+  o << "Each cell: our value and its score, (ours - paper) / (paper to the band edge on that "
+       "side), in log10 "
+       "where the band is logarithmic; |score| <= 1 is in band (**bold**), `?` marks a value whose "
+       "standard "
        "error is wider than its band (undetermined, counted apart).\n\n";
   o << "| finding | paper | band |";
   for (const auto& r : readings) o << " " << r.name << " |";
@@ -197,22 +223,31 @@ std::string score_markdown(const std::vector<ReadingScore>& readings, const json
   const auto& items = findings.at("items");
   for (size_t k = 0; k < items.size(); ++k) {
     const json& f = items[k];
-    o << "| " << f.value("what", f.at("id").get<std::string>()) << " | " << report_number(f.at("paper").get<double>()) << " | ["
-      << report_number(f.at("band").at(0).get<double>()) << ", " << report_number(f.at("band").at(1).get<double>()) << "]"
+    o << "| " << f.value("what", f.at("id").get<std::string>()) << " | "
+      << report_number(f.at("paper").get<double>()) << " | ["
+      << report_number(f.at("band").at(0).get<double>()) << ", "
+      << report_number(f.at("band").at(1).get<double>()) << "]"
       << (f.value("log", false) ? " log" : "") << " |";
     for (const auto& r : readings) {
       const ScoreRow& row = r.rows.at(k);
-      if (row.verdict == "missing") { o << " missing |"; continue; }
+      if (row.verdict == "missing") {
+        o << " missing |";
+        continue;
+      }
       const std::string cell = report_number(row.value) + " (" + report_number(row.score) + ")";
-      if (row.verdict == "in band") o << " **" << cell << "** |";
-      else if (row.verdict == "undetermined") o << " " << cell << " ? |";
-      else o << " " << cell << " |";
+      if (row.verdict == "in band")
+        o << " **" << cell << "** |";
+      else if (row.verdict == "undetermined")
+        o << " " << cell << " ? |";
+      else
+        o << " " << cell << " |";
     }
     o << "\n";
   }
   o << "| **in band / out / undetermined / missing** | | |";
   for (const auto& r : readings)
-    o << " " << r.in_band << " / " << r.out << " / " << r.undetermined << " / " << r.missing << " |";
+    o << " " << r.in_band << " / " << r.out << " / " << r.undetermined << " / " << r.missing
+      << " |";
   o << "\n| **median abs(score)** | | |";
   for (const auto& r : readings) o << " " << report_number(median_abs_score(r)) << " |";
   o << "\n";

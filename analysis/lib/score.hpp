@@ -18,9 +18,9 @@ struct ScoreRow {
   double paper = 0, value = 0, err = 0;
   double lo = 0, hi = 0;
   bool log = false;
-  double score = 0;     // (ours - paper) / (paper to the band edge on that side); |score| <= 1 in band
-  double err_score = 0; // the standard error in the same units
-  std::string detail;   // why missing
+  double score = 0;  // (ours - paper) / (paper to the band edge on that side); |score| <= 1 in band
+  double err_score = 0;  // the standard error in the same units
+  std::string detail;    // why missing
 };
 
 // Scores one reading's runs. Scenes are found by (Theta, nominal sigma).
@@ -39,6 +39,7 @@ ReadingScore summarise(const std::string& name, std::vector<ScoreRow> rows);
 double median_abs_score(const ReadingScore& r);
 
 // One table: findings down, readings across (value, score), and a total line.
-std::string score_markdown(const std::vector<ReadingScore>& readings, const nlohmann::json& findings);
+std::string score_markdown(const std::vector<ReadingScore>& readings,
+                           const nlohmann::json& findings);
 
 }  // namespace analysis

@@ -55,12 +55,14 @@ Run run_from_summary(const json& j, const std::string& file) {
   r.radius = number(p, "pebble.radius", file);
   r.sigma = number(j.at("derived"), "sigma_actual", file);
   if (p.contains("seed") && p.at("seed").is_number()) r.seed = p.at("seed").get<long long>();
-  if (j.at("derived").contains("reading")) r.reading = j.at("derived").at("reading").get<std::string>();
+  if (j.at("derived").contains("reading"))
+    r.reading = j.at("derived").at("reading").get<std::string>();
   if (j.contains("provenance")) {
     const json& pv = j.at("provenance");
     r.physics = pv.value("physics", std::string());
-    r.engine = pv.value("version", std::string("?")) + " (" + pv.value("git_describe", std::string("?")) +
-               ", physics " + (r.physics.empty() ? std::string("not recorded") : r.physics) + ")";
+    r.engine = pv.value("version", std::string("?")) + " (" +
+               pv.value("git_describe", std::string("?")) + ", physics " +
+               (r.physics.empty() ? std::string("not recorded") : r.physics) + ")";
   }
   mean_of(j, "Q_s", file, r.q_s, r.q_s_err);
   mean_of(j, "Phi_E", file, r.phi_e, r.phi_e_err);
@@ -81,7 +83,8 @@ std::vector<std::string> summary_files(const std::vector<std::string>& paths) {
     if (fs::is_directory(p)) {
       for (const auto& e : fs::recursive_directory_iterator(p)) {
         const std::string name = e.path().string();
-        if (e.is_regular_file() && name.size() > 13 && name.substr(name.size() - 13) == ".summary.json")
+        if (e.is_regular_file() && name.size() > 13 &&
+            name.substr(name.size() - 13) == ".summary.json")
           files.push_back(name);
       }
     } else if (fs::is_regular_file(p)) {
@@ -108,8 +111,10 @@ Table read_summaries(const std::vector<std::string>& paths) {
       // summaries are written whole (temporary name, then rename): a damaged one
       // means something is wrong with the files, which no fit should paper over
       const bool hdf5 = bytes.compare(0, 8, "\x89HDF\r\n\x1a\n") == 0;
-      throw std::runtime_error(f + (hdf5 ? ": an HDF5 file, not a run summary (bedload summary FILE.h5 prints the summary it holds)"
-                                         : ": not a run summary (not valid JSON: truncated or foreign)"));
+      throw std::runtime_error(
+          f + (hdf5 ? ": an HDF5 file, not a run summary (bedload summary FILE.h5 prints the "
+                      "summary it holds)"
+                    : ": not a run summary (not valid JSON: truncated or foreign)"));
     }
     if (!j.is_object() || !j.contains("status") || !j.contains("parameters"))
       throw std::runtime_error(f + ": not a run summary (JSON without 'status' and 'parameters')");
@@ -133,12 +138,17 @@ Table read_summaries(const std::vector<std::string>& paths) {
 
 void require_one_physics(const Table& t) {
   std::map<std::string, std::vector<std::string>> by;
-  for (const Run& r : t.runs) by[r.physics.empty() ? "(not recorded)" : r.physics].push_back(r.file);
+  for (const Run& r : t.runs)
+    by[r.physics.empty() ? "(not recorded)" : r.physics].push_back(r.file);
   if (by.size() <= 1) return;
-  std::string msg = "the runs were made by engines with different physics, which one fit must not mix:";
+  std::string msg =
+      "the runs were made by engines with different physics, which one fit must not mix:";
   for (const auto& [stamp, files] : by)
-    msg += "\n  physics " + stamp + ": " + std::to_string(files.size()) + " runs, e.g. " + files.front();
-  msg += "\nrerun the stale ones (make reruns them when their manifests are re-expanded by the current engine)";
+    msg += "\n  physics " + stamp + ": " + std::to_string(files.size()) + " runs, e.g. " +
+           files.front();
+  msg +=
+      "\nrerun the stale ones (make reruns them when their manifests are re-expanded by the "
+      "current engine)";
   throw std::runtime_error(msg);
 }
 

@@ -10,20 +10,22 @@ namespace analysis {
 
 struct Run {
   std::string file;
-  std::string hash;  // FNV-1a 64 of the file's bytes, hex
+  std::string hash;                               // FNV-1a 64 of the file's bytes, hex
   double theta = 0, sigma = 0, chi = 0, h_b = 0;  // sigma: realised N pi R^2 / (W L)
-  double sigma_nominal = 0;                      // as requested (groups runs)
-  double q_s = 0, q_s_err = 0;                   // kg/(m s)
-  double phi_e = 0, phi_e_err = 0;               // W/m^2
+  double sigma_nominal = 0;                       // as requested (groups runs)
+  double q_s = 0, q_s_err = 0;                    // kg/(m s)
+  double phi_e = 0, phi_e_err = 0;                // W/m^2
   double cover = 0, cover_err = 0;
   // the momentum budget: drag on the pebbles / (rho_w U*^2 W L), and (momentum balance) the fluid's
-  // stress on the bedrock / rho_w U*^2; NaN where the summary has none (older engines, other feedbacks)
+  // stress on the bedrock / rho_w U*^2; NaN where the summary has none (older engines, other
+  // feedbacks)
   double drag_budget = NAN, drag_budget_err = NAN, bed_fluid_stress = NAN;
   double g = 9.8, rho_s = 2500, rho_w = 1000, radius = 0.05;
   long long seed = 0;   // the run's random seed (ensembles group by it)
   std::string reading;  // the model reading the run used (derived.reading), "" for older engines
   std::string engine;   // the engine's version and git describe
-  std::string physics;  // the engine's physics version (hash of its physics sources), "" if not recorded
+  std::string
+      physics;  // the engine's physics version (hash of its physics sources), "" if not recorded
   nlohmann::json parameters;  // the run's resolved manifest (families: analyze.cpp)
 };
 

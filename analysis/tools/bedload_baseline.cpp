@@ -32,8 +32,11 @@ int main(int argc, char** argv) {
   for (const auto& fam : f.at("families"))
     for (const char* key : {"theta_c", "theta_i"})
       if (fam.contains(key) && fam[key].contains("value"))
-        items.push_back({{"id", key}, {"what", std::string(key) + " (baseline)"}, {"study", "quick"},
-                         {"family", key}, {"paper", nullptr},
+        items.push_back({{"id", key},
+                         {"what", std::string(key) + " (baseline)"},
+                         {"study", "quick"},
+                         {"family", key},
+                         {"paper", nullptr},
                          {"band", band(fam[key]["value"], fam[key]["stderr"])},
                          {"source", "our run, make regen-baselines"}});
   for (const auto& r : f.at("fits")) {
@@ -50,8 +53,9 @@ int main(int argc, char** argv) {
                        {"source", "our run, make regen-baselines"}});
     }
   }
-  std::cout << json{{"source", std::string("baselines from ") + argv[1] +
-                                   " (value +- 4 standard errors); regenerate with make regen-baselines"},
+  std::cout << json{{"source",
+                     std::string("baselines from ") + argv[1] +
+                         " (value +- 4 standard errors); regenerate with make regen-baselines"},
                     {"items", items}}
                    .dump(2)
             << "\n";

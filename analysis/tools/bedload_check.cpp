@@ -1,7 +1,7 @@
 // bedload-check: fitted values against reference bands -> Markdown report.
 #include <fstream>
-#include <map>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "core/atomic_file.hpp"
@@ -15,16 +15,21 @@ using namespace analysis::tools;
 int main(int argc, char** argv) {
   std::vector<std::string> a(argv + 1, argv + argc);
   if (a.empty() || a[0] == "--help") {
-    std::cout << "usage: bedload-check --bands BANDS.json --report REPORT.md [--title T] [--strict]\n"
-                 "                     [--figures CAPTIONS.txt] [--runs DIR ...] [--append MD ...] STUDY=FITS.json ...\n"
-                 "--append: a Markdown file added at the end, its headings one level down (the report is\n"
-                 "written once, under a temporary name first).\n"
-                 "--figures: a section per figure (lines 'figNN caption'; images figures/figNN.png beside\n"
-                 "the report) with what matches and what does not; --runs: the compute cost of the runs in\n"
-                 "DIR (summaries). bedload-html turns the report into one self-contained page.\n"
-                 "Compares fitted values with the bands; writes the report. A value whose standard\n"
-                 "error is wider than its band is 'undetermined', counted apart. Exit 0, or 1 with\n"
-                 "--strict when an item fails or is missing; 2 on bad input.\n";
+    std::cout
+        << "usage: bedload-check --bands BANDS.json --report REPORT.md [--title T] [--strict]\n"
+           "                     [--figures CAPTIONS.txt] [--runs DIR ...] [--append MD ...] "
+           "STUDY=FITS.json ...\n"
+           "--append: a Markdown file added at the end, its headings one level down (the report "
+           "is\n"
+           "written once, under a temporary name first).\n"
+           "--figures: a section per figure (lines 'figNN caption'; images figures/figNN.png "
+           "beside\n"
+           "the report) with what matches and what does not; --runs: the compute cost of the runs "
+           "in\n"
+           "DIR (summaries). bedload-html turns the report into one self-contained page.\n"
+           "Compares fitted values with the bands; writes the report. A value whose standard\n"
+           "error is wider than its band is 'undetermined', counted apart. Exit 0, or 1 with\n"
+           "--strict when an item fails or is missing; 2 on bad input.\n";
     return a.empty() ? 2 : 0;
   }
   try {
@@ -34,14 +39,22 @@ int main(int argc, char** argv) {
     std::string figures_path;
     std::vector<std::string> run_dirs, appendices;
     for (size_t i = 0; i < a.size(); ++i) {
-      if (a[i] == "--bands") bands_path = value_arg(a, i);
-      else if (a[i] == "--report") report = value_arg(a, i);
-      else if (a[i] == "--title") title = value_arg(a, i);
-      else if (a[i] == "--preamble") preamble = value_arg(a, i);
-      else if (a[i] == "--strict") strict = true;
-      else if (a[i] == "--figures") figures_path = value_arg(a, i);
-      else if (a[i] == "--runs") run_dirs.push_back(value_arg(a, i));
-      else if (a[i] == "--append") appendices.push_back(value_arg(a, i));
+      if (a[i] == "--bands")
+        bands_path = value_arg(a, i);
+      else if (a[i] == "--report")
+        report = value_arg(a, i);
+      else if (a[i] == "--title")
+        title = value_arg(a, i);
+      else if (a[i] == "--preamble")
+        preamble = value_arg(a, i);
+      else if (a[i] == "--strict")
+        strict = true;
+      else if (a[i] == "--figures")
+        figures_path = value_arg(a, i);
+      else if (a[i] == "--runs")
+        run_dirs.push_back(value_arg(a, i));
+      else if (a[i] == "--append")
+        appendices.push_back(value_arg(a, i));
       else {
         const auto [study, path] = assignment_arg(a[i], "STUDY=FITS.json");
         if (!std::ifstream(path)) {
@@ -51,7 +64,8 @@ int main(int argc, char** argv) {
         fits[study] = read_json_file(path);
       }
     }
-    if (bands_path.empty() || report.empty()) throw std::invalid_argument("--bands and --report are required");
+    if (bands_path.empty() || report.empty())
+      throw std::invalid_argument("--bands and --report are required");
     std::ifstream bin(bands_path);
     if (!bin) throw std::invalid_argument(bands_path + ": cannot open");
     const json bands = json::parse(bin, nullptr, true, true);
@@ -61,19 +75,24 @@ int main(int argc, char** argv) {
     for (const auto& [study, f] : fits) {
       for (const char* what : {"readings", "engines"}) {
         if (!f.contains(what)) continue;
-        used += std::string("\n\n") + (what[0] == 'r' ? "Model reading" : "Engine") + " of the `" + study + "` runs:";
+        used += std::string("\n\n") + (what[0] == 'r' ? "Model reading" : "Engine") + " of the `" +
+                study + "` runs:";
         for (auto it = f.at(what).begin(); it != f.at(what).end(); ++it)
           used += "\n- " + it.key() + " (" + std::to_string(it.value().get<int>()) + " runs)";
       }
     }
     preamble += used;
-    std::string text = analysis::report_markdown(rows, title, preamble + (bands.contains("source") ? "\n\nBands: " + bands["source"].get<std::string>() : ""));
+    std::string text = analysis::report_markdown(
+        rows, title,
+        preamble +
+            (bands.contains("source") ? "\n\nBands: " + bands["source"].get<std::string>() : ""));
     if (!figures_path.empty()) {
       std::ifstream fin(figures_path);
       if (!fin) throw std::invalid_argument(figures_path + ": cannot open");
       std::vector<std::pair<std::string, std::string>> figs;
       for (std::string line; std::getline(fin, line);)
-        if (!line.empty() && line[0] != '#') figs.emplace_back(line.substr(0, line.find(' ')), line.substr(line.find(' ') + 1));
+        if (!line.empty() && line[0] != '#')
+          figs.emplace_back(line.substr(0, line.find(' ')), line.substr(line.find(' ') + 1));
       text += "\n" + analysis::figures_markdown(rows, figs);
     }
     if (!run_dirs.empty()) {
@@ -82,9 +101,10 @@ int main(int argc, char** argv) {
       std::map<std::string, int> engines, readings;
       for (const auto& r : t.runs) ++engines[r.engine], ++readings[r.reading];
       std::ostringstream c;
-      c << "## Compute cost\n\n| runs | simulated | core-hours (wall time of each single-threaded run, summed) |\n|---|---|---|\n| "
-        << t.runs.size() + t.skipped.size() << " | " << static_cast<long>(t.simulated_s) << " s | " << t.wall_s / 3600
-        << " |\n\n";
+      c << "## Compute cost\n\n| runs | simulated | core-hours (wall time of each single-threaded "
+           "run, summed) |\n|---|---|---|\n| "
+        << t.runs.size() + t.skipped.size() << " | " << static_cast<long>(t.simulated_s) << " s | "
+        << t.wall_s / 3600 << " |\n\n";
       for (const auto& [e, n] : engines) c << "- engine " << e << ": " << n << " runs\n";
       for (const auto& [r, n] : readings) c << "- reading: " << r << " (" << n << " runs)\n";
       text += "\n" + c.str();
@@ -93,17 +113,20 @@ int main(int argc, char** argv) {
       std::ifstream in(path);
       if (!in) throw std::invalid_argument(path + " (--append): cannot open");
       text += "\n";
-      for (std::string line; std::getline(in, line);) text += (line.rfind("#", 0) == 0 ? "#" : "") + line + "\n";
+      for (std::string line; std::getline(in, line);)
+        text += (line.rfind("#", 0) == 0 ? "#" : "") + line + "\n";
     }
     bedload::write_file_atomic(report, text);
     int bad = 0, passed = 0;
     for (const auto& r : rows) {
-      std::cerr << "bedload-check: " << r.verdict << " " << r.id << " = " << r.value << " +- " << r.stderr_
-                << (r.band_text.empty() ? "" : " band " + r.band_text) << (r.detail.empty() ? "" : " (" + r.detail + ")") << "\n";
+      std::cerr << "bedload-check: " << r.verdict << " " << r.id << " = " << r.value << " +- "
+                << r.stderr_ << (r.band_text.empty() ? "" : " band " + r.band_text)
+                << (r.detail.empty() ? "" : " (" + r.detail + ")") << "\n";
       bad += r.verdict == "FAIL" || r.verdict == "missing";
       passed += r.verdict == "pass";
     }
-    std::cerr << "bedload-check: " << passed << "/" << rows.size() << " pass, " << bad << " fail or missing -> " << report << "\n";
+    std::cerr << "bedload-check: " << passed << "/" << rows.size() << " pass, " << bad
+              << " fail or missing -> " << report << "\n";
     return strict && bad ? 1 : 0;
   } catch (const std::exception& e) {
     std::cerr << "bedload-check: error: " << e.what() << "\n";

@@ -41,11 +41,15 @@ int main(int argc, char** argv) {
       std::string out;
       std::vector<std::string> inputs;
       for (size_t i = 1; i < a.size(); ++i) {
-        if (a[i] == "--out") out = value_arg(a, i);
-        else if (is_option(a[i])) throw std::invalid_argument("unknown option " + a[i]);
-        else inputs.push_back(a[i]);
+        if (a[i] == "--out")
+          out = value_arg(a, i);
+        else if (is_option(a[i]))
+          throw std::invalid_argument("unknown option " + a[i]);
+        else
+          inputs.push_back(a[i]);
       }
-      if (out.empty() || inputs.empty()) throw std::invalid_argument("fit needs summaries and --out");
+      if (out.empty() || inputs.empty())
+        throw std::invalid_argument("fit needs summaries and --out");
       const analysis::Table t = analysis::read_summaries(inputs);
       if (t.runs.empty()) throw std::invalid_argument("no usable run summary among the inputs");
       analysis::require_one_physics(t);
@@ -54,9 +58,10 @@ int main(int argc, char** argv) {
       e["engine_physics"] = t.runs.front().physics;
       bedload::write_file_atomic(out, e.dump(2) + "\n");
       int guarded = 0;
-      for (auto it = e["quantities"].begin(); it != e["quantities"].end(); ++it) guarded += it.value()["guarded"].get<bool>();
-      std::cerr << "bedload-ensemble: " << e["seeds"].size() << " seeds, " << e["quantities"].size() << " quantities, "
-                << guarded << " guarded -> " << out << "\n";
+      for (auto it = e["quantities"].begin(); it != e["quantities"].end(); ++it)
+        guarded += it.value()["guarded"].get<bool>();
+      std::cerr << "bedload-ensemble: " << e["seeds"].size() << " seeds, " << e["quantities"].size()
+                << " quantities, " << guarded << " guarded -> " << out << "\n";
       return 0;
     }
     if (a[0] == "compare") {
@@ -64,16 +69,22 @@ int main(int argc, char** argv) {
       double alpha = 0.01;
       std::string report;
       for (size_t i = 3; i < a.size(); ++i) {
-        if (a[i] == "--alpha") alpha = number_arg(a, i);
-        else if (a[i] == "--report") report = value_arg(a, i);
-        else throw std::invalid_argument("unknown option " + a[i]);
+        if (a[i] == "--alpha")
+          alpha = number_arg(a, i);
+        else if (a[i] == "--report")
+          report = value_arg(a, i);
+        else
+          throw std::invalid_argument("unknown option " + a[i]);
       }
       if (!(alpha > 0 && alpha < 1)) throw std::invalid_argument("--alpha must be in (0, 1)");
       const auto c = analysis::compare_ensembles(read_json_file(a[1]), read_json_file(a[2]), alpha);
       std::cout << c.markdown;
-      if (!report.empty()) bedload::write_file_atomic(report, "# Seed-ensemble guard: " + a[2] + " against " + a[1] + "\n\n" + c.markdown);
-      std::cerr << "bedload-ensemble: " << (c.failed ? "FAIL" : "pass") << ": " << c.failed << " of " << c.guarded
-                << " guarded quantities differ at p < " << c.per_test_alpha << "\n";
+      if (!report.empty())
+        bedload::write_file_atomic(
+            report, "# Seed-ensemble guard: " + a[2] + " against " + a[1] + "\n\n" + c.markdown);
+      std::cerr << "bedload-ensemble: " << (c.failed ? "FAIL" : "pass") << ": " << c.failed
+                << " of " << c.guarded << " guarded quantities differ at p < " << c.per_test_alpha
+                << "\n";
       return c.failed ? 1 : 0;
     }
     throw std::invalid_argument("unknown command '" + a[0] + "' (fit or compare)");

@@ -8,18 +8,18 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
-#include <tuple>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "core/atomic_file.hpp"
 #include "core/utc_time.hpp"
-#include "tools/tool_args.hpp"
-#include "lib/analyze.hpp"
-#include "lib/longterm.hpp"
 #include "io/h5_file.hpp"
+#include "lib/analyze.hpp"
 #include "lib/convergence.hpp"
+#include "lib/longterm.hpp"
 #include "lib/regress.hpp"
+#include "tools/tool_args.hpp"
 #include "version.hpp"
 
 using nlohmann::json;
@@ -28,7 +28,9 @@ namespace {
 
 using namespace analysis::tools;
 
-void write_atomic(const std::string& path, const std::string& text) { bedload::write_file_atomic(path, text); }
+void write_atomic(const std::string& path, const std::string& text) {
+  bedload::write_file_atomic(path, text);
+}
 
 const char* kUsage = R"(bedload-fit - fit the paper's laws (Eqs. 21-27, 32-33) to run summaries
 
@@ -41,11 +43,13 @@ usage:
   bedload-fit regress RECORDED_FITS.json NEW_FITS.json [--rtol R]
   bedload-fit convergence SUMMARY_OR_DIR... --knob KEY --reference VALUE [--tied KEY ...]
               [--out F.json] [--table F.dat]
-  bedload-fit longterm FITS.json SUMMARY_OR_DIR... (--conditions F.csv | --theta-lognormal MEDIAN,GSD
-              [--sigma S | --sigma-lognormal MEDIAN,GSD | --sigma-tied A,B]) [--bins N]
-              [--draws N] [--seed S] [--exp-cover-phi PHI] [--out F.json] [--table F.dat] [rock options]
-  bedload-fit incision-table FITS.json SUMMARY_OR_DIR... [--theta FROM:TO:STEP] [--sigma FROM:TO:STEP]
-              [--csv F.csv] [--h5 F.h5] [--draws N] [rock options]
+  bedload-fit longterm FITS.json SUMMARY_OR_DIR...
+              (--conditions F.csv | --theta-lognormal MEDIAN,GSD
+               [--sigma S | --sigma-lognormal MEDIAN,GSD | --sigma-tied A,B]) [--bins N]
+              [--draws N] [--seed S] [--exp-cover-phi PHI] [--out F.json] [--table F.dat]
+              [rock options]
+  bedload-fit incision-table FITS.json SUMMARY_OR_DIR... [--theta FROM:TO:STEP]
+              [--sigma FROM:TO:STEP] [--csv F.csv] [--h5 F.h5] [--draws N] [rock options]
 
 longterm: the mean incision rate over a distribution of flows and supplies
 (beyond the paper, Sect. 4.4): a CSV of duration,theta,sigma rows (a hydrograph
@@ -60,15 +64,14 @@ reading and engine).
 
 Directories are searched for *.summary.json. Runs whose status is not
 "completed" are skipped and listed; runs whose engines had different
-physics versions (provenance.physics) are refused, never mixed. Every fit reports its parameters with
-standard errors (covariance scaled by chi2/dof), chi2/dof, the number of
-points and the solver status; a fit that cannot be trusted is recorded with
+physics versions (provenance.physics) are refused, never mixed. Every fit
+reports its parameters with standard errors (covariance scaled by chi2/dof),
+chi2/dof, the number of points and the solver status; a fit that cannot be trusted is recorded with
 ok = false and the reason, never with numbers.
 
 exit codes: 0 all fits converged; 2 bad usage or input; 3 some fit failed
 (fits.json still written; --keep-going makes that exit 0)
 )";
-
 
 template <class RockArg>
 int longterm_command(const std::vector<std::string>& a, RockArg rock_arg, const laws::Rock& rock) {
@@ -84,28 +87,49 @@ int longterm_command(const std::vector<std::string>& a, RockArg rock_arg, const 
   std::vector<double> sigma_grid = range_arg({"--sigma", "0.1:4:0.1"}, first);
   for (size_t i = 1; i < a.size(); ++i) {
     if (rock_arg(i)) continue;
-    if (a[i] == "--conditions") conditions_path = value_arg(a, i);
-    else if (a[i] == "--theta-lognormal") std::tie(par.theta_median, par.theta_gsd) = pair_arg(a, i), parametric = true;
-    else if (a[i] == "--sigma" && a[0] == "longterm") par.sigma_kind = lt::Parametric::Sigma::Fixed, par.sigma_value = number_arg(a, i);
-    else if (a[i] == "--sigma-lognormal") par.sigma_kind = lt::Parametric::Sigma::Lognormal, std::tie(par.sigma_median, par.sigma_gsd) = pair_arg(a, i);
-    else if (a[i] == "--sigma-tied") par.sigma_kind = lt::Parametric::Sigma::Tied, std::tie(par.tie_a, par.tie_b) = pair_arg(a, i);
-    else if (a[i] == "--bins") par.bins = static_cast<int>(number_arg(a, i));
-    else if (a[i] == "--draws") opt.draws = static_cast<int>(number_arg(a, i));
-    else if (a[i] == "--seed") opt.seed = static_cast<std::uint64_t>(number_arg(a, i));
-    else if (a[i] == "--exp-cover-phi") opt.exp_cover_phi = number_arg(a, i);
-    else if (a[i] == "--out") out_path = value_arg(a, i);
-    else if (a[i] == "--table") table_path = value_arg(a, i);
-    else if (a[i] == "--theta" && a[0] == "incision-table") theta_grid = range_arg(a, i);
-    else if (a[i] == "--sigma" && a[0] == "incision-table") sigma_grid = range_arg(a, i);
-    else if (a[i] == "--csv") csv_path = value_arg(a, i);
-    else if (a[i] == "--h5") h5_path = value_arg(a, i);
-    else if (is_option(a[i])) throw std::invalid_argument("unknown option " + a[i]);
-    else inputs.push_back(a[i]);
+    if (a[i] == "--conditions")
+      conditions_path = value_arg(a, i);
+    else if (a[i] == "--theta-lognormal")
+      std::tie(par.theta_median, par.theta_gsd) = pair_arg(a, i), parametric = true;
+    else if (a[i] == "--sigma" && a[0] == "longterm")
+      par.sigma_kind = lt::Parametric::Sigma::Fixed, par.sigma_value = number_arg(a, i);
+    else if (a[i] == "--sigma-lognormal")
+      par.sigma_kind = lt::Parametric::Sigma::Lognormal,
+      std::tie(par.sigma_median, par.sigma_gsd) = pair_arg(a, i);
+    else if (a[i] == "--sigma-tied")
+      par.sigma_kind = lt::Parametric::Sigma::Tied, std::tie(par.tie_a, par.tie_b) = pair_arg(a, i);
+    else if (a[i] == "--bins")
+      par.bins = static_cast<int>(number_arg(a, i));
+    else if (a[i] == "--draws")
+      opt.draws = static_cast<int>(number_arg(a, i));
+    else if (a[i] == "--seed")
+      opt.seed = static_cast<std::uint64_t>(number_arg(a, i));
+    else if (a[i] == "--exp-cover-phi")
+      opt.exp_cover_phi = number_arg(a, i);
+    else if (a[i] == "--out")
+      out_path = value_arg(a, i);
+    else if (a[i] == "--table")
+      table_path = value_arg(a, i);
+    else if (a[i] == "--theta" && a[0] == "incision-table")
+      theta_grid = range_arg(a, i);
+    else if (a[i] == "--sigma" && a[0] == "incision-table")
+      sigma_grid = range_arg(a, i);
+    else if (a[i] == "--csv")
+      csv_path = value_arg(a, i);
+    else if (a[i] == "--h5")
+      h5_path = value_arg(a, i);
+    else if (is_option(a[i]))
+      throw std::invalid_argument("unknown option " + a[i]);
+    else
+      inputs.push_back(a[i]);
   }
   opt.rock = rock;  // as the rock options set it
-  if (opt.draws < 0 || opt.draws > 1000000) throw std::invalid_argument("--draws must be in [0, 1e6]");
+  if (opt.draws < 0 || opt.draws > 1000000)
+    throw std::invalid_argument("--draws must be in [0, 1e6]");
   if (par.bins < 1 || par.bins > 5000) throw std::invalid_argument("--bins must be in [1, 5000]");
-  if (inputs.size() < 2) throw std::invalid_argument(a[0] + " needs FITS.json and the run summaries (or their directories)");
+  if (inputs.size() < 2)
+    throw std::invalid_argument(a[0] +
+                                " needs FITS.json and the run summaries (or their directories)");
   std::ifstream fin(inputs[0]);
   if (!fin) throw std::invalid_argument(inputs[0] + ": cannot open");
   const json fits = json::parse(fin);
@@ -116,25 +140,30 @@ int longterm_command(const std::vector<std::string>& a, RockArg rock_arg, const 
   const lt::Eq25Surface law = lt::eq25_surface(fits, theta_max);
   // the reading and engines of the runs, for the outputs' provenance
   std::string readings, engines;
-  const json reading_counts = fits.value("readings", json::object()), engine_counts = fits.value("engines", json::object());
-  for (auto it = reading_counts.begin(); it != reading_counts.end(); ++it) readings += (readings.empty() ? "" : "; ") + it.key();
-  for (auto it = engine_counts.begin(); it != engine_counts.end(); ++it) engines += (engines.empty() ? "" : "; ") + it.key();
+  const json reading_counts = fits.value("readings", json::object()),
+             engine_counts = fits.value("engines", json::object());
+  for (auto it = reading_counts.begin(); it != reading_counts.end(); ++it)
+    readings += (readings.empty() ? "" : "; ") + it.key();
+  for (auto it = engine_counts.begin(); it != engine_counts.end(); ++it)
+    engines += (engines.empty() ? "" : "; ") + it.key();
   if (a[0] == "incision-table") {
     const lt::IncisionTable t = lt::incision_table(law, theta_grid, sigma_grid, opt);
-    const std::string method = "law route of bedload-fit longterm: Eq. 25 fits, linear in sigma between the fitted "
-                               "sigma; I = Phi_E / eps_v (Eq. 34); error: the fits' covariance sampled (" +
-                               std::to_string(opt.draws) + " draws); NaN outside the runs' range";
+    const std::string method =
+        "law route of bedload-fit longterm: Eq. 25 fits, linear in sigma between the fitted "
+        "sigma; I = Phi_E / eps_v (Eq. 34); error: the fits' covariance sampled (" +
+        std::to_string(opt.draws) + " draws); NaN outside the runs' range";
     if (!csv_path.empty()) {
       std::ostringstream c;
-      c << "# I(Theta, sigma) from " << inputs[0] << "; reading: " << readings << "; engine: " << engines << "\n"
+      c << "# I(Theta, sigma) from " << inputs[0] << "; reading: " << readings
+        << "; engine: " << engines << "\n"
         << "# " << method << "; eps_v = " << laws::eps_v(opt.rock) << " J/m^3\n"
         << "theta,sigma,phi_e_W_per_m2,incision_m_per_yr,incision_stderr_m_per_yr\n";
       for (size_t i = 0; i < t.theta.size(); ++i)
         for (size_t j = 0; j < t.sigma.size(); ++j) {
           const size_t at = i * t.sigma.size() + j;
           char row[160];
-          std::snprintf(row, sizeof row, "%.6g,%.6g,%.6g,%.6g,%.6g\n", t.theta[i], t.sigma[j], t.phi_e[at], t.incision[at],
-                        t.incision_err[at]);
+          std::snprintf(row, sizeof row, "%.6g,%.6g,%.6g,%.6g,%.6g\n", t.theta[i], t.sigma[j],
+                        t.phi_e[at], t.incision[at], t.incision_err[at]);
           c << row;
         }
       write_atomic(csv_path, c.str());
@@ -147,49 +176,61 @@ int longterm_command(const std::vector<std::string>& a, RockArg rock_arg, const 
                                 {"phi_e", {nt, ns}, t.phi_e, "W/m^2"},
                                 {"incision", {nt, ns}, t.incision, "m/yr"},
                                 {"incision_stderr", {nt, ns}, t.incision_err, "m/yr"}},
-                               {{"source", inputs[0]}, {"reading", readings}, {"engine", engines},
-                                {"method", method}, {"layout", "incision[i][j] at theta[i], sigma[j]"},
+                               {{"source", inputs[0]},
+                                {"reading", readings},
+                                {"engine", engines},
+                                {"method", method},
+                                {"layout", "incision[i][j] at theta[i], sigma[j]"},
                                 {"eps_v_J_per_m3", std::to_string(laws::eps_v(opt.rock))},
-                                {"program", std::string("bedload-fit ") + BEDLOAD_VERSION + " (" + BEDLOAD_GIT_DESCRIBE + ")"}});
+                                {"program", std::string("bedload-fit ") + BEDLOAD_VERSION + " (" +
+                                                BEDLOAD_GIT_DESCRIBE + ")"}});
     }
-    std::cerr << "bedload-fit incision-table: " << t.theta.size() << " x " << t.sigma.size() << " grid"
-              << (csv_path.empty() ? "" : " -> " + csv_path) << (h5_path.empty() ? "" : " -> " + h5_path) << "\n";
+    std::cerr << "bedload-fit incision-table: " << t.theta.size() << " x " << t.sigma.size()
+              << " grid" << (csv_path.empty() ? "" : " -> " + csv_path)
+              << (h5_path.empty() ? "" : " -> " + h5_path) << "\n";
     return 0;
   }
   if (conditions_path.empty() == !parametric)
-    throw std::invalid_argument("longterm needs either --conditions F.csv or --theta-lognormal MEDIAN,GSD");
-  const std::vector<lt::Condition> cs = parametric ? lt::discretise(par) : lt::read_conditions(conditions_path);
+    throw std::invalid_argument(
+        "longterm needs either --conditions F.csv or --theta-lognormal MEDIAN,GSD");
+  const std::vector<lt::Condition> cs =
+      parametric ? lt::discretise(par) : lt::read_conditions(conditions_path);
   const lt::RunGrid grid = lt::run_grid(runs);
   const lt::CoverModels cover = lt::cover_models(law.theta_c, grid, runs, opt.exp_cover_phi);
   std::string table;
   json j = lt::mean_incision(cs, law, grid, cover, opt, &table);
-  j["input"] = parametric ? json{{"theta_lognormal", {par.theta_median, par.theta_gsd}}, {"bins", par.bins}}
-                          : json{{"conditions", conditions_path}};
+  j["input"] =
+      parametric ? json{{"theta_lognormal", {par.theta_median, par.theta_gsd}}, {"bins", par.bins}}
+                 : json{{"conditions", conditions_path}};
   j["fits"] = inputs[0];
   j["reading"] = readings;
   j["engine"] = engines;
   if (!out_path.empty()) write_atomic(out_path, j.dump(2) + "\n");
   if (!table_path.empty()) write_atomic(table_path, table);
-  for (const auto& w : j["warnings"]) std::cerr << "bedload-fit longterm: warning: " << w.get<std::string>() << "\n";
+  for (const auto& w : j["warnings"])
+    std::cerr << "bedload-fit longterm: warning: " << w.get<std::string>() << "\n";
   std::cout << j.dump(2) << "\n";
   // the answer in one line
   auto mm = [](const json& route) { return route.value("mean_mm_per_yr", std::nan("")); };
   // the 68 % interval of the draws (a heavy tail of the law's draws makes their standard
   // deviation a poor summary; it is in the JSON)
   auto bound_mm = [](const json& route, int end) {
-    return route.contains("interval_68_m_per_yr") ? 1e3 * route["interval_68_m_per_yr"][end].get<double>()
-                                                  : std::nan("");
+    return route.contains("interval_68_m_per_yr")
+               ? 1e3 * route["interval_68_m_per_yr"][end].get<double>()
+               : std::nan("");
   };
   char line[512];
-  std::snprintf(line, sizeof line,
-                "bedload-fit longterm: mean incision %.3g mm/yr (Eq. 25 law; 68 %% of draws in %.3g-%.3g), "
-                "%.3g mm/yr (run grid; %.3g-%.3g); linear cover %.3g, exponential cover %.3g mm/yr; "
-                "%.0f %% of the time below the threshold\n",
-                mm(j["law"]), bound_mm(j["law"], 0), bound_mm(j["law"], 1), mm(j["grid"]), bound_mm(j["grid"], 0),
-                bound_mm(j["grid"], 1),
-                j["cover_models"].contains("linear") ? mm(j["cover_models"]["linear"]) : std::nan(""),
-                j["cover_models"].contains("exponential") ? mm(j["cover_models"]["exponential"]) : std::nan(""),
-                100 * j["time_below_threshold_fraction"].get<double>());
+  std::snprintf(
+      line, sizeof line,
+      "bedload-fit longterm: mean incision %.3g mm/yr (Eq. 25 law; 68 %% of draws in %.3g-%.3g), "
+      "%.3g mm/yr (run grid; %.3g-%.3g); linear cover %.3g, exponential cover %.3g mm/yr; "
+      "%.0f %% of the time below the threshold\n",
+      mm(j["law"]), bound_mm(j["law"], 0), bound_mm(j["law"], 1), mm(j["grid"]),
+      bound_mm(j["grid"], 0), bound_mm(j["grid"], 1),
+      j["cover_models"].contains("linear") ? mm(j["cover_models"]["linear"]) : std::nan(""),
+      j["cover_models"].contains("exponential") ? mm(j["cover_models"]["exponential"])
+                                                : std::nan(""),
+      100 * j["time_below_threshold_fraction"].get<double>());
   std::cerr << line;
   return 0;
 }
@@ -209,18 +250,24 @@ int main(int argc, char** argv) {
     }
     laws::Rock rock;
     auto rock_arg = [&](size_t& i) {
-      if (a[i] == "--tensile-strength") rock.tensile_strength = number_arg(a, i);
-      else if (a[i] == "--young") rock.young = number_arg(a, i);
-      else if (a[i] == "--kv") rock.k_v = number_arg(a, i);
-      else return false;
+      if (a[i] == "--tensile-strength")
+        rock.tensile_strength = number_arg(a, i);
+      else if (a[i] == "--young")
+        rock.young = number_arg(a, i);
+      else if (a[i] == "--kv")
+        rock.k_v = number_arg(a, i);
+      else
+        return false;
       return true;
     };
     if (a[0] == "incision") {
       double phi = std::nan("");
       for (size_t i = 1; i < a.size(); ++i) {
         if (rock_arg(i)) continue;
-        if (a[i] == "--phi-e") phi = number_arg(a, i);
-        else throw std::invalid_argument("unknown option " + a[i]);
+        if (a[i] == "--phi-e")
+          phi = number_arg(a, i);
+        else
+          throw std::invalid_argument("unknown option " + a[i]);
       }
       if (std::isnan(phi)) throw std::invalid_argument("incision needs --phi-e");
       const double i_ms = laws::incision_rate(phi, rock);
@@ -235,13 +282,19 @@ int main(int argc, char** argv) {
     if (a[0] == "mill") {
       double mass = std::nan(""), d = std::nan(""), D = std::nan(""), rho = 2500;
       for (size_t i = 1; i < a.size(); ++i) {
-        if (a[i] == "--mass") mass = number_arg(a, i);
-        else if (a[i] == "--grain-d") d = number_arg(a, i);
-        else if (a[i] == "--mill-d") D = number_arg(a, i);
-        else if (a[i] == "--rho-s") rho = number_arg(a, i);
-        else throw std::invalid_argument("unknown option " + a[i]);
+        if (a[i] == "--mass")
+          mass = number_arg(a, i);
+        else if (a[i] == "--grain-d")
+          d = number_arg(a, i);
+        else if (a[i] == "--mill-d")
+          D = number_arg(a, i);
+        else if (a[i] == "--rho-s")
+          rho = number_arg(a, i);
+        else
+          throw std::invalid_argument("unknown option " + a[i]);
       }
-      if (std::isnan(mass) || std::isnan(d) || std::isnan(D)) throw std::invalid_argument("mill needs --mass, --grain-d, --mill-d");
+      if (std::isnan(mass) || std::isnan(d) || std::isnan(D))
+        throw std::invalid_argument("mill needs --mass, --grain-d, --mill-d");
       std::cout << json{{"sigma", laws::mill_sigma(mass, rho, d, D)}}.dump(2) << "\n";
       return 0;
     }
@@ -249,13 +302,16 @@ int main(int argc, char** argv) {
       if (a.size() < 3) throw std::invalid_argument("regress needs RECORDED.json NOW.json");
       double rtol = 1e-9;
       for (size_t i = 3; i < a.size(); ++i) {
-        if (a[i] == "--rtol") rtol = number_arg(a, i);
-        else throw std::invalid_argument("unknown option " + a[i]);
+        if (a[i] == "--rtol")
+          rtol = number_arg(a, i);
+        else
+          throw std::invalid_argument("unknown option " + a[i]);
       }
       const auto r = analysis::regress_fits(read_json_file(a[1]), read_json_file(a[2]), rtol);
       for (const auto& p : r.problems) std::cerr << "bedload-fit regress: " << p << "\n";
-      std::cerr << "bedload-fit regress: " << r.compared << " values compared, " << r.problems.size()
-                << " differ beyond rtol " << rtol << " (" << a[2] << " against " << a[1] << ")\n";
+      std::cerr << "bedload-fit regress: " << r.compared << " values compared, "
+                << r.problems.size() << " differ beyond rtol " << rtol << " (" << a[2]
+                << " against " << a[1] << ")\n";
       return r.problems.empty() ? 0 : 1;
     }
     if (a[0] == "convergence") {
@@ -263,13 +319,20 @@ int main(int argc, char** argv) {
       double ref = std::nan("");
       std::vector<std::string> in, tied;
       for (size_t i = 1; i < a.size(); ++i) {
-        if (a[i] == "--knob") knob = value_arg(a, i);
-        else if (a[i] == "--tied") tied.push_back(value_arg(a, i));
-        else if (a[i] == "--reference") ref = number_arg(a, i);
-        else if (a[i] == "--out") out = value_arg(a, i);
-        else if (a[i] == "--table") table_path = value_arg(a, i);
-        else if (is_option(a[i])) throw std::invalid_argument("unknown option " + a[i]);
-        else in.push_back(a[i]);
+        if (a[i] == "--knob")
+          knob = value_arg(a, i);
+        else if (a[i] == "--tied")
+          tied.push_back(value_arg(a, i));
+        else if (a[i] == "--reference")
+          ref = number_arg(a, i);
+        else if (a[i] == "--out")
+          out = value_arg(a, i);
+        else if (a[i] == "--table")
+          table_path = value_arg(a, i);
+        else if (is_option(a[i]))
+          throw std::invalid_argument("unknown option " + a[i]);
+        else
+          in.push_back(a[i]);
       }
       if (knob.empty() || std::isnan(ref) || in.empty())
         throw std::invalid_argument("convergence needs summaries, --knob and --reference");
@@ -287,20 +350,30 @@ int main(int argc, char** argv) {
     std::vector<std::string> inputs;
     for (size_t i = 0; i < a.size(); ++i) {
       if (rock_arg(i)) continue;
-      if (a[i] == "--out") out_path = value_arg(a, i);
-      else if (a[i] == "--tables") tables_dir = value_arg(a, i);
-      else if (a[i] == "--theta-c") opt.theta_c = number_arg(a, i);
+      if (a[i] == "--out")
+        out_path = value_arg(a, i);
+      else if (a[i] == "--tables")
+        tables_dir = value_arg(a, i);
+      else if (a[i] == "--theta-c")
+        opt.theta_c = number_arg(a, i);
       else if (a[i] == "--theta-c-from") {
         const json f = read_json_file(value_arg(a, i));
         for (const auto& fam : f.at("families"))
-          if (fam.contains("theta_c")) { opt.theta_c = fam["theta_c"]["value"].get<double>(); break; }
+          if (fam.contains("theta_c")) {
+            opt.theta_c = fam["theta_c"]["value"].get<double>();
+            break;
+          }
         if (!opt.theta_c) throw std::invalid_argument(a[i] + ": holds no theta_c");
-      }
-      else if (a[i] == "--tail-sigma-min") opt.tail_sigma_min = number_arg(a, i);
-      else if (a[i] == "--exp-cover-phi") opt.exp_cover_phi = number_arg(a, i);
-      else if (a[i] == "--keep-going") keep_going = true;
-      else if (is_option(a[i])) throw std::invalid_argument("unknown option " + a[i]);
-      else inputs.push_back(a[i]);
+      } else if (a[i] == "--tail-sigma-min")
+        opt.tail_sigma_min = number_arg(a, i);
+      else if (a[i] == "--exp-cover-phi")
+        opt.exp_cover_phi = number_arg(a, i);
+      else if (a[i] == "--keep-going")
+        keep_going = true;
+      else if (is_option(a[i]))
+        throw std::invalid_argument("unknown option " + a[i]);
+      else
+        inputs.push_back(a[i]);
     }
     opt.rock = rock;
     if (inputs.empty()) throw std::invalid_argument("no summaries given");
@@ -311,8 +384,10 @@ int main(int argc, char** argv) {
     analysis::Output res = analysis::analyze(table, opt);
     char host[256] = "unknown";
     gethostname(host, sizeof host - 1);
-    res.fits["provenance"] = {{"program", "bedload-fit"}, {"version", BEDLOAD_VERSION},
-                              {"git_describe", BEDLOAD_GIT_DESCRIBE}, {"created_utc", bedload::utc_now_iso()},
+    res.fits["provenance"] = {{"program", "bedload-fit"},
+                              {"version", BEDLOAD_VERSION},
+                              {"git_describe", BEDLOAD_GIT_DESCRIBE},
+                              {"created_utc", bedload::utc_now_iso()},
                               {"host", host}};
     write_atomic(out_path, res.fits.dump(2) + "\n");
     if (!tables_dir.empty()) {
@@ -322,7 +397,8 @@ int main(int argc, char** argv) {
     std::cerr << "bedload-fit: " << table.runs.size() << " runs, " << res.fits["fits"].size()
               << " fits, " << res.failures << " failed -> " << out_path << "\n";
     for (const auto& f : res.fits["fits"])
-      if (!f["ok"].get<bool>()) std::cerr << "bedload-fit: FAILED " << f["problem"].get<std::string>() << "\n";
+      if (!f["ok"].get<bool>())
+        std::cerr << "bedload-fit: FAILED " << f["problem"].get<std::string>() << "\n";
     return res.failures && !keep_going ? 3 : 0;
   } catch (const std::invalid_argument& e) {
     std::cerr << "bedload-fit: error: " << e.what() << " (see bedload-fit --help)\n";

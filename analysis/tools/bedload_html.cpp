@@ -20,9 +20,11 @@ int main(int argc, char** argv) {
   }
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string dir = md.find('/') == std::string::npos ? "." : md.substr(0, md.find_last_of('/'));
+  const std::string dir =
+      md.find('/') == std::string::npos ? "." : md.substr(0, md.find_last_of('/'));
   try {
-    bedload::write_file_atomic(html, analysis::markdown_to_html(ss.str(), dir, argc == 4 ? argv[3] : "Report"));
+    bedload::write_file_atomic(
+        html, analysis::markdown_to_html(ss.str(), dir, argc == 4 ? argv[3] : "Report"));
   } catch (const std::exception& e) {
     std::cerr << "bedload-html: error: " << e.what() << "\n";
     return 1;

@@ -17,25 +17,36 @@ using namespace analysis::tools;
 int main(int argc, char** argv) {
   std::vector<std::string> a(argv + 1, argv + argc);
   if (a.empty() || a[0] == "--help") {
-    std::cout << "usage: bedload-score --findings FINDINGS.json [--md SCORE.md] [--title T] [--dat DIR] [--budget-md B.md] NAME=DIR[,DIR...] ...\n"
-                 "--budget-md: the momentum budget of every scene and reading (drag on the pebbles / rho U*^2 W L).\n"
-                 "Scores each reading's calibration runs (NAME=directory of *.summary.json) against the\n"
-                 "findings; prints the table (Markdown), writes it to --md, and with --dat writes\n"
-                 "DIR/NAME.dat (Theta sigma Q_s err Phi_E err C err) for figures/calibration.gp.\n"
-                 "Exit 0, or 1 with --strict when a finding is out of its band or missing, 2 on bad input.\n";
+    std::cout
+        << "usage: bedload-score --findings FINDINGS.json [--md SCORE.md] [--title T] [--dat DIR] "
+           "[--budget-md B.md] NAME=DIR[,DIR...] ...\n"
+           "--budget-md: the momentum budget of every scene and reading (drag on the pebbles / rho "
+           "U*^2 W L).\n"
+           "Scores each reading's calibration runs (NAME=directory of *.summary.json) against the\n"
+           "findings; prints the table (Markdown), writes it to --md, and with --dat writes\n"
+           "DIR/NAME.dat (Theta sigma Q_s err Phi_E err C err) for figures/calibration.gp.\n"
+           "Exit 0, or 1 with --strict when a finding is out of its band or missing, 2 on bad "
+           "input.\n";
     return a.empty() ? 2 : 0;
   }
   try {
-    std::string findings_path, md, dat, budget_md, title = "Calibration: readings of the model against the paper's findings";
+    std::string findings_path, md, dat, budget_md,
+        title = "Calibration: readings of the model against the paper's findings";
     std::vector<std::pair<std::string, std::string>> readings;
     bool strict = false;
     for (size_t i = 0; i < a.size(); ++i) {
-      if (a[i] == "--findings") findings_path = value_arg(a, i);
-      else if (a[i] == "--md") md = value_arg(a, i);
-      else if (a[i] == "--dat") dat = value_arg(a, i);
-      else if (a[i] == "--budget-md") budget_md = value_arg(a, i);
-      else if (a[i] == "--title") title = value_arg(a, i);
-      else if (a[i] == "--strict") strict = true;
+      if (a[i] == "--findings")
+        findings_path = value_arg(a, i);
+      else if (a[i] == "--md")
+        md = value_arg(a, i);
+      else if (a[i] == "--dat")
+        dat = value_arg(a, i);
+      else if (a[i] == "--budget-md")
+        budget_md = value_arg(a, i);
+      else if (a[i] == "--title")
+        title = value_arg(a, i);
+      else if (a[i] == "--strict")
+        strict = true;
       else {
         readings.push_back(assignment_arg(a[i], "NAME=RUNS_DIR"));
       }
@@ -54,7 +65,8 @@ int main(int argc, char** argv) {
       }
       const analysis::Table t = analysis::read_summaries(dirs);
       tables.push_back(t);
-      for (const auto& s : t.skipped) std::cerr << "bedload-score: " << name << ": skipped " << s << "\n";
+      for (const auto& s : t.skipped)
+        std::cerr << "bedload-score: " << name << ": skipped " << s << "\n";
       scores.push_back(analysis::summarise(name, analysis::score_reading(findings, t)));
       if (!dat.empty()) {
         std::filesystem::create_directories(dat);
@@ -63,7 +75,9 @@ int main(int argc, char** argv) {
           return x.theta != y.theta ? x.theta < y.theta : x.sigma_nominal < y.sigma_nominal;
         });
         std::ostringstream o;
-        o << "# " << name << ": Theta sigma Q_s Q_s_err Phi_E Phi_E_err C C_err Q_s/Q_s(sigma 1) Phi_E/max Phi_E(sigma 0.3, 0.6)"
+        o << "# " << name
+          << ": Theta sigma Q_s Q_s_err Phi_E Phi_E_err C C_err Q_s/Q_s(sigma 1) Phi_E/max "
+             "Phi_E(sigma 0.3, 0.6)"
              " (one block per Theta; NaN where the reference scene is missing)\n";
         auto at = [&](double theta, double sigma) -> const analysis::Run* {
           for (const auto& r : runs)
@@ -74,8 +88,8 @@ int main(int argc, char** argv) {
         for (const auto& r : runs) {
           if (last >= 0 && r.theta != last) o << "\n\n";
           last = r.theta;
-          o << r.theta << " " << r.sigma_nominal << " " << r.q_s << " " << r.q_s_err << " " << r.phi_e << " "
-            << r.phi_e_err << " " << r.cover << " " << r.cover_err;
+          o << r.theta << " " << r.sigma_nominal << " " << r.q_s << " " << r.q_s_err << " "
+            << r.phi_e << " " << r.phi_e_err << " " << r.cover << " " << r.cover_err;
           const analysis::Run* q1 = at(r.theta, 1.0);
           const analysis::Run* p06 = at(r.theta, 0.6);
           const analysis::Run* p03 = at(r.theta, 0.3);
@@ -95,16 +109,24 @@ int main(int argc, char** argv) {
           auto& row = rows[{r.theta, r.sigma_nominal}];
           row.resize(tables.size(), "-");
           char cell[96];
-          if (r.theta == 0) std::snprintf(cell, sizeof cell, "no flow");  // rho U*^2 = 0: no budget to share
-          else if (std::isnan(r.drag_budget)) std::snprintf(cell, sizeof cell, "not recorded");
-          else if (std::isnan(r.bed_fluid_stress)) std::snprintf(cell, sizeof cell, "%.3g ± %.2g", r.drag_budget, r.drag_budget_err);
-          else std::snprintf(cell, sizeof cell, "%.3g ± %.2g (+ %.2g on the bedrock)", r.drag_budget, r.drag_budget_err, r.bed_fluid_stress);
+          if (r.theta == 0)
+            std::snprintf(cell, sizeof cell, "no flow");  // rho U*^2 = 0: no budget to share
+          else if (std::isnan(r.drag_budget))
+            std::snprintf(cell, sizeof cell, "not recorded");
+          else if (std::isnan(r.bed_fluid_stress))
+            std::snprintf(cell, sizeof cell, "%.3g ± %.2g", r.drag_budget, r.drag_budget_err);
+          else
+            std::snprintf(cell, sizeof cell, "%.3g ± %.2g (+ %.2g on the bedrock)", r.drag_budget,
+                          r.drag_budget_err, r.bed_fluid_stress);
           row[k] = cell;
         }
       std::ostringstream b;
-      b << "Drag the pebbles receive over the flow's momentum, Σ F_x / (ρ_w U*² W L), per scene (mean ± standard "
-           "error). The flow has ρ_w U*² per unit area to give: a value above 1 is momentum the fluid does not have. "
-           "Under the momentum balance the grains and the fluid's stress on the bedrock share it (their sum is 1 in "
+      b << "Drag the pebbles receive over the flow's momentum, Σ F_x / (ρ_w U*² W L), per scene "
+           "(mean ± standard "
+           "error). The flow has ρ_w U*² per unit area to give: a value above 1 is momentum the "
+           "fluid does not have. "
+           "Under the momentum balance the grains and the fluid's stress on the bedrock share it "
+           "(their sum is 1 in "
            "a steady state).\n\n| Θ | σ |";
       for (const auto& [name, dir] : readings) b << " " << name << " |";
       b << "\n|---|---|";
@@ -124,7 +146,8 @@ int main(int argc, char** argv) {
     }
     int bad = 0;
     for (const auto& r : scores) bad += r.out + r.missing;
-    if (strict && bad) std::cerr << "bedload-score: " << bad << " findings out of band or missing (--strict)\n";
+    if (strict && bad)
+      std::cerr << "bedload-score: " << bad << " findings out of band or missing (--strict)\n";
     return strict && bad ? 1 : 0;
   } catch (const std::exception& e) {
     std::cerr << "bedload-score: error: " << e.what() << "\n";

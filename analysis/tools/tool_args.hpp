@@ -34,7 +34,8 @@ inline double number_arg(const Args& a, size_t& i) {
   } catch (...) {
     used = 0;
   }
-  if (used != v.size() || !std::isfinite(x)) throw std::invalid_argument(a[i - 1] + ": '" + v + "' is not a number");
+  if (used != v.size() || !std::isfinite(x))
+    throw std::invalid_argument(a[i - 1] + ": '" + v + "' is not a number");
   return x;
 }
 
@@ -64,8 +65,8 @@ inline std::vector<double> range_arg(const Args& a, size_t& i) {
   int k = 0;
   while (k < 3 && std::getline(ss, part, ':')) x[k++] = std::strtod(part.c_str(), nullptr);
   if (k != 3 || !(x[2] > 0) || !(x[1] >= x[0]) || (x[1] - x[0]) / x[2] > 1e5)
-    throw std::invalid_argument(a[i - 1] + ": expected FROM:TO:STEP with STEP > 0 and TO >= FROM, got '" + v +
-                                "'");
+    throw std::invalid_argument(
+        a[i - 1] + ": expected FROM:TO:STEP with STEP > 0 and TO >= FROM, got '" + v + "'");
   std::vector<double> g;
   for (int n = 0; x[0] + n * x[2] <= x[1] + 1e-9 * x[2]; ++n) g.push_back(x[0] + n * x[2]);
   return g;
@@ -74,7 +75,8 @@ inline std::vector<double> range_arg(const Args& a, size_t& i) {
 // "NAME=VALUE" -> the two parts (what: the words of the error, "STUDY=FITS.json")
 inline std::pair<std::string, std::string> assignment_arg(const std::string& s, const char* what) {
   const auto eq = s.find('=');
-  if (eq == std::string::npos || eq == 0) throw std::invalid_argument(std::string("expected ") + what + ", got '" + s + "'");
+  if (eq == std::string::npos || eq == 0)
+    throw std::invalid_argument(std::string("expected ") + what + ", got '" + s + "'");
   return {s.substr(0, eq), s.substr(eq + 1)};
 }
 

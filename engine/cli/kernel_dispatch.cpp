@@ -34,7 +34,9 @@ std::optional<int> run_in_kernel(int argc, char** argv) {
   if (asked && *asked) {
     kernel = asked;
     if (kernel != "avx512" && kernel != "avx2" && kernel != "baseline") {
-      std::fprintf(stderr, "bedload: BEDLOAD_KERNEL = '%s': not a kernel (avx512, avx2 or baseline)\n", asked);
+      std::fprintf(stderr,
+                   "bedload: BEDLOAD_KERNEL = '%s': not a kernel (avx512, avx2 or baseline)\n",
+                   asked);
       std::exit(1);
     }
     if (!cpu_runs(kernel.c_str())) {
@@ -49,7 +51,8 @@ std::optional<int> run_in_kernel(int argc, char** argv) {
   void* handle = dlopen(lib.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
     if (asked && *asked) {
-      std::fprintf(stderr, "bedload: BEDLOAD_KERNEL = %s: cannot load %s: %s\n", asked, lib.c_str(), dlerror());
+      std::fprintf(stderr, "bedload: BEDLOAD_KERNEL = %s: cannot load %s: %s\n", asked, lib.c_str(),
+                   dlerror());
       std::exit(1);
     }
     return std::nullopt;  // kernels not beside this binary (a copied executable): the baseline
@@ -63,9 +66,13 @@ std::optional<int> run_in_kernel(int argc, char** argv) {
   return kernel_main(argc, argv);
 #else
   (void)argc, (void)argv;
-  if (const char* asked = std::getenv("BEDLOAD_KERNEL"); asked && *asked && std::strcmp(asked, compiled_isa()) != 0) {
-    std::fprintf(stderr, "bedload: BEDLOAD_KERNEL = %s: this build has only its own kernel (%s; configure with "
-                         "BEDLOAD_KERNELS=ON and BEDLOAD_NATIVE=OFF)\n", asked, compiled_isa());
+  if (const char* asked = std::getenv("BEDLOAD_KERNEL");
+      asked && *asked && std::strcmp(asked, compiled_isa()) != 0) {
+    std::fprintf(
+        stderr,
+        "bedload: BEDLOAD_KERNEL = %s: this build has only its own kernel (%s; configure with "
+        "BEDLOAD_KERNELS=ON and BEDLOAD_NATIVE=OFF)\n",
+        asked, compiled_isa());
     std::exit(1);
   }
   return std::nullopt;

@@ -4,17 +4,16 @@
 #include <sys/statvfs.h>
 #include <unistd.h>
 
-#include <cerrno>
-#include <cstring>
-
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <fstream>
-#include <optional>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -45,7 +44,8 @@ std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop = true; }
 
 const char* kUsage = R"(bedload - DEM of pebbles carried by a turbulent flow over rough bedrock
-(Aubert, Langlois & Allemand 2016, doi:10.5194/esurf-4-327-2016; the model as implemented: doc/model.md)
+(Aubert, Langlois & Allemand 2016, doi:10.5194/esurf-4-327-2016;
+the model as implemented: doc/model.md)
 
 usage:
   bedload run MANIFEST.json [--out FILE.h5] [--summary FILE.json] [--set key=value ...] [--quiet]
@@ -53,7 +53,8 @@ usage:
   bedload validate MANIFEST.json [--set key=value ...]
   bedload info MANIFEST.json [--set key=value ...] [--json]
   bedload keys [--markdown | --fuzz-dict | --splice FILE.md]
-  bedload bench MANIFEST.json [--settle S] [--steps N] [--tile N] [--lammps-dir DIR] [--set key=value ...]
+  bedload bench MANIFEST.json [--settle S] [--steps N] [--tile N] [--lammps-dir DIR]
+                [--set key=value ...]
   bedload expand STUDY.json --out-dir DIR [--name NAME] [--set key=value ...]
   bedload plan STUDY.json [--set key=value ...] [--ns NS]
   bedload summary RUN.h5
@@ -92,7 +93,8 @@ exit codes: 0 ok, 1 runtime error, 2 bad usage or manifest, 3 numerical blow-up,
 struct Cli {
   std::string command, manifest, out, summary, out_dir, name;
   std::vector<std::string> sets;
-  bool quiet = false, as_json = false, markdown = false, resume = false, splice = false, fuzz_dict = false;
+  bool quiet = false, as_json = false, markdown = false, resume = false, splice = false,
+       fuzz_dict = false;
   double checkpoint_every = 1.0;
   double ns_per_particle_step = 20.0;
   double settle = 1.0;
@@ -113,49 +115,71 @@ Cli parse(int argc, char** argv) {
       if (i + 1 >= a.size()) throw ManifestError(std::string(flag) + " needs a value");
       return a[++i];
     };
-    if (a[i] == "--out") c.out = value("--out");
-    else if (a[i] == "--summary") c.summary = value("--summary");
-    else if (a[i] == "--set") c.sets.push_back(value("--set"));
-    else if (a[i].rfind("--set=", 0) == 0) c.sets.push_back(a[i].substr(6));
-    else if (a[i] == "--quiet") c.quiet = true;
-    else if (a[i] == "--resume") c.resume = true;
+    if (a[i] == "--out")
+      c.out = value("--out");
+    else if (a[i] == "--summary")
+      c.summary = value("--summary");
+    else if (a[i] == "--set")
+      c.sets.push_back(value("--set"));
+    else if (a[i].rfind("--set=", 0) == 0)
+      c.sets.push_back(a[i].substr(6));
+    else if (a[i] == "--quiet")
+      c.quiet = true;
+    else if (a[i] == "--resume")
+      c.resume = true;
     else if (a[i] == "--checkpoint-every") {
       const std::string v = value("--checkpoint-every");
       char* end = nullptr;
       c.checkpoint_every = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end != '\0' || !(c.checkpoint_every >= 0) || c.checkpoint_every > 1e6)
-        throw ManifestError("--checkpoint-every must be a number of simulated seconds in [0, 1e6], got '" + v + "'");
-    }
-    else if (a[i] == "--out-dir") c.out_dir = value("--out-dir");
-    else if (a[i] == "--name") c.name = value("--name");
-    else if (a[i] == "--settle") c.settle = std::stod(value("--settle"));
-    else if (a[i] == "--steps") c.steps = std::stoll(value("--steps"));
-    else if (a[i] == "--lammps-dir") c.lammps_dir = value("--lammps-dir");
+      if (end == v.c_str() || *end != '\0' || !(c.checkpoint_every >= 0) ||
+          c.checkpoint_every > 1e6)
+        throw ManifestError(
+            "--checkpoint-every must be a number of simulated seconds in [0, 1e6], got '" + v +
+            "'");
+    } else if (a[i] == "--out-dir")
+      c.out_dir = value("--out-dir");
+    else if (a[i] == "--name")
+      c.name = value("--name");
+    else if (a[i] == "--settle")
+      c.settle = std::stod(value("--settle"));
+    else if (a[i] == "--steps")
+      c.steps = std::stoll(value("--steps"));
+    else if (a[i] == "--lammps-dir")
+      c.lammps_dir = value("--lammps-dir");
     else if (a[i] == "--tile") {
       c.tile = std::stoi(value("--tile"));
-      if (c.tile < 1 || c.tile > 100) throw ManifestError("--tile must be in [1, 100], got " + std::to_string(c.tile));
-    }
-    else if (a[i] == "--json") c.as_json = true;
-    else if (a[i] == "--bedrock") c.bedrock = true;
+      if (c.tile < 1 || c.tile > 100)
+        throw ManifestError("--tile must be in [1, 100], got " + std::to_string(c.tile));
+    } else if (a[i] == "--json")
+      c.as_json = true;
+    else if (a[i] == "--bedrock")
+      c.bedrock = true;
     else if (a[i] == "--ns") {
       const std::string v = value("--ns");
       char* end = nullptr;
       c.ns_per_particle_step = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end != '\0' || !(c.ns_per_particle_step > 0) || c.ns_per_particle_step > 1e6)
-        throw ManifestError("--ns must be a positive number of ns per particle-step, got '" + v + "'");
-    }
-    else if (a[i] == "--frame") {
+      if (end == v.c_str() || *end != '\0' || !(c.ns_per_particle_step > 0) ||
+          c.ns_per_particle_step > 1e6)
+        throw ManifestError("--ns must be a positive number of ns per particle-step, got '" + v +
+                            "'");
+    } else if (a[i] == "--frame") {
       const std::string v = value("--frame");
       char* end = nullptr;
       c.frame = std::strtoll(v.c_str(), &end, 10);
-      if (end == v.c_str() || *end != '\0') throw ManifestError("--frame must be an integer, got '" + v + "'");
-    }
-    else if (a[i] == "--markdown") c.markdown = true;
-    else if (a[i] == "--splice") c.splice = true;
-    else if (a[i] == "--fuzz-dict") c.fuzz_dict = true;
-    else if (!a[i].empty() && a[i][0] == '-') throw ManifestError("unknown option " + a[i]);
-    else if (c.manifest.empty()) c.manifest = a[i];
-    else throw ManifestError("unexpected argument " + a[i]);
+      if (end == v.c_str() || *end != '\0')
+        throw ManifestError("--frame must be an integer, got '" + v + "'");
+    } else if (a[i] == "--markdown")
+      c.markdown = true;
+    else if (a[i] == "--splice")
+      c.splice = true;
+    else if (a[i] == "--fuzz-dict")
+      c.fuzz_dict = true;
+    else if (!a[i].empty() && a[i][0] == '-')
+      throw ManifestError("unknown option " + a[i]);
+    else if (c.manifest.empty())
+      c.manifest = a[i];
+    else
+      throw ManifestError("unexpected argument " + a[i]);
   }
   return c;
 }
@@ -188,22 +212,29 @@ Loaded load(const Cli& c) {
   return l;
 }
 
-
 json provenance(const Cli& c, const Params& p) {
   char host[256] = "unknown";
   gethostname(host, sizeof host - 1);
   const char* user = std::getenv("USER");
   std::string sets;
   for (const auto& s : c.sets) sets += (sets.empty() ? "" : " ") + s;
-  return {{"program", "bedload"},     {"version", BEDLOAD_VERSION},
-          {"git_describe", BEDLOAD_GIT_DESCRIBE}, {"physics", physics_stamp()},
-          {"compiler", __VERSION__},     {"isa", compiled_isa()},
-          {"host", host},              {"user", user ? user : "unknown"},
-          {"started_utc", utc_now_iso()},  {"manifest_path", c.manifest},
-          {"overrides", sets},         {"seed", p.seed}};
+  return {{"program", "bedload"},
+          {"version", BEDLOAD_VERSION},
+          {"git_describe", BEDLOAD_GIT_DESCRIBE},
+          {"physics", physics_stamp()},
+          {"compiler", __VERSION__},
+          {"isa", compiled_isa()},
+          {"host", host},
+          {"user", user ? user : "unknown"},
+          {"started_utc", utc_now_iso()},
+          {"manifest_path", c.manifest},
+          {"overrides", sets},
+          {"seed", p.seed}};
 }
 
-void write_json_atomic(const std::string& path, const json& j) { write_file_atomic(path, j.dump(2) + "\n"); }
+void write_json_atomic(const std::string& path, const json& j) {
+  write_file_atomic(path, j.dump(2) + "\n");
+}
 
 void print_info(const Loaded& l, bool as_json) {
   const json d = derived_json(l.params, l.derived);
@@ -213,7 +244,8 @@ void print_info(const Loaded& l, bool as_json) {
   }
   const Params& p = l.params;
   const Derived& v = l.derived;
-  std::printf("pebbles N            %d  (sigma = %.4f)\n", v.n_pebbles, d["sigma_actual"].get<double>());
+  std::printf("pebbles N            %d  (sigma = %.4f)\n", v.n_pebbles,
+              d["sigma_actual"].get<double>());
   std::printf("roughness spheres    %d  (chi = %.4f, centres at z = %.4g m)\n", v.n_bedrock,
               d["chi_actual"].get<double>(), v.z_roughness);
   std::printf("pebble mass m        %.6g kg   inertia %.6g kg m^2\n", v.mass, v.inertia);
@@ -231,8 +263,9 @@ void print_info(const Loaded& l, bool as_json) {
   row("pebble-pebble", v.pebble_pebble);
   row("pebble-sphere", v.pebble_sphere);
   row("pebble-plane", v.pebble_plane);
-  std::printf("time step dt         %.4g s  (stability bound %.4g s; %.1f steps per shortest contact)\n",
-              p.dt, stable_dt_bound(p, v), v.steps_per_collision);
+  std::printf(
+      "time step dt         %.4g s  (stability bound %.4g s; %.1f steps per shortest contact)\n",
+      p.dt, stable_dt_bound(p, v), v.steps_per_collision);
   std::printf("steps                %lld  (%.4g s simulated, transient %.4g s)\n", v.n_steps,
               p.duration, p.transient);
 }
@@ -261,8 +294,10 @@ void check_outputs_writable(const std::vector<std::string>& paths, double bytes_
       const double free_bytes = static_cast<double>(fs.f_bavail) * fs.f_frsize;
       if (free_bytes < bytes_needed) {
         char msg[256];
-        std::snprintf(msg, sizeof msg, "not enough disk space for %s: the run needs about %.3g MB, %s has %.3g MB free",
-                      path.c_str(), bytes_needed / 1e6, dir.c_str(), free_bytes / 1e6);
+        std::snprintf(
+            msg, sizeof msg,
+            "not enough disk space for %s: the run needs about %.3g MB, %s has %.3g MB free",
+            path.c_str(), bytes_needed / 1e6, dir.c_str(), free_bytes / 1e6);
         throw std::runtime_error(msg);
       }
     }
@@ -285,7 +320,8 @@ std::string partial_summary_name(const std::string& path) {
 int run_command(const Cli& c) {
   Loaded l = load(c);
   const std::string out = c.out.empty() ? replace_extension(c.manifest, ".h5") : c.out;
-  const std::string summary_path = c.summary.empty() ? replace_extension(out, ".summary.json") : c.summary;
+  const std::string summary_path =
+      c.summary.empty() ? replace_extension(out, ".summary.json") : c.summary;
   Params p = l.params;
   if (c.quiet) p.progress = false;
   const json prov = provenance(c, p);
@@ -294,7 +330,8 @@ int run_command(const Cli& c) {
     // snapshots (position, velocity, spin) plus the checkpoint, with room to spare
     const double frames = 2 + (p.snapshot_interval > 0 ? p.duration / p.snapshot_interval : 0);
     const double snapshot_bytes = frames * l.derived.n_pebbles * 9 * 8;
-    check_outputs_writable({out, summary_path, series_stem + ".series.dat"}, 2.5 * snapshot_bytes + 4e6);
+    check_outputs_writable({out, summary_path, series_stem + ".series.dat"},
+                           2.5 * snapshot_bytes + 4e6);
   }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -305,7 +342,8 @@ int run_command(const Cli& c) {
   opt.checkpoint_interval = c.checkpoint_every;
   opt.identity = {physics_stamp(), text_hash(l.resolved.dump())};
   opt.resume = c.resume;
-  if (const char* k = std::getenv("BEDLOAD_FAULT_KILL_IN_CHECKPOINT")) opt.kill_in_checkpoint = std::atoi(k);
+  if (const char* k = std::getenv("BEDLOAD_FAULT_KILL_IN_CHECKPOINT"))
+    opt.kill_in_checkpoint = std::atoi(k);
 
   if (p.progress)
     std::fprintf(stderr, "bedload: %d pebbles, %d roughness spheres, %lld steps -> %s\n",
@@ -337,22 +375,25 @@ int run_command(const Cli& c) {
   write_run_h5(h5_path, r, {l.text, l.resolved, prov_done});
   written("h5");
   // ParaView: RUN.xmf beside RUN.h5, pointing at it by name
-  write_run_xdmf(replace_extension(h5_path, ".xmf"), r, h5_path.substr(h5_path.find_last_of('/') + 1));
+  write_run_xdmf(replace_extension(h5_path, ".xmf"), r,
+                 h5_path.substr(h5_path.find_last_of('/') + 1));
   written("xmf");
   write_series_text(series_path, r,
-                    "bedload " + std::string(BEDLOAD_VERSION) + " (" + BEDLOAD_GIT_DESCRIBE + ") " + c.manifest +
-                        " seed " + std::to_string(p.seed));
+                    "bedload " + std::string(BEDLOAD_VERSION) + " (" + BEDLOAD_GIT_DESCRIBE + ") " +
+                        c.manifest + " seed " + std::to_string(p.seed));
   written("series");
   write_json_atomic(sum_path, summary);
   if (interrupted) {
-    std::fprintf(stderr, "bedload: interrupted at t = %.3f s; partial results in %s; %s\n", r.state.time,
-                 h5_path.c_str(),
-                 r.checkpoints_written ? "rerun with --resume to continue" : "no checkpoint written");
+    std::fprintf(
+        stderr, "bedload: interrupted at t = %.3f s; partial results in %s; %s\n", r.state.time,
+        h5_path.c_str(),
+        r.checkpoints_written ? "rerun with --resume to continue" : "no checkpoint written");
   } else {
     // the run is whole: its checkpoint and any earlier partial results are stale
     remove_checkpoint(opt.checkpoint_path);
-    for (const std::string& f : {partial_name(out, ".h5"), partial_name(out, ".xmf"), partial_summary_name(summary_path),
-                                series_stem + ".partial.series.dat", series_stem + ".partial.profiles.dat"})
+    for (const std::string& f :
+         {partial_name(out, ".h5"), partial_name(out, ".xmf"), partial_summary_name(summary_path),
+          series_stem + ".partial.series.dat", series_stem + ".partial.profiles.dat"})
       std::remove(f.c_str());
   }
   if (p.progress || r.status != "completed") {
@@ -404,17 +445,19 @@ int run_main(int argc, char** argv) {
       } else if (c.bedrock) {
         const auto b = read_h5_bedrock(c.manifest);
         std::printf("# %s: %zu roughness spheres\n# x y z (m)\n", c.manifest.c_str(), b.size() / 3);
-        for (size_t i = 0; i + 2 < b.size(); i += 3) std::printf("%.9g %.9g %.9g\n", b[i], b[i + 1], b[i + 2]);
+        for (size_t i = 0; i + 2 < b.size(); i += 3)
+          std::printf("%.9g %.9g %.9g\n", b[i], b[i + 1], b[i + 2]);
       } else {
         const Frame f = read_h5_frame(c.manifest, c.frame);
         const long long index = c.frame < 0 ? f.frames + c.frame : c.frame;  // -1: the last
-        std::printf("# %s: frame %lld of %d (0-based), step %lld, t = %.9g s, %zu pebbles\n", c.manifest.c_str(),
-                    index, f.frames, f.step, f.time, f.position.size() / 3);
+        std::printf("# %s: frame %lld of %d (0-based), step %lld, t = %.9g s, %zu pebbles\n",
+                    c.manifest.c_str(), index, f.frames, f.step, f.time, f.position.size() / 3);
         std::printf("# x y z (m)  vx vy vz (m/s)  wx wy wz (rad/s)\n");
         for (size_t i = 0; i + 2 < f.position.size(); i += 3)
-          std::printf("%.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", f.position[i], f.position[i + 1],
-                      f.position[i + 2], f.velocity[i], f.velocity[i + 1], f.velocity[i + 2],
-                      f.angular_velocity[i], f.angular_velocity[i + 1], f.angular_velocity[i + 2]);
+          std::printf("%.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", f.position[i],
+                      f.position[i + 1], f.position[i + 2], f.velocity[i], f.velocity[i + 1],
+                      f.velocity[i + 2], f.angular_velocity[i], f.angular_velocity[i + 1],
+                      f.angular_velocity[i + 2]);
       }
       return 0;
     }
@@ -423,7 +466,8 @@ int run_main(int argc, char** argv) {
       const auto points = expand_study(load_json_file(c.manifest), c.manifest, c.sets);
       double sim = 0, particle_steps = 0, longest = 0;
       for (const auto& pt : points) {
-        const Params p = params_from_resolved(resolve_manifest(pt.manifest, c.manifest), c.manifest);
+        const Params p =
+            params_from_resolved(resolve_manifest(pt.manifest, c.manifest), c.manifest);
         const Derived d = derive(p);
         sim += p.duration;
         const double ps = double(d.n_steps) * d.n_pebbles;
@@ -431,10 +475,11 @@ int run_main(int argc, char** argv) {
         longest = std::max(longest, ps);
       }
       const double core_h = particle_steps * c.ns_per_particle_step * 1e-9 / 3600;
-      std::printf("%s: %zu runs, %.0f s simulated, %.3g particle-steps; at %.3g ns per particle-step "
-                  "%.2f core-hours (longest run %.2f h)\n",
-                  c.manifest.c_str(), points.size(), sim, particle_steps, c.ns_per_particle_step, core_h,
-                  longest * c.ns_per_particle_step * 1e-9 / 3600);
+      std::printf(
+          "%s: %zu runs, %.0f s simulated, %.3g particle-steps; at %.3g ns per particle-step "
+          "%.2f core-hours (longest run %.2f h)\n",
+          c.manifest.c_str(), points.size(), sim, particle_steps, c.ns_per_particle_step, core_h,
+          longest * c.ns_per_particle_step * 1e-9 / 3600);
       return 0;
     }
     if (c.command == "expand") {
@@ -447,7 +492,8 @@ int run_main(int argc, char** argv) {
       }
       const auto points = expand_study(load_json_file(c.manifest), c.manifest, c.sets);
       write_study(points, name, c.out_dir);
-      std::cout << c.manifest << ": " << points.size() << " runs -> " << c.out_dir << "/points.mk\n";
+      std::cout << c.manifest << ": " << points.size() << " runs -> " << c.out_dir
+                << "/points.mk\n";
       return 0;
     }
     if (c.command == "bench") {

@@ -24,16 +24,16 @@
 namespace bedload {
 
 struct ContactForce {
-  double fx, fy, fz;  // force on i, N
-  double damping_power;  // Gamma delta_dot^2 >= 0, W (Eq. 19 integrand)
+  double fx, fy, fz;      // force on i, N
+  double damping_power;   // Gamma delta_dot^2 >= 0, W (Eq. 19 integrand)
   double friction_power;  // |T . v_s| >= 0, W
 };
 
 struct ContactLaw {
-  double k;      // N/m
-  double gamma;  // kg/s
-  double mu;     // -
-  double g_t;    // G, kg/s
+  double k;            // N/m
+  double gamma;        // kg/s
+  double mu;           // -
+  double g_t;          // G, kg/s
   double edge_dt = 0;  // time step for the edge weighting (0: plain step-sampled law)
 };
 
@@ -70,7 +70,8 @@ struct ApproachFilter {
 };
 
 inline double contact_margin(double edge_margin, double dt, double speed_sum) {
-  return ApproachFilter{kReachPerSpeed * dt, kReachFloor * edge_margin}.margin(speed_sum, edge_margin);
+  return ApproachFilter{kReachPerSpeed * dt, kReachFloor * edge_margin}.margin(speed_sum,
+                                                                               edge_margin);
 }
 
 // Written with selects instead of branches so that a batch of contacts
@@ -81,12 +82,14 @@ inline ContactForce contact_force(const ContactLaw& law, double nx, double ny, d
   const double delta_dot = gx * nx + gy * ny + gz * nz;
   // edge weight, used only within half a step of an edge (delta < half_travel)
   const double half_travel = 0.5 * std::fabs(delta_dot) * law.edge_dt;
-  const double ramp = 0.5 + 0.5 * delta / half_travel;  // inf or NaN when half_travel = 0: not selected then
+  const double ramp =
+      0.5 + 0.5 * delta / half_travel;  // inf or NaN when half_travel = 0: not selected then
   double w = half_travel > 0 ? ramp : (delta > 0 ? 1.0 : 0.0);
   w = w < 0.0 ? 0.0 : (w > 1.0 ? 1.0 : w);  // ternaries: std::fmin is a libm call here
   w = delta < half_travel ? w : 1.0;
   const double damping = (law.gamma * delta_dot) * w;
-  const double k_delta = law.k * delta;  // computed before the select: a select of two values vectorises
+  const double k_delta =
+      law.k * delta;  // computed before the select: a select of two values vectorises
   const double spring = delta > 0 ? k_delta : 0.0;
   const double normal = spring + damping;  // magnitude along -n
   // sliding velocity

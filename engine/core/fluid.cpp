@@ -20,9 +20,12 @@ void FlowProfile::set_origin(double zd, const std::vector<std::uint8_t>& flowing
   speed[nodes] = speed[nodes + 1] = speed[nodes - 1];
 }
 
-void FlowProfile::setup(double height, double slice_height, double shear_velocity, double von_karman,
-                        double roughness) {
-  u_star = shear_velocity; kappa = von_karman; z0 = roughness; slice = slice_height;
+void FlowProfile::setup(double height, double slice_height, double shear_velocity,
+                        double von_karman, double roughness) {
+  u_star = shear_velocity;
+  kappa = von_karman;
+  z0 = roughness;
+  slice = slice_height;
   inv_dz = kNodes / slice;
   const long slices = static_cast<long>(std::ceil(height / slice)) + 1;
   nodes = slices * (kNodes + 1);

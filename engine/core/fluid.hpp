@@ -62,7 +62,7 @@ struct FlowProfile {
   std::vector<double> speed;      // same, with the feedback mask applied, m/s
   double s_limit = 0;             // table coordinate z / dz from which V_f is the last node's
 
-  double origin = 0;               // m, where the log law's z starts (Params::log_origin)
+  double origin = 0;  // m, where the log law's z starts (Params::log_origin)
   double u_star = 0, kappa = 0, z0 = 0, slice = 0;
 
   void setup(double height, double slice, double u_star, double kappa, double z0);
@@ -74,7 +74,8 @@ struct FlowProfile {
     const long a = static_cast<long>(k) * (kNodes + 1);
     if (a + kNodes >= nodes) return;
     for (int j = 0; j <= kNodes; ++j) speed[a + j] = on ? log_speed[a + j] : 0.0;
-    if (a + kNodes == nodes - 1) speed[nodes] = speed[nodes + 1] = speed[nodes - 1];  // the pad follows
+    if (a + kNodes == nodes - 1)
+      speed[nodes] = speed[nodes + 1] = speed[nodes - 1];  // the pad follows
   }
   // V_f at z by linear interpolation within a slice
   double at(double z) const { return lookup().at(z); }
@@ -93,7 +94,8 @@ struct FlowProfile {
       const bool inside = s < s_limit;
       const double s_in = inside ? s : 0.0;
       const long i = static_cast<long>(s_in);
-      const long idx = inside ? i + (i >> kShift) : pad;  // slice k = i / kNodes owns nodes k (kNodes + 1) ...
+      const long idx =
+          inside ? i + (i >> kShift) : pad;  // slice k = i / kNodes owns nodes k (kNodes + 1) ...
       const double f = s_in - static_cast<double>(i);
       return speed[idx] + f * (speed[idx + 1] - speed[idx]);
     }

@@ -31,8 +31,8 @@ inline bool cpu_runs(const char* isa) {
            __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw") &&
            __builtin_cpu_supports("avx512cd") && cpu_runs("avx2");
   if (k == "avx2")
-    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi") &&
-           __builtin_cpu_supports("bmi2");
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+           __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2");
 #endif
   return k == "baseline";
 }
@@ -40,10 +40,12 @@ inline bool cpu_runs(const char* isa) {
 // Exits with a message when this CPU lacks what the build uses.
 inline void require_compiled_isa() {
   if (!cpu_runs(compiled_isa())) {
-    std::fprintf(stderr,
-                 "bedload: this binary was built for %s (BEDLOAD_NATIVE on another machine) and this CPU lacks it; "
-                 "rebuild here (make build) or configure with -DBEDLOAD_NATIVE=OFF for a portable build\n",
-                 compiled_isa());
+    std::fprintf(
+        stderr,
+        "bedload: this binary was built for %s (BEDLOAD_NATIVE on another machine) and this CPU "
+        "lacks it; "
+        "rebuild here (make build) or configure with -DBEDLOAD_NATIVE=OFF for a portable build\n",
+        compiled_isa());
     std::exit(1);
   }
 }

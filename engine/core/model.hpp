@@ -14,10 +14,10 @@ struct Model {
   Derived d;
   ContactLaw pair_law, sphere_law, plane_law;
   DragLaw drag;
-  double rot_drag = 0;      // 8 pi eta_w R^3, N m s (Eq. 16)
+  double rot_drag = 0;  // 8 pi eta_w R^3, N m s (Eq. 16)
   double inv_mass = 0, inv_inertia = 0;
-  double edge_margin = 0;   // m, contacts are evaluated down to delta > -edge_margin
-  ApproachFilter approach;  // and only those whose normal approach can reach the edge weight
+  double edge_margin = 0;       // m, contacts are evaluated down to delta > -edge_margin
+  ApproachFilter approach;      // and only those whose normal approach can reach the edge weight
   int slices_per_diameter = 0;  // 2R / slice when whole (moment method), else 0
 };
 

@@ -23,7 +23,9 @@ inline std::string format_number(const char* printf_format, double v) {
 }
 
 // every digit a double needs to read back the same (series files); NaN as gnuplot reads it
-inline std::string exact_number_text(double v) { return std::isfinite(v) ? number_text(v, 9) : "NaN"; }
+inline std::string exact_number_text(double v) {
+  return std::isfinite(v) ? number_text(v, 9) : "NaN";
+}
 
 // three digits, or an exponent when very small or large (report tables)
 inline std::string report_number(double v) {

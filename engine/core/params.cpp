@@ -44,7 +44,9 @@ double shields_of(double u_star, double rho_w, double rho_s, double g, double ra
 }
 
 const char* phi_shape_name(PhiShape s) { return s == PhiShape::Column ? "column" : "exact_caps"; }
-const char* log_origin_name(LogOrigin o) { return o == LogOrigin::BedSurface ? "bed_surface" : "bedrock"; }
+const char* log_origin_name(LogOrigin o) {
+  return o == LogOrigin::BedSurface ? "bed_surface" : "bedrock";
+}
 
 const char* impact_energy_name(ImpactEnergy e) {
   return e == ImpactEnergy::MobileImpacts ? "mobile_impacts" : "all_contacts";
@@ -52,9 +54,12 @@ const char* impact_energy_name(ImpactEnergy e) {
 
 const char* damping_mode_name(DampingMode m) {
   switch (m) {
-    case DampingMode::BedrockRestitution: return "bedrock_restitution";
-    case DampingMode::PerPairRestitution: return "per_pair_restitution";
-    case DampingMode::Literal: return "literal";
+    case DampingMode::BedrockRestitution:
+      return "bedrock_restitution";
+    case DampingMode::PerPairRestitution:
+      return "per_pair_restitution";
+    case DampingMode::Literal:
+      return "literal";
   }
   return "?";
 }
@@ -73,9 +78,10 @@ Derived derive(const Params& p) {
   const double area = p.box_x * p.box_y;
   const double disk = kPi * p.radius * p.radius;
   const double volume = 4.0 / 3.0 * kPi * p.radius * p.radius * p.radius;
-  d.n_pebbles = p.pebble_count >= 0 ? p.pebble_count
-                                    : static_cast<int>(std::lround(p.sigma * area / disk));  // Eq. 5
-  d.n_bedrock = static_cast<int>(std::lround(p.chi * area / disk));                          // Eq. 4
+  d.n_pebbles = p.pebble_count >= 0
+                    ? p.pebble_count
+                    : static_cast<int>(std::lround(p.sigma * area / disk));  // Eq. 5
+  d.n_bedrock = static_cast<int>(std::lround(p.chi * area / disk));          // Eq. 4
   d.mass = volume * p.density_solid;
   d.inertia = 0.4 * d.mass * p.radius * p.radius;
   d.weight = (p.density_solid - p.density_fluid) * volume * p.gravity;
@@ -101,8 +107,8 @@ Derived derive(const Params& p) {
   d.pebble_pebble = make_contact(0.5 * m, k, g_pp);
   d.pebble_sphere = make_contact(m, k, g_bed);  // fixed sphere: infinite mass
   d.pebble_plane = make_contact(m, k, g_bed);
-  const double tmin = std::min({d.pebble_pebble.duration, d.pebble_sphere.duration,
-                                d.pebble_plane.duration});
+  const double tmin =
+      std::min({d.pebble_pebble.duration, d.pebble_sphere.duration, d.pebble_plane.duration});
   d.steps_per_collision = tmin / p.dt;
   d.n_steps = static_cast<long long>(std::llround(p.duration / p.dt));
   return d;

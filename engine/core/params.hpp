@@ -1,5 +1,5 @@
 // Constant run parameters: everything a manifest can set, in SI units.
-// Defaults live in setup/manifest.cpp's key table (one line per key, with
+// Defaults live in setup/manifest.cpp's key table (one entry per key, with
 // unit, range and source), which writes every field; the initial values below
 // only make a Params well-formed (zero, false, the first choice) and are no
 // defaults. Derived quantities (N, N_b, m, U*, damping) are computed once by
@@ -34,7 +34,8 @@ enum class LogOrigin {
 // What Eqs. 19-20 count as the energy of impacts on the bedrock.
 enum class ImpactEnergy {
   AllContacts,   // damping work of every pebble-bedrock contact, all the time it lasts
-  MobileImpacts  // only contacts begun by a mobile pebble (Eq. 18 rule), over their first impact_duration
+  MobileImpacts  // only contacts begun by a mobile pebble (Eq. 18 rule), over their first
+                 // impact_duration
 };
 
 struct Params {
@@ -42,10 +43,10 @@ struct Params {
   double box_x = 0, box_y = 0, box_z = 0;  // m
 
   // pebbles
-  double radius = 0;         // m, pebbles and roughness spheres alike (paper Table 1)
-  double density_solid = 0;  // kg/m^3
-  double sigma = 0;          // sediment supply, Eq. 5 (used when pebble_count < 0)
-  int pebble_count = -1;     // N given directly; -1: derived from sigma
+  double radius = 0;               // m, pebbles and roughness spheres alike (paper Table 1)
+  double density_solid = 0;        // kg/m^3
+  double sigma = 0;                // sediment supply, Eq. 5 (used when pebble_count < 0)
+  int pebble_count = -1;           // N given directly; -1: derived from sigma
   bool staggered_lattice = false;  // start: odd layers offset by half a spacing (Sect. 2.5 reading)
   bool rained_start = false;       // start: pebbles at random places in a loose layer above the bed
 
@@ -59,47 +60,49 @@ struct Params {
   double gravity = 0;        // m/s^2
 
   // flow
-  double shields = 0;              // Theta, Eq. 13
-  double start_shields = 0;        // Theta at t = 0, falling linearly to shields over start_ramp (0: none)
-  double start_ramp = 0;           // s
-  double kappa = 0;                // von Karman constant
-  double z0_over_radius = 0;       // z0 / R
+  double shields = 0;  // Theta, Eq. 13
+  double start_shields =
+      0;                  // Theta at t = 0, falling linearly to shields over start_ramp (0: none)
+  double start_ramp = 0;  // s
+  double kappa = 0;       // von Karman constant
+  double z0_over_radius = 0;                // z0 / R
   const FluidModel* fluid_model = nullptr;  // flow.feedback, one of physics/fluid_models
-  double fluid_interval = 0;       // s, momentum balance: time between two fluid solves
-  bool fluid_inertia = false;       // momentum balance: rho eps du/dt kept (false: the steady balance each solve)
-  double mixing_phi_max = 0;       // phi_m of the mixing length (0: the run's own, a running mean)
+  double fluid_interval = 0;                // s, momentum balance: time between two fluid solves
+  bool fluid_inertia =
+      false;  // momentum balance: rho eps du/dt kept (false: the steady balance each solve)
+  double mixing_phi_max = 0;  // phi_m of the mixing length (0: the run's own, a running mean)
   bool feedback_counts_fixed = false;  // roughness spheres count in phi
-  double phi_b = 0;                // solid-fraction threshold
+  double phi_b = 0;                    // solid-fraction threshold
   PhiShape phi_shape = PhiShape::ExactCaps;
   LogOrigin log_origin = LogOrigin::Bedrock;
-  double log_origin_depth = 0;     // R units, below the top of the dense region
-  double slice_over_radius = 0;    // slice height / R
+  double log_origin_depth = 0;          // R units, below the top of the dense region
+  double slice_over_radius = 0;         // slice height / R
   bool solid_fraction_moments = false;  // exact moment method when 2R / slice is whole (step.cpp)
 
   // contacts
   double stiffness = 0;  // k, N/m
   DampingMode damping_mode = DampingMode::BedrockRestitution;
-  double restitution = 0;      // e target for the restitution modes
-  double damping_literal = 0;  // Gamma for DampingMode::Literal, kg/s
-  double friction = 0;         // mu
+  double restitution = 0;         // e target for the restitution modes
+  double damping_literal = 0;     // Gamma for DampingMode::Literal, kg/s
+  double friction = 0;            // mu
   double tangential_damping = 0;  // G, kg/s (Eq. 10)
   bool edge_correction = false;   // weight damping by the in-contact part of the step (contact.hpp)
 
   // numerics
-  double dt = 0;            // s
-  double duration = 0;      // s of simulated time
-  double transient = 0;     // s discarded before time means
-  double skin_over_radius = 0;  // Verlet-list skin / R
+  double dt = 0;                     // s
+  double duration = 0;               // s of simulated time
+  double transient = 0;              // s discarded before time means
+  double skin_over_radius = 0;       // Verlet-list skin / R
   double near_skin_over_radius = 0;  // near-list skin / R (0: no near list)
-  bool force_dt = false;    // allow dt beyond the stability bound
-  bool adaptive = false;    // detect the transient, stop at the target error (duration = maximum)
-  double target_rel_error = 0;     // relative standard error of Q_s and Phi_E to stop at
+  bool force_dt = false;             // allow dt beyond the stability bound
+  bool adaptive = false;  // detect the transient, stop at the target error (duration = maximum)
+  double target_rel_error = 0;  // relative standard error of Q_s and Phi_E to stop at
 
   // observables and output
-  double window = 0;           // q_s window delta t, s (Eq. 17)
-  double sample_interval = 0;  // cover / profiles / health sampling, s
+  double window = 0;             // q_s window delta t, s (Eq. 17)
+  double sample_interval = 0;    // cover / profiles / health sampling, s
   double snapshot_interval = 0;  // particle snapshots, s (0: final state only)
-  double cover_threshold = 0;  // speed fraction for "static" (Eq. 18)
+  double cover_threshold = 0;    // speed fraction for "static" (Eq. 18)
   double cover_speed_floor = 0;  // m/s: slower than this is static whatever the largest speed
   ImpactEnergy impact_energy = ImpactEnergy::AllContacts;
   double impact_duration = 0;  // bedrock T_coll units; 0: the whole contact

@@ -19,7 +19,8 @@ inline std::uint64_t fnv1a64(const char* p, size_t n, std::uint64_t h = 14695981
 // Hash of a text (FNV-1a 64) as 16 hex digits.
 inline std::string text_hash(const std::string& text) {
   char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a64(text.data(), text.size())));
+  std::snprintf(buf, sizeof buf, "%016llx",
+                static_cast<unsigned long long>(fnv1a64(text.data(), text.size())));
   return buf;
 }
 

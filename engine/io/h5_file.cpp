@@ -15,7 +15,8 @@ Handle::Handle(hid_t i, herr_t (*c)(hid_t), const std::string& what) : id(i), cl
 
 Handle untimed(hid_t list_class) {
   Handle p(H5Pcreate(list_class), H5Pclose, "property list");
-  if (H5Pset_obj_track_times(p, 0) < 0) throw std::runtime_error("HDF5: cannot turn off object times");
+  if (H5Pset_obj_track_times(p, 0) < 0)
+    throw std::runtime_error("HDF5: cannot turn off object times");
   return p;
 }
 
@@ -63,8 +64,8 @@ void text(hid_t parent, const std::string& name, const std::string& s) {
   Handle t = string_type(s.size() + 1);
   Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
   Handle dcpl = untimed(H5P_DATASET_CREATE);
-  Handle set(H5Dcreate2(parent, name.c_str(), t, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
-             H5Dclose, "dataset " + name);
+  Handle set(H5Dcreate2(parent, name.c_str(), t, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose,
+             "dataset " + name);
   check(H5Dwrite(set, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, s.c_str()), name);
 }
 
@@ -85,16 +86,16 @@ void attr_doubles(hid_t obj, const std::string& name, const std::vector<double>&
   hsize_t n = v.size();
   Handle space(n == 1 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, nullptr), H5Sclose,
                "attribute space");
-  Handle a(H5Acreate2(obj, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT),
-           H5Aclose, "attribute " + name);
+  Handle a(H5Acreate2(obj, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+           "attribute " + name);
   check(H5Awrite(a, H5T_NATIVE_DOUBLE, v.data()), name);
 }
 
 void attr_ints(hid_t obj, const std::string& name, const std::vector<int>& v) {
   hsize_t n = v.size();
   Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose, "attribute space");
-  Handle a(H5Acreate2(obj, name.c_str(), H5T_STD_I32LE, space, H5P_DEFAULT, H5P_DEFAULT),
-           H5Aclose, "attribute " + name);
+  Handle a(H5Acreate2(obj, name.c_str(), H5T_STD_I32LE, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+           "attribute " + name);
   check(H5Awrite(a, H5T_NATIVE_INT, v.data()), name);
 }
 

@@ -24,14 +24,15 @@ struct H5Array {
 void write_arrays_h5(const std::string& path, const std::vector<H5Array>& arrays,
                      const std::vector<std::pair<std::string, std::string>>& attributes);
 
-
 namespace h5 {
 
 struct Handle {
   hid_t id;
   herr_t (*close)(hid_t);
   Handle(hid_t i, herr_t (*c)(hid_t), const std::string& what);
-  ~Handle() { if (id >= 0) close(id); }
+  ~Handle() {
+    if (id >= 0) close(id);
+  }
   Handle(const Handle&) = delete;
   Handle& operator=(const Handle&) = delete;
   Handle(Handle&& o) noexcept : id(o.id), close(o.close) { o.id = -1; }
@@ -43,8 +44,8 @@ struct Handle {
 Handle untimed(hid_t list_class);
 Handle group(hid_t parent, const std::string& name);
 void check(herr_t e, const std::string& what);
-void dataset(hid_t parent, const std::string& name, const std::vector<hsize_t>& dims, hid_t mem_type,
-             hid_t file_type, const void* data);
+void dataset(hid_t parent, const std::string& name, const std::vector<hsize_t>& dims,
+             hid_t mem_type, hid_t file_type, const void* data);
 void doubles(hid_t parent, const std::string& name, const std::vector<double>& v,
              std::vector<hsize_t> dims = {});
 void int64s(hid_t parent, const std::string& name, const std::vector<long long>& v);

@@ -13,7 +13,9 @@ namespace {
 struct Id {
   hid_t id;
   herr_t (*close)(hid_t);
-  ~Id() { if (id >= 0) close(id); }
+  ~Id() {
+    if (id >= 0) close(id);
+  }
 };
 
 Id open_run(const std::string& path) {
@@ -87,7 +89,8 @@ Frame read_h5_frame(const std::string& path, long long index) {
   const long long k = index < 0 ? f.frames + index : index;
   if (f.frames == 0 || k < 0 || k >= f.frames)
     throw InputError(path + ": frame " + std::to_string(index) + " out of range; the file holds " +
-                     std::to_string(f.frames) + " frames (0.." + std::to_string(f.frames - 1) + ", or -1 for the last)");
+                     std::to_string(f.frames) + " frames (0.." + std::to_string(f.frames - 1) +
+                     ", or -1 for the last)");
   f.time = t[k];
   std::vector<hsize_t> sd;
   Id steps = open_dataset(file.id, path, base + "position/step");

@@ -1,14 +1,14 @@
 // HDF5 through its C API, with small RAII handles.
 #include "io/output_h5.hpp"
 
-#include "io/h5_file.hpp"
-
 #include <hdf5.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <stdexcept>
 #include <vector>
+
+#include "io/h5_file.hpp"
 
 namespace bedload {
 
@@ -40,8 +40,8 @@ void frames(hid_t parent, const std::string& name, const Snapshots& s, const std
 // The wall-clock fields of a summary or a provenance record, which differ
 // between two runs of the same manifest, seed and build.
 const std::vector<std::string>& timing_keys() {
-  static const std::vector<std::string> k = {"wall_s", "ns_per_particle_step", "started_utc", "finished_utc",
-                                             "resumed_from_step"};
+  static const std::vector<std::string> k = {"wall_s", "ns_per_particle_step", "started_utc",
+                                             "finished_utc", "resumed_from_step"};
   return k;
 }
 
@@ -63,7 +63,9 @@ void timing_group(hid_t prov, const json& provenance, const json& summary) {
   doubles(g, "wall_s", {summary.value("wall_s", 0.0)});
   doubles(g, "ns_per_particle_step", {summary.value("ns_per_particle_step", 0.0)});
   int64s(g, "resumed_from_step", {provenance.value("resumed_from_step", -1LL)});
-  attr_string(g, "note", "wall-clock values: the only bytes that differ between two runs of one manifest, seed and build");
+  attr_string(g, "note",
+              "wall-clock values: the only bytes that differ between two runs of one manifest, "
+              "seed and build");
 }
 
 void write_contents(hid_t file, const RunResult& r, const OutputMeta& meta) {
@@ -83,9 +85,12 @@ void write_contents(hid_t file, const RunResult& r, const OutputMeta& meta) {
     text(par, "resolved", meta.resolved.dump(2));
     text(par, "derived", derived_json(p, r.model.d).dump(2));
     for (auto it = meta.resolved.begin(); it != meta.resolved.end(); ++it) {
-      if (it.value().is_number()) attr_doubles(par, it.key(), {it.value().get<double>()});
-      else if (it.value().is_boolean()) attr_doubles(par, it.key(), {it.value().get<bool>() ? 1.0 : 0.0});
-      else if (it.value().is_string()) attr_string(par, it.key(), it.value().get<std::string>());
+      if (it.value().is_number())
+        attr_doubles(par, it.key(), {it.value().get<double>()});
+      else if (it.value().is_boolean())
+        attr_doubles(par, it.key(), {it.value().get<bool>() ? 1.0 : 0.0});
+      else if (it.value().is_string())
+        attr_string(par, it.key(), it.value().get<std::string>());
     }
   }
   {
@@ -94,8 +99,8 @@ void write_contents(hid_t file, const RunResult& r, const OutputMeta& meta) {
     text(prov, "json", untimed_prov.dump(2));
     timing_group(prov, meta.provenance, r.summary);
     for (auto it = untimed_prov.begin(); it != untimed_prov.end(); ++it)
-      attr_string(prov, it.key(), it.value().is_string() ? it.value().get<std::string>()
-                                                           : it.value().dump());
+      attr_string(prov, it.key(),
+                  it.value().is_string() ? it.value().get<std::string>() : it.value().dump());
   }
   {
     Handle particles = group(file, "particles");
@@ -107,7 +112,9 @@ void write_contents(hid_t file, const RunResult& r, const OutputMeta& meta) {
       attr_doubles(box, "edges", {p.box_x, p.box_y, p.box_z});
     }
     attr_doubles(peb, "radius", {p.radius});
-    doubles(peb, "radius", std::vector<double>(static_cast<size_t>(r.state.peb.n), p.radius));  // per pebble (XDMF)
+    doubles(
+        peb, "radius",
+        std::vector<double>(static_cast<size_t>(r.state.peb.n), p.radius));  // per pebble (XDMF)
     const hsize_t n = static_cast<hsize_t>(r.state.peb.n);
     frames(peb, "position", r.snapshots, r.snapshots.position, n, "m");
     frames(peb, "velocity", r.snapshots, r.snapshots.velocity, n, "m/s");
@@ -135,14 +142,16 @@ void write_contents(hid_t file, const RunResult& r, const OutputMeta& meta) {
     series(obs, "max_speed", w.t_end, w.max_speed, "m/s");
     series(obs, "drag_budget", w.t_end, w.drag_budget, "-");
     series(obs, "bed_fluid_stress", w.t_end, w.bed_fluid_stress, "-");
-    if (!w.fluid_u.empty() && !w.t_end.empty()) {  // the momentum balance's column at each window's end
+    if (!w.fluid_u.empty() &&
+        !w.t_end.empty()) {  // the momentum balance's column at each window's end
       Handle col = group(obs, "fluid_column");
       const hsize_t windows = w.t_end.size(), slices = w.fluid_u.size() / windows;
       doubles(col, "time", w.t_end);
       doubles(col, "u", w.fluid_u, {windows, slices});
       doubles(col, "stress", w.fluid_stress, {windows, slices + 1});
-      attr_string(col, "note", "u (m/s) at the slice centres (k + 0.5) slice, stress (Pa) at the faces k slice, "
-                               "k = 0..slices, at the end of each window (rows: time)");
+      attr_string(col, "note",
+                  "u (m/s) at the slice centres (k + 0.5) slice, stress (Pa) at the faces k slice, "
+                  "k = 0..slices, at the end of each window (rows: time)");
     }
     attr_doubles(obs, "window_s", {p.window});
     attr_string(obs, "note", "each value covers the window (time - window_s, time]");
@@ -163,23 +172,30 @@ void write_contents(hid_t file, const RunResult& r, const OutputMeta& meta) {
     doubles(prof, "v_pebble", vp);
     if (!pr.fluid_u.empty()) {  // the momentum balance's fluid column
       std::vector<double> u(pr.z.size()), drag(pr.z.size()), tau(pr.fluid_stress.size());
-      for (size_t k = 0; k < pr.z.size(); ++k) u[k] = pr.fluid_u[k] / ns, drag[k] = pr.fluid_drag[k] / ns;
+      for (size_t k = 0; k < pr.z.size(); ++k)
+        u[k] = pr.fluid_u[k] / ns, drag[k] = pr.fluid_drag[k] / ns;
       for (size_t k = 0; k < tau.size(); ++k) tau[k] = pr.fluid_stress[k] / ns;
       doubles(prof, "u_fluid", u);
       doubles(prof, "fluid_stress_at_faces", tau);
       doubles(prof, "fluid_drag", drag);
-      attr_string(prof, "fluid_note", "u_fluid (m/s) at slice centres; fluid_stress_at_faces (Pa) at z = k slice, k = 0..slices; "
-                                      "fluid_drag (N/m^3): the momentum the pebbles took from each slice");
+      attr_string(prof, "fluid_note",
+                  "u_fluid (m/s) at slice centres; fluid_stress_at_faces (Pa) at z = k slice, k = "
+                  "0..slices; "
+                  "fluid_drag (N/m^3): the momentum the pebbles took from each slice");
     }
     attr_doubles(prof, "samples", {static_cast<double>(pr.samples)});
-    attr_string(prof, "note", "time means after the transient; v_pebble is volume-weighted, NaN where no pebble");
+    attr_string(prof, "note",
+                "time means after the transient; v_pebble is volume-weighted, NaN where no pebble");
   }
   {
     Handle sum = group(file, "summary");
     json untimed = without_timing(r.summary);
-    untimed.erase("output_h5");  // the file's own name: a copy or a rename must not change its bytes
+    untimed.erase(
+        "output_h5");  // the file's own name: a copy or a rename must not change its bytes
     text(sum, "json", untimed.dump(2));
-    attr_string(sum, "note", "the run's summary without its wall-clock fields (those are in /provenance/timing) and its own file name");
+    attr_string(sum, "note",
+                "the run's summary without its wall-clock fields (those are in /provenance/timing) "
+                "and its own file name");
   }
 }
 
@@ -197,12 +213,14 @@ void write_run_h5(const std::string& path, const RunResult& r, const OutputMeta&
   } catch (const std::exception& e) {
     H5Fclose(file);
     std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write " + path + " (disk full or file-size limit?): " + e.what());
+    throw std::runtime_error("cannot write " + path +
+                             " (disk full or file-size limit?): " + e.what());
   }
   // the close writes the last metadata: a failure here is a failed write too
   if (H5Fclose(file) < 0) {
     std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write " + path + ": HDF5 could not close " + tmp + " (disk full?)");
+    throw std::runtime_error("cannot write " + path + ": HDF5 could not close " + tmp +
+                             " (disk full?)");
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     std::remove(tmp.c_str());

@@ -12,9 +12,9 @@
 namespace bedload {
 
 struct OutputMeta {
-  std::string manifest_text;        // the input file as given
-  nlohmann::json resolved;          // every key, defaults filled in
-  nlohmann::json provenance;        // version, git describe, host, seed, wall time...
+  std::string manifest_text;  // the input file as given
+  nlohmann::json resolved;    // every key, defaults filled in
+  nlohmann::json provenance;  // version, git describe, host, seed, wall time...
 };
 
 // Same manifest, seed and build give the same bytes except in the datasets

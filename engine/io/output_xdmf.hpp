@@ -1,9 +1,8 @@
 // An XDMF (2.0) description of a run's HDF5 file, for ParaView (File > Open,
-// "XDMF Reader"; its XDMF 3 readers skip hyperslabs): the snapshots as a temporal collection of point clouds
-// with radius, velocity and angular velocity, and the bedrock spheres as a
-// static point cloud with radius. The data stay in the HDF5 file; the XDMF
-// file only points into it (by the HDF5 file's name, relative to the XDMF's
-// folder, so the pair can be moved together).
+// "XDMF Reader"; its XDMF 3 readers skip hyperslabs): the snapshots as a temporal collection of
+// point clouds with radius, velocity and angular velocity, and the bedrock spheres as a static
+// point cloud with radius. The data stay in the HDF5 file; the XDMF file only points into it (by
+// the HDF5 file's name, relative to the XDMF's folder, so the pair can be moved together).
 #pragma once
 
 #include <string>

@@ -9,6 +9,7 @@
 namespace bedload {
 
 // PREFIX.series.dat: one line per window; PREFIX.profiles.dat: one line per slice.
-void write_series_text(const std::string& prefix, const RunResult& r, const std::string& provenance);
+void write_series_text(const std::string& prefix, const RunResult& r,
+                       const std::string& provenance);
 
 }  // namespace bedload

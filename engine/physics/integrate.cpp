@@ -30,10 +30,18 @@ void kick_drift_pass(const Model& m, State& s) {
   const double hm = h * m.inv_mass, hi = h * m.inv_inertia;
   const double reach_per_speed = kReachPerSpeed * dt;
   const int n = b.n;
-  double* __restrict x = b.x.data(); double* __restrict y = b.y.data(); double* __restrict z = b.z.data();
-  double* __restrict vx = b.vx.data(); double* __restrict vy = b.vy.data(); double* __restrict vz = b.vz.data();
-  double* __restrict px = b.px.data(); double* __restrict py = b.py.data(); double* __restrict pz = b.pz.data();
-  const double* __restrict fx = b.fx.data(); const double* __restrict fy = b.fy.data(); const double* __restrict fz = b.fz.data();
+  double* __restrict x = b.x.data();
+  double* __restrict y = b.y.data();
+  double* __restrict z = b.z.data();
+  double* __restrict vx = b.vx.data();
+  double* __restrict vy = b.vy.data();
+  double* __restrict vz = b.vz.data();
+  double* __restrict px = b.px.data();
+  double* __restrict py = b.py.data();
+  double* __restrict pz = b.pz.data();
+  const double* __restrict fx = b.fx.data();
+  const double* __restrict fy = b.fy.data();
+  const double* __restrict fz = b.fz.data();
   double* __restrict speed = b.speed.data();
   double* __restrict room = s.nl.near_room.data();
   const double band_lo = s.phi_band_lo, band_hi = s.phi_band_hi;
@@ -47,24 +55,38 @@ void kick_drift_pass(const Model& m, State& s) {
     const double ey = kEndPrevious ? vy[i] + dvy : vy[i];
     const double ez = kEndPrevious ? vz[i] + dvz : vz[i];
     const double ux = ex + dvx, uy = ey + dvy, uz = ez + dvz;
-    vx[i] = ux; vy[i] = uy; vz[i] = uz;
-    x[i] += dt * ux; y[i] += dt * uy; z[i] += dt * uz;
+    vx[i] = ux;
+    vy[i] = uy;
+    vz[i] = uz;
+    x[i] += dt * ux;
+    y[i] += dt * uy;
+    z[i] += dt * uz;
     const double qx = ux + dvx, qy = uy + dvy, qz = uz + dvz;
-    px[i] = qx; py[i] = qy; pz[i] = qz;
+    px[i] = qx;
+    py[i] = qy;
+    pz[i] = qz;
     const double sp = std::sqrt(qx * qx + qy * qy + qz * qz);
     speed[i] = sp;
     const double u2 = ux * ux + uy * uy + uz * uz;
     vmax2 = std::max(vmax2, u2);
     zpath += std::fabs(uz);
     const double zn = z[i];
-    zband += zn > band_lo && zn < band_hi ? std::fabs(uz) : 0.0;  // at the new height (set_mask_validity)
+    zband += zn > band_lo && zn < band_hi ? std::fabs(uz)
+                                          : 0.0;       // at the new height (set_mask_validity)
     const double left = room[i] - dt * std::sqrt(u2);  // less the path travelled this step
     room[i] = left;
-    room_min = std::min(room_min, left - reach_per_speed * sp);  // and the contact reach of its speed
+    room_min =
+        std::min(room_min, left - reach_per_speed * sp);  // and the contact reach of its speed
   }
-  double* __restrict wx = b.wx.data(); double* __restrict wy = b.wy.data(); double* __restrict wz = b.wz.data();
-  double* __restrict qx = b.pwx.data(); double* __restrict qy = b.pwy.data(); double* __restrict qz = b.pwz.data();
-  const double* __restrict tx = b.tx.data(); const double* __restrict ty = b.ty.data(); const double* __restrict tz = b.tz.data();
+  double* __restrict wx = b.wx.data();
+  double* __restrict wy = b.wy.data();
+  double* __restrict wz = b.wz.data();
+  double* __restrict qx = b.pwx.data();
+  double* __restrict qy = b.pwy.data();
+  double* __restrict qz = b.pwz.data();
+  const double* __restrict tx = b.tx.data();
+  const double* __restrict ty = b.ty.data();
+  const double* __restrict tz = b.tz.data();
 #pragma omp simd  // distinct arrays: no dependence between iterations
   for (int i = 0; i < n; ++i) {
     const double dwx = hi * tx[i], dwy = hi * ty[i], dwz = hi * tz[i];
@@ -72,8 +94,12 @@ void kick_drift_pass(const Model& m, State& s) {
     const double ey = kEndPrevious ? wy[i] + dwy : wy[i];
     const double ez = kEndPrevious ? wz[i] + dwz : wz[i];
     const double ux = ex + dwx, uy = ey + dwy, uz = ez + dwz;
-    wx[i] = ux; wy[i] = uy; wz[i] = uz;
-    qx[i] = ux + dwx; qy[i] = uy + dwy; qz[i] = uz + dwz;
+    wx[i] = ux;
+    wy[i] = uy;
+    wz[i] = uz;
+    qx[i] = ux + dwx;
+    qy[i] = uy + dwy;
+    qz[i] = uz + dwz;
   }
   const double drift = dt * std::sqrt(vmax2);
   s.nl.drift_bound += drift;
@@ -113,10 +139,11 @@ void weigh_bed_contacts(const Model& m, State& s) {
   const int n = b.n;
   const double limit = static_speed_limit_now(m.p, b);
   // the steps of impact_duration collision times, plus the step in which the contact ends
-  const long long span =
-      m.p.impact_duration > 0
-          ? static_cast<long long>(std::ceil(m.p.impact_duration * m.d.pebble_plane.duration / m.p.dt)) + 1
-          : -1;
+  const long long span = m.p.impact_duration > 0
+                             ? static_cast<long long>(std::ceil(
+                                   m.p.impact_duration * m.d.pebble_plane.duration / m.p.dt)) +
+                                   1
+                             : -1;
   for (int i = 0; i < n; ++i) {
     if (b.on_bed[i]) {
       if (!b.was_on_bed[i]) {
@@ -134,7 +161,8 @@ void weigh_bed_contacts(const Model& m, State& s) {
 // The step's sums that need v(t + dt) and the contact flags; then the clock.
 void close_step(const Model& m, State& s, double sum_vx) {
   Pebbles& b = s.peb;
-  if (m.p.impact_energy == ImpactEnergy::MobileImpacts) weigh_bed_contacts(m, s);  // before the roll-over
+  if (m.p.impact_energy == ImpactEnergy::MobileImpacts)
+    weigh_bed_contacts(m, s);  // before the roll-over
   long long impacts = 0;
   std::uint8_t* __restrict on = b.on_bed.data();
   std::uint8_t* __restrict was = b.was_on_bed.data();
@@ -149,21 +177,32 @@ void close_step(const Model& m, State& s, double sum_vx) {
   s.time = s.step * m.p.dt;
 }
 
-
 }  // namespace
 
 void final_kick(const Model& m, State& s) {
   Pebbles& b = s.peb;
   const double h = 0.5 * m.p.dt, hm = h * m.inv_mass, hi = h * m.inv_inertia;
   const int n = b.n;
-  double* __restrict vx = b.vx.data(); double* __restrict vy = b.vy.data(); double* __restrict vz = b.vz.data();
-  double* __restrict wx = b.wx.data(); double* __restrict wy = b.wy.data(); double* __restrict wz = b.wz.data();
-  const double* __restrict fx = b.fx.data(); const double* __restrict fy = b.fy.data(); const double* __restrict fz = b.fz.data();
-  const double* __restrict tx = b.tx.data(); const double* __restrict ty = b.ty.data(); const double* __restrict tz = b.tz.data();
+  double* __restrict vx = b.vx.data();
+  double* __restrict vy = b.vy.data();
+  double* __restrict vz = b.vz.data();
+  double* __restrict wx = b.wx.data();
+  double* __restrict wy = b.wy.data();
+  double* __restrict wz = b.wz.data();
+  const double* __restrict fx = b.fx.data();
+  const double* __restrict fy = b.fy.data();
+  const double* __restrict fz = b.fz.data();
+  const double* __restrict tx = b.tx.data();
+  const double* __restrict ty = b.ty.data();
+  const double* __restrict tz = b.tz.data();
 #pragma omp simd  // distinct arrays: no dependence between iterations
   for (int i = 0; i < n; ++i) {
-    vx[i] += hm * fx[i]; vy[i] += hm * fy[i]; vz[i] += hm * fz[i];
-    wx[i] += hi * tx[i]; wy[i] += hi * ty[i]; wz[i] += hi * tz[i];
+    vx[i] += hm * fx[i];
+    vy[i] += hm * fy[i];
+    vz[i] += hm * fz[i];
+    wx[i] += hi * tx[i];
+    wy[i] += hi * ty[i];
+    wz[i] += hi * tz[i];
   }
   close_step(m, s, momentum_sum(n, [&](int i) { return vx[i]; }));
 }

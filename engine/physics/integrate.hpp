@@ -11,7 +11,8 @@ namespace bedload {
 double static_speed_limit_now(const Params& p, const Pebbles& b);
 
 void kick_drift(const Model& m, State& s);  // x(t + dt), the half-step and the predicted velocities
-void final_kick(const Model& m, State& s);  // also accumulates the step's momentum, advances the clock
+void final_kick(const Model& m,
+                State& s);  // also accumulates the step's momentum, advances the clock
 // final_kick of one step and kick_drift of the next in one pass (the same bits)
 void kick_across_steps(const Model& m, State& s);
 

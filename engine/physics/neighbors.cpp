@@ -66,8 +66,14 @@ void build_neighbors(const Params& p, State& s) {
     zmin = std::min(zmin, b.z[i]);
     zmax = std::max(zmax, b.z[i]);
   }
-  nl.pi.clear(); nl.pj.clear(); nl.psx.clear(); nl.psy.clear();
-  nl.bi.clear(); nl.bk.clear(); nl.bsx.clear(); nl.bsy.clear();
+  nl.pi.clear();
+  nl.pj.clear();
+  nl.psx.clear();
+  nl.psy.clear();
+  nl.bi.clear();
+  nl.bk.clear();
+  nl.bsx.clear();
+  nl.bsy.clear();
   nl.drift_bound = 0;
   ++nl.builds;
   if (b.n == 0) {
@@ -120,8 +126,10 @@ void build_neighbors(const Params& p, State& s) {
             dy += sy;
             const double dz = b.z[j] - b.z[i];
             if (dx * dx + dy * dy + dz * dz < cut2) {
-              nl.pi.push_back(i); nl.pj.push_back(j);
-              nl.psx.push_back(sx); nl.psy.push_back(sy);
+              nl.pi.push_back(i);
+              nl.pj.push_back(j);
+              nl.psx.push_back(sx);
+              nl.psy.push_back(sy);
             }
           }
         }
@@ -146,8 +154,10 @@ void build_neighbors(const Params& p, State& s) {
           dy += sy;
           const double dz = s.bed.z[k] - b.z[i];
           if (dx * dx + dy * dy + dz * dz < cut2) {
-            nl.bi.push_back(i); nl.bk.push_back(k);
-            nl.bsx.push_back(sx); nl.bsy.push_back(sy);
+            nl.bi.push_back(i);
+            nl.bk.push_back(k);
+            nl.bsx.push_back(sx);
+            nl.bsy.push_back(sy);
           }
         }
       }
@@ -175,7 +185,7 @@ void build_near_lists(const Params& p, State& s) {
     const double a = floor + per_speed * b.speed[i];
     const double capped = a < cap ? a : cap;
     const double now = kReachPerSpeed * p.dt * b.speed[i];  // at least this step's reach
-    nl.near_room[i] = now > capped ? now : capped;         // an infinite speed keeps every pair
+    nl.near_room[i] = now > capped ? now : capped;          // an infinite speed keeps every pair
     room_min = std::min(room_min, nl.near_room[i]);
   }
   nl.near_room_min = room_min;  // unused without a near skin (near_lists_stale)
@@ -186,12 +196,17 @@ void build_near_lists(const Params& p, State& s) {
   const double* room = nl.near_room.data();
   // the entries q of a list (pebble own[q], partner other[q] at (px, py, pz)[other[q]] + shift,
   // with allowance other_room(other[q])) within reach, copied in order
-  auto draw = [&](const std::vector<int>& own, const std::vector<int>& other, const std::vector<double>& sx,
-                  const std::vector<double>& sy, const std::vector<double>& px, const std::vector<double>& py,
-                  const std::vector<double>& pz, const double* other_room, std::vector<int>& out_own,
-                  std::vector<int>& out_other, std::vector<double>& out_sx, std::vector<double>& out_sy) {
+  auto draw = [&](const std::vector<int>& own, const std::vector<int>& other,
+                  const std::vector<double>& sx, const std::vector<double>& sy,
+                  const std::vector<double>& px, const std::vector<double>& py,
+                  const std::vector<double>& pz, const double* other_room,
+                  std::vector<int>& out_own, std::vector<int>& out_other,
+                  std::vector<double>& out_sx, std::vector<double>& out_sy) {
     const int count = static_cast<int>(own.size());
-    out_own.resize(count); out_other.resize(count); out_sx.resize(count); out_sy.resize(count);
+    out_own.resize(count);
+    out_other.resize(count);
+    out_sx.resize(count);
+    out_sy.resize(count);
     int n = 0, q = 0;
 #ifdef BEDLOAD_AVX512
     // eight entries at a time, lane by lane the loop below, the kept ones
@@ -204,19 +219,26 @@ void build_near_lists(const Params& p, State& s) {
         const int* tj = other.data() + q;
         __m512d mine[4];  // x, y, z, room of the own pebbles
         load8_increasing<16>(mine_of, ti, b.n, mine);
-        const __m512d dx = _mm512_add_pd(_mm512_sub_pd(load8(px.data(), tj), mine[0]), _mm512_loadu_pd(sx.data() + q));
-        const __m512d dy = _mm512_add_pd(_mm512_sub_pd(load8(py.data(), tj), mine[1]), _mm512_loadu_pd(sy.data() + q));
+        const __m512d dx = _mm512_add_pd(_mm512_sub_pd(load8(px.data(), tj), mine[0]),
+                                         _mm512_loadu_pd(sx.data() + q));
+        const __m512d dy = _mm512_add_pd(_mm512_sub_pd(load8(py.data(), tj), mine[1]),
+                                         _mm512_loadu_pd(sy.data() + q));
         const __m512d dz = _mm512_sub_pd(load8(pz.data(), tj), mine[2]);
         const __m512d theirs = other_room ? load8(other_room, tj) : _mm512_setzero_pd();
         const __m512d d = _mm512_add_pd(_mm512_add_pd(reach8, mine[3]), theirs);
-        const __m512d d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+        const __m512d d2 = _mm512_add_pd(
+            _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
         const __mmask8 in = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(d, d), _CMP_LT_OQ);
         const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ti));
         const __m256i vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(tj));
-        _mm256_storeu_si256(reinterpret_cast<__m256i*>(out_own.data() + n), _mm256_maskz_compress_epi32(in, vi));
-        _mm256_storeu_si256(reinterpret_cast<__m256i*>(out_other.data() + n), _mm256_maskz_compress_epi32(in, vj));
-        _mm512_storeu_pd(out_sx.data() + n, _mm512_maskz_compress_pd(in, _mm512_loadu_pd(sx.data() + q)));
-        _mm512_storeu_pd(out_sy.data() + n, _mm512_maskz_compress_pd(in, _mm512_loadu_pd(sy.data() + q)));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(out_own.data() + n),
+                            _mm256_maskz_compress_epi32(in, vi));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(out_other.data() + n),
+                            _mm256_maskz_compress_epi32(in, vj));
+        _mm512_storeu_pd(out_sx.data() + n,
+                         _mm512_maskz_compress_pd(in, _mm512_loadu_pd(sx.data() + q)));
+        _mm512_storeu_pd(out_sy.data() + n,
+                         _mm512_maskz_compress_pd(in, _mm512_loadu_pd(sy.data() + q)));
         n += __builtin_popcount(in);
       }
     }
@@ -225,14 +247,21 @@ void build_near_lists(const Params& p, State& s) {
       const int i = own[q], j = other[q];
       const double dx = px[j] - b.x[i] + sx[q], dy = py[j] - b.y[i] + sy[q], dz = pz[j] - b.z[i];
       const double d = reach + room[i] + (other_room ? other_room[j] : 0.0);
-      out_own[n] = i; out_other[n] = j; out_sx[n] = sx[q]; out_sy[n] = sy[q];
+      out_own[n] = i;
+      out_other[n] = j;
+      out_sx[n] = sx[q];
+      out_sy[n] = sy[q];
       n += all || dx * dx + dy * dy + dz * dz < d * d;
     }
-    out_own.resize(n); out_other.resize(n); out_sx.resize(n); out_sy.resize(n);
+    out_own.resize(n);
+    out_other.resize(n);
+    out_sx.resize(n);
+    out_sy.resize(n);
   };
-  draw(nl.pi, nl.pj, nl.psx, nl.psy, b.x, b.y, b.z, room, nl.near_pi, nl.near_pj, nl.near_psx, nl.near_psy);
-  draw(nl.bi, nl.bk, nl.bsx, nl.bsy, s.bed.x, s.bed.y, s.bed.z, nullptr, nl.near_bi, nl.near_bk, nl.near_bsx,
-       nl.near_bsy);
+  draw(nl.pi, nl.pj, nl.psx, nl.psy, b.x, b.y, b.z, room, nl.near_pi, nl.near_pj, nl.near_psx,
+       nl.near_psy);
+  draw(nl.bi, nl.bk, nl.bsx, nl.bsy, s.bed.x, s.bed.y, s.bed.z, nullptr, nl.near_bi, nl.near_bk,
+       nl.near_bsx, nl.near_bsy);
   const double plane_reach = p.radius + kReachFloor * s.grid.margin + slack;
   nl.near_plane.resize(b.n);
   int n = 0;

@@ -20,7 +20,8 @@ inline __m512d load8(const double* a, const int* k) {
   const __m128d p3 = _mm_loadh_pd(_mm_load_sd(a + k[6]), a + k[7]);
   const __m256d lo = _mm256_insertf128_pd(_mm256_zextpd128_pd256(p0), p1, 1);
   const __m256d hi = _mm256_insertf128_pd(_mm256_zextpd128_pd256(p2), p3, 1);
-  return _mm512_maskz_insertf64x4(0xFF, _mm512_castpd256_pd512(lo), hi, 1);  // maskz: GCC 12 warns on the plain form
+  return _mm512_maskz_insertf64x4(0xFF, _mm512_castpd256_pd512(lo), hi,
+                                  1);  // maskz: GCC 12 warns on the plain form
 }
 
 // a[k[0]], ..., a[k[7]] for each array a. When the eight k lie within
@@ -28,21 +29,26 @@ inline __m512d load8(const double* a, const int* k) {
 // permutes (the same values); otherwise as load8. Pays where the k increase
 // slowly: a list's own pebbles i.
 template <int kWindow, int kArrays>
-inline void load8_increasing(const double* const (&a)[kArrays], const int* k, int n, __m512d (&out)[kArrays]) {
+inline void load8_increasing(const double* const (&a)[kArrays], const int* k, int n,
+                             __m512d (&out)[kArrays]) {
   static_assert(kWindow == 16 || kWindow == 32);
   const int k0 = k[0];
-  const __m256i offset = _mm256_sub_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(k)), _mm256_set1_epi32(k0));
+  const __m256i offset = _mm256_sub_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(k)),
+                                          _mm256_set1_epi32(k0));
   // unsigned: an index below k[0] is out of the window too
   if (_mm256_cmplt_epu32_mask(offset, _mm256_set1_epi32(kWindow)) == 0xFF && k0 + kWindow <= n) {
     const __m512i lane = _mm512_maskz_cvtepi32_epi64(0xFF, offset);
     if constexpr (kWindow == 16) {
       for (int q = 0; q < kArrays; ++q)
-        out[q] = _mm512_permutex2var_pd(_mm512_loadu_pd(a[q] + k0), lane, _mm512_loadu_pd(a[q] + k0 + 8));
+        out[q] = _mm512_permutex2var_pd(_mm512_loadu_pd(a[q] + k0), lane,
+                                        _mm512_loadu_pd(a[q] + k0 + 8));
     } else {
       const __mmask8 upper = _mm512_test_epi64_mask(lane, _mm512_set1_epi64(16));
       for (int q = 0; q < kArrays; ++q) {
-        const __m512d lo = _mm512_permutex2var_pd(_mm512_loadu_pd(a[q] + k0), lane, _mm512_loadu_pd(a[q] + k0 + 8));
-        const __m512d hi = _mm512_permutex2var_pd(_mm512_loadu_pd(a[q] + k0 + 16), lane, _mm512_loadu_pd(a[q] + k0 + 24));
+        const __m512d lo = _mm512_permutex2var_pd(_mm512_loadu_pd(a[q] + k0), lane,
+                                                  _mm512_loadu_pd(a[q] + k0 + 8));
+        const __m512d hi = _mm512_permutex2var_pd(_mm512_loadu_pd(a[q] + k0 + 16), lane,
+                                                  _mm512_loadu_pd(a[q] + k0 + 24));
         out[q] = _mm512_mask_blend_pd(upper, lo, hi);
       }
     }

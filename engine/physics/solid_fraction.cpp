@@ -1,11 +1,12 @@
 // The solid fraction of slices and the flow it leaves (Sect. 2.3).
+#include "physics/solid_fraction.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 
 #include "physics/neighbors.hpp"
 #include "physics/simd.hpp"
-#include "physics/solid_fraction.hpp"
 
 namespace bedload {
 
@@ -78,7 +79,8 @@ void solid_fraction_by_moments(const Model& m, State& s) {
       if (j < j_lo || j > j_hi) continue;
       const double D = d * h;
       // V(D - u) = (3r D^2 - D^3) + (3 D^2 - 6 r D) u + (3r - 3D) u^2 + u^3
-      cum += (3 * r - D) * D * D * mom(0, j) + (3 * D - 6 * r) * D * mom(1, j) + 3 * (r - D) * mom(2, j) + mom(3, j);
+      cum += (3 * r - D) * D * D * mom(0, j) + (3 * D - 6 * r) * D * mom(1, j) +
+             3 * (r - D) * mom(2, j) + mom(3, j);
     }
     if (k > k_first) phi[k - 1] += (cum - prev) * scale;
     prev = cum;
@@ -109,11 +111,12 @@ void solid_fraction_by_sweep(const Model& m, State& s) {
     const int k0 = kb > 0 ? static_cast<int>(kb) : 0;  // truncation is floor here
     const double k_top = (bottom + 2 * r) * inv_h;
     const int k1 = static_cast<int>(std::min(ns - 1.0, k_top));
-    // volume below height t above the bottom, in units of pi/3: t^2 (3r - t) for caps, 2 r^2 t for a column
+    // volume below height t above the bottom, in units of pi/3: t^2 (3r - t) for caps, 2 r^2 t for
+    // a column
     auto below_t = [r](double t) { return kColumn ? 2 * r * r * t : t * t * (3 * r - t); };
     double below = bottom >= 0 ? 0.0
-                   : kColumn ? below_t(-bottom)
-                             : sphere_volume_below(0.0, b.z[i], r) / 1.0471975511965976;
+                   : kColumn   ? below_t(-bottom)
+                               : sphere_volume_below(0.0, b.z[i], r) / 1.0471975511965976;
     double t = (k0 + 1) * h - bottom;  // height above the bottom of the next boundary
     for (int k = k0; k < k1; ++k, t += h) {
       const double next = below_t(t);  // inner boundary: 0 < t < 2r
@@ -149,8 +152,9 @@ void set_mask_validity(const Model& m, State& s) {
   const double r = m.p.radius, h = m.d.slice, pad = h;
   const int ns = static_cast<int>(s.phi.size());
   s.phi_drift = s.phi_path = s.phi_band_path = 0;
-  s.phi_valid_drift = s.phi_valid_path = s.phi_valid_band_path = 0;  // update every step unless set below
-  s.phi_band_lo = 1, s.phi_band_hi = 0;  // no band
+  s.phi_valid_drift = s.phi_valid_path = s.phi_valid_band_path =
+      0;                                        // update every step unless set below
+  s.phi_band_lo = 1, s.phi_band_hi = 0;         // no band
   std::vector<int>& count = s.phi_reach_count;  // difference array, then counts
   count.assign(ns + 1, 0);
   for (int i = 0; i < b.n; ++i) {
@@ -227,9 +231,13 @@ void compute_solid_fraction(const Model& m, State& s) {
     // the top of the highest slice that does not flow, less the depth
     int top = -1;
     for (int k = ns - 1; k >= 0; --k)
-      if (!s.flowing[k]) { top = k; break; }
+      if (!s.flowing[k]) {
+        top = k;
+        break;
+      }
     const double zd = std::max(0.0, (top + 1) * m.d.slice - m.p.log_origin_depth * m.p.radius);
-    if (top < 0 ? s.flow.origin != 0.0 : zd != s.flow.origin) s.flow.set_origin(top < 0 ? 0.0 : zd, s.flowing);
+    if (top < 0 ? s.flow.origin != 0.0 : zd != s.flow.origin)
+      s.flow.set_origin(top < 0 ? 0.0 : zd, s.flowing);
   }
   set_mask_validity(m, s);
   ++s.phi_updates;
@@ -238,8 +246,8 @@ void compute_solid_fraction(const Model& m, State& s) {
 void update_solid_fraction(const Model& m, State& s) {
   // no mask can have flipped (set_mask_validity)
   const double pad = m.d.slice;
-  if (s.phi_drift < s.phi_valid_drift ||
-      (s.phi_drift <= pad && s.phi_path < s.phi_valid_path && s.phi_band_path < s.phi_valid_band_path))
+  if (s.phi_drift < s.phi_valid_drift || (s.phi_drift <= pad && s.phi_path < s.phi_valid_path &&
+                                          s.phi_band_path < s.phi_valid_band_path))
     return;
   compute_solid_fraction(m, s);
 }

@@ -33,8 +33,9 @@ Model make_model(const Params& p) {
   m.edge_margin = p.edge_correction ? edge_margin(p.dt) : 0.0;
   m.approach = {kReachPerSpeed * edge, kReachFloor * m.edge_margin};
   const double span = 2.0 / p.slice_over_radius;  // slices per diameter
-  m.slices_per_diameter =
-      std::fabs(span - std::round(span)) < 1e-9 && p.solid_fraction_moments ? static_cast<int>(std::round(span)) : 0;
+  m.slices_per_diameter = std::fabs(span - std::round(span)) < 1e-9 && p.solid_fraction_moments
+                              ? static_cast<int>(std::round(span))
+                              : 0;
   m.drag = {6 * kPi * p.viscosity * p.radius, 0.2 * p.density_fluid * kPi * p.radius * p.radius};
   m.rot_drag = 8 * kPi * p.viscosity * p.radius * p.radius * p.radius;
   m.inv_mass = 1.0 / m.d.mass;
@@ -61,9 +62,14 @@ void prepare_state(const Model& m, State& s) {
   // forces at t = 0 use predicted = current velocities; the near lists size
   // each pebble's allowance from its speed
   Pebbles& b = s.peb;
-  b.px = b.vx; b.py = b.vy; b.pz = b.vz;
-  b.pwx = b.wx; b.pwy = b.wy; b.pwz = b.wz;
-  for (int i = 0; i < b.n; ++i) b.speed[i] = std::sqrt(b.px[i] * b.px[i] + b.py[i] * b.py[i] + b.pz[i] * b.pz[i]);
+  b.px = b.vx;
+  b.py = b.vy;
+  b.pz = b.vz;
+  b.pwx = b.wx;
+  b.pwy = b.wy;
+  b.pwz = b.wz;
+  for (int i = 0; i < b.n; ++i)
+    b.speed[i] = std::sqrt(b.px[i] * b.px[i] + b.py[i] * b.py[i] + b.pz[i] * b.pz[i]);
   build_neighbors(p, s);
   p.fluid_model->prepare(m, s);
   body_forces(m, s);
@@ -86,7 +92,8 @@ void prepare_state(const Model& m, State& s) {
 
 void apply_shields_now(const Model& m, State& s) {
   const Params& p = m.p;
-  const double u_star = u_star_of(shields_at(p, s.time), p.density_fluid, p.density_solid, p.gravity, p.radius);
+  const double u_star =
+      u_star_of(shields_at(p, s.time), p.density_fluid, p.density_solid, p.gravity, p.radius);
   if (u_star == s.flow.u_star) return;
   s.flow.u_star = u_star;
   p.fluid_model->shear_velocity_changed(m, s);

@@ -1,11 +1,11 @@
 // Observable accumulation and the blocking analysis (see observables.hpp).
 #include "run/observables.hpp"
 
-#include "physics/fluid_models/fluid_model.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "physics/fluid_models/fluid_model.hpp"
 
 namespace bedload {
 
@@ -78,7 +78,8 @@ double static_cover(const Model& m, const State& s, Recorder& r, double* max_spe
   for (int i = 0; i < b.n; ++i) {
     const double v2 = b.vx[i] * b.vx[i] + b.vy[i] * b.vy[i] + b.vz[i] * b.vz[i];
     if (!(v2 < thr2)) continue;
-    const double x = b.x[i] - lx * std::floor(b.x[i] / lx), y = b.y[i] - ly * std::floor(b.y[i] / ly);
+    const double x = b.x[i] - lx * std::floor(b.x[i] / lx),
+                 y = b.y[i] - ly * std::floor(b.y[i] / ly);
     const int cx = std::min(r.cover_nx - 1, static_cast<int>(x / lx * r.cover_nx));
     const int cy = std::min(r.cover_ny - 1, static_cast<int>(y / ly * r.cover_ny));
     unsigned char& c = r.covered[cx * r.cover_ny + cy];
@@ -108,7 +109,8 @@ static void sample_profiles(const Model& m, const State& s, Profiles& p) {
   if (!p.fluid_u.empty()) {
     const FluidColumn& c = s.column;
     for (int k = 0; k < ns; ++k) p.fluid_u[k] += c.u[k], p.fluid_drag[k] += c.drag[k];
-    for (size_t k = 0; k < p.fluid_stress.size() && k < c.stress.size(); ++k) p.fluid_stress[k] += c.stress[k];
+    for (size_t k = 0; k < p.fluid_stress.size() && k < c.stress.size(); ++k)
+      p.fluid_stress[k] += c.stress[k];
   }
   ++p.samples;
 }
@@ -151,14 +153,17 @@ void record(const Model& m, State& s, Recorder& r) {
     w.kinetic.push_back(r.samples_in_window ? r.kinetic_sum / ns : kinetic_energy(m, s));
     w.max_overlap.push_back(a.max_overlap);
     w.max_speed.push_back(r.max_speed);
-    w.drag_budget.push_back(tau_top > 0 ? a.drag_impulse * per / tau_top : std::numeric_limits<double>::quiet_NaN());
-    w.bed_fluid_stress.push_back(m.p.fluid_model->keeps_column() && r.samples_in_window && tau_top > 0
+    w.drag_budget.push_back(tau_top > 0 ? a.drag_impulse * per / tau_top
+                                        : std::numeric_limits<double>::quiet_NaN());
+    w.bed_fluid_stress.push_back(m.p.fluid_model->keeps_column() && r.samples_in_window &&
+                                         tau_top > 0
                                      ? r.bed_stress_sum / ns / tau_top
                                      : std::numeric_limits<double>::quiet_NaN());
     if (m.p.fluid_model->keeps_column()) {
       w.fluid_u.insert(w.fluid_u.end(), s.column.u.begin(), s.column.u.end());
       std::vector<double> tau = s.column.stress;
-      tau.resize(s.column.u.size() + 1, std::numeric_limits<double>::quiet_NaN());  // (before the first solve)
+      tau.resize(s.column.u.size() + 1,
+                 std::numeric_limits<double>::quiet_NaN());  // (before the first solve)
       w.fluid_stress.insert(w.fluid_stress.end(), tau.begin(), tau.end());
     }
     a = Accumulators{};
@@ -243,8 +248,9 @@ size_t mser_truncation(const std::vector<double>& x, size_t d_min) {
 
 void drop_last_window(WindowSeries& w) {
   const size_t windows = w.t_end.size();
-  for (auto* v : {&w.t_end, &w.q_s, &w.phi_e, &w.bed_friction, &w.pair_dissipation, &w.impacts,
-                  &w.cover, &w.kinetic, &w.max_overlap, &w.max_speed, &w.drag_budget, &w.bed_fluid_stress})
+  for (auto* v :
+       {&w.t_end, &w.q_s, &w.phi_e, &w.bed_friction, &w.pair_dissipation, &w.impacts, &w.cover,
+        &w.kinetic, &w.max_overlap, &w.max_speed, &w.drag_budget, &w.bed_fluid_stress})
     if (!v->empty()) v->pop_back();
   // the fluid column's rows of the last window
   for (auto* v : {&w.fluid_u, &w.fluid_stress})

@@ -16,19 +16,20 @@
 namespace bedload {
 
 struct WindowSeries {
-  std::vector<double> t_end;         // s, end of window
-  std::vector<double> q_s;           // kg/(m s), Eq. 17
-  std::vector<double> phi_e;         // W/m^2, Eqs. 19-20 (normal damping on the bedrock)
-  std::vector<double> bed_friction;  // W/m^2, tangential work on the bedrock (reported apart)
+  std::vector<double> t_end;             // s, end of window
+  std::vector<double> q_s;               // kg/(m s), Eq. 17
+  std::vector<double> phi_e;             // W/m^2, Eqs. 19-20 (normal damping on the bedrock)
+  std::vector<double> bed_friction;      // W/m^2, tangential work on the bedrock (reported apart)
   std::vector<double> pair_dissipation;  // W/m^2, pebble-pebble normal + tangential
-  std::vector<double> impacts;       // bedrock contacts begun in the window, 1/(m^2 s)
-  std::vector<double> cover;         // -, Eq. 18, mean over the window's samples
-  std::vector<double> kinetic;       // J, translational + rotational, window mean
-  std::vector<double> max_overlap;   // m, largest overlap in the window
-  std::vector<double> max_speed;     // m/s, largest pebble speed in the window's samples
+  std::vector<double> impacts;           // bedrock contacts begun in the window, 1/(m^2 s)
+  std::vector<double> cover;             // -, Eq. 18, mean over the window's samples
+  std::vector<double> kinetic;           // J, translational + rotational, window mean
+  std::vector<double> max_overlap;       // m, largest overlap in the window
+  std::vector<double> max_speed;         // m/s, largest pebble speed in the window's samples
   // the momentum budget: the x drag the pebbles received over rho U*^2 W L (any feedback)
-  std::vector<double> drag_budget;   // -
-  // momentum_balance: the fluid stress on the bedrock (z = 0) over rho U*^2, window mean of the samples (else NaN)
+  std::vector<double> drag_budget;  // -
+  // momentum_balance: the fluid stress on the bedrock (z = 0) over rho U*^2, window mean of the
+  // samples (else NaN)
   std::vector<double> bed_fluid_stress;  // -
   // momentum_balance: the fluid column at each window's end, (windows x slices) and
   // (windows x (slices + 1)), flattened; empty under other feedbacks
@@ -37,12 +38,12 @@ struct WindowSeries {
 };
 
 struct Profiles {
-  std::vector<double> z;            // (slices) slice centre, m
-  std::vector<double> phi_mobile;   // (slices) time mean, pebbles
-  std::vector<double> phi_fixed;    // (slices) roughness spheres (static)
-  std::vector<double> v_fluid;      // (slices) time mean V_f at the slice centre, m/s
-  std::vector<double> v_pebble;     // (slices) volume-weighted mean pebble v_x, m/s (NaN: none)
-  std::vector<double> volume_sum;   // (slices) accumulated pebble volume (weights), m^3
+  std::vector<double> z;              // (slices) slice centre, m
+  std::vector<double> phi_mobile;     // (slices) time mean, pebbles
+  std::vector<double> phi_fixed;      // (slices) roughness spheres (static)
+  std::vector<double> v_fluid;        // (slices) time mean V_f at the slice centre, m/s
+  std::vector<double> v_pebble;       // (slices) volume-weighted mean pebble v_x, m/s (NaN: none)
+  std::vector<double> volume_sum;     // (slices) accumulated pebble volume (weights), m^3
   std::vector<double> vx_volume_sum;  // (slices) accumulated v_x * volume
   // momentum_balance (summed over samples; empty otherwise): the fluid column
   std::vector<double> fluid_u;       // (slices) m/s, fluid speed at the slice centres
@@ -55,8 +56,8 @@ struct Profiles {
 struct Mean {
   double value = 0;
   double stderr_ = 0;
-  long n = 0;          // windows used
-  long block = 0;      // block size (windows) at which the error was read
+  long n = 0;            // windows used
+  long block = 0;        // block size (windows) at which the error was read
   bool plateau = false;  // the blocking estimate reached a plateau (else: a lower bound)
 };
 

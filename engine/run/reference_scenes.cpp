@@ -56,8 +56,9 @@ void mix_bits(std::uint64_t& h, double x) {
 
 std::uint64_t state_fingerprint(const State& s) {
   std::uint64_t h = 1469598103934665603ull;
-  for (auto* v : {&s.peb.x, &s.peb.y, &s.peb.z, &s.peb.vx, &s.peb.vy, &s.peb.vz, &s.peb.wx,
-                  &s.peb.wy, &s.peb.wz, &s.column.u})  // (the fluid column is empty under the two-region rule)
+  for (auto* v :
+       {&s.peb.x, &s.peb.y, &s.peb.z, &s.peb.vx, &s.peb.vy, &s.peb.vz, &s.peb.wx, &s.peb.wy,
+        &s.peb.wz, &s.column.u})  // (the fluid column is empty under the two-region rule)
     for (double x : *v) mix_bits(h, x);
   return h;
 }
@@ -79,7 +80,8 @@ std::string fingerprints_now(const std::vector<std::string>& overrides) {
     check_consistency(p, derive(p), origin);
     const RunResult r = run_simulation(p, {});
     out << scene.name << " " << std::hex << state_fingerprint(r.state) << std::dec << "\n";
-    out << scene.name << ".summary " << std::hex << summary_fingerprint(r.summary) << std::dec << "\n";
+    out << scene.name << ".summary " << std::hex << summary_fingerprint(r.summary) << std::dec
+        << "\n";
   }
   return out.str();
 }

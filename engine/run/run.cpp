@@ -21,15 +21,21 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 json mean_json(const Mean& m) {
-  return {{"mean", m.value},   {"stderr", m.stderr_},       {"windows", m.n},
-          {"block_windows", m.block}, {"error_converged", m.plateau}};
+  return {{"mean", m.value},
+          {"stderr", m.stderr_},
+          {"windows", m.n},
+          {"block_windows", m.block},
+          {"error_converged", m.plateau}};
 }
 
 std::string format_duration(double s) {
   char buf[32];
-  if (s < 120) std::snprintf(buf, sizeof buf, "%.0f s", s);
-  else if (s < 7200) std::snprintf(buf, sizeof buf, "%.1f min", s / 60);
-  else std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
+  if (s < 120)
+    std::snprintf(buf, sizeof buf, "%.0f s", s);
+  else if (s < 7200)
+    std::snprintf(buf, sizeof buf, "%.1f min", s / 60);
+  else
+    std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
   return buf;
 }
 }  // namespace
@@ -37,7 +43,8 @@ std::string format_duration(double s) {
 void check_finite(const State& s) {
   const Pebbles& b = s.peb;
   for (int i = 0; i < b.n; ++i) {
-    const double v[] = {b.x[i], b.y[i], b.z[i], b.vx[i], b.vy[i], b.vz[i], b.wx[i], b.wy[i], b.wz[i]};
+    const double v[] = {b.x[i],  b.y[i],  b.z[i],  b.vx[i], b.vy[i],
+                        b.vz[i], b.wx[i], b.wy[i], b.wz[i]};
     for (double x : v)
       if (!std::isfinite(x)) {
         std::ostringstream m;
@@ -51,19 +58,27 @@ void check_finite(const State& s) {
 // The reading of the paper's model a run used, in one line (doc/model.md).
 std::string reading_text(const Params& p) {
   char b[512];
-  std::snprintf(b, sizeof b,
-                "damping %s (e %.3g); friction mu %.3g, G %.4g kg/s; phi %s, phi_b %.3g, slices R/%.3g; "
-                "log law from %s%s; Phi_E %s%s; cover: < %.3g x fastest or < %.3g m/s",
-                damping_mode_name(p.damping_mode), p.restitution, p.friction, p.tangential_damping,
-                phi_shape_name(p.phi_shape), p.phi_b, 1.0 / p.slice_over_radius, log_origin_name(p.log_origin),
-                p.log_origin == LogOrigin::BedSurface ? (" - " + std::to_string(p.log_origin_depth) + " R").c_str() : "",
-                impact_energy_name(p.impact_energy),
-                p.impact_energy == ImpactEnergy::MobileImpacts
-                    ? (p.impact_duration > 0 ? (" over " + std::to_string(p.impact_duration) + " T_coll").c_str() : " (whole contacts)")
-                    : "",
-                p.cover_threshold, p.cover_speed_floor);
+  std::snprintf(
+      b, sizeof b,
+      "damping %s (e %.3g); friction mu %.3g, G %.4g kg/s; phi %s, phi_b %.3g, slices R/%.3g; "
+      "log law from %s%s; Phi_E %s%s; cover: < %.3g x fastest or < %.3g m/s",
+      damping_mode_name(p.damping_mode), p.restitution, p.friction, p.tangential_damping,
+      phi_shape_name(p.phi_shape), p.phi_b, 1.0 / p.slice_over_radius,
+      log_origin_name(p.log_origin),
+      p.log_origin == LogOrigin::BedSurface
+          ? (" - " + std::to_string(p.log_origin_depth) + " R").c_str()
+          : "",
+      impact_energy_name(p.impact_energy),
+      p.impact_energy == ImpactEnergy::MobileImpacts
+          ? (p.impact_duration > 0
+                 ? (" over " + std::to_string(p.impact_duration) + " T_coll").c_str()
+                 : " (whole contacts)")
+          : "",
+      p.cover_threshold, p.cover_speed_floor);
   // the default start and flow are left out, so that default readings read as before
-  std::string extra = p.staggered_lattice ? "; start lattice staggered" : p.rained_start ? "; rained start" : "";
+  std::string extra = p.staggered_lattice ? "; start lattice staggered"
+                      : p.rained_start    ? "; rained start"
+                                          : "";
   if (p.start_shields > 0) {
     char r[96];
     std::snprintf(r, sizeof r, "; Theta from %.3g over %.3g s", p.start_shields, p.start_ramp);
@@ -75,8 +90,10 @@ std::string reading_text(const Params& p) {
 
 json derived_json(const Params& p, const Derived& d) {
   auto contact = [&](const ContactType& c) {
-    return json{{"mass_eff_kg", c.mass_eff}, {"gamma_kg_per_s", c.gamma},
-                {"restitution", c.restitution}, {"duration_s", c.duration},
+    return json{{"mass_eff_kg", c.mass_eff},
+                {"gamma_kg_per_s", c.gamma},
+                {"restitution", c.restitution},
+                {"duration_s", c.duration},
                 {"dt_over_duration", p.dt / c.duration}};
   };
   return {{"n_pebbles", d.n_pebbles},
@@ -144,8 +161,8 @@ class RunLoop {
       try {
         resumed = read_checkpoint(opt_.checkpoint_path, opt_.identity, ckpt);
       } catch (const CheckpointError& e) {
-        std::fprintf(stderr, "bedload: not resuming: %s; set aside as %s.stale, starting afresh\n", e.what(),
-                     opt_.checkpoint_path.c_str());
+        std::fprintf(stderr, "bedload: not resuming: %s; set aside as %s.stale, starting afresh\n",
+                     e.what(), opt_.checkpoint_path.c_str());
         std::rename(opt_.checkpoint_path.c_str(), (opt_.checkpoint_path + ".stale").c_str());
         std::remove((opt_.checkpoint_path + ".prev").c_str());
         res_.state = make_initial_state(p_, m_.d);  // a failed decode may have touched it
@@ -158,8 +175,8 @@ class RunLoop {
       res_.resumed_from_step = s_.step;
       wall_before_ = ckpt.wall_seconds;
       if (p_.progress)
-        std::fprintf(stderr, "bedload: resumed from %s at t = %.3f s (step %lld)\n", opt_.checkpoint_path.c_str(),
-                     s_.time, s_.step);
+        std::fprintf(stderr, "bedload: resumed from %s at t = %.3f s (step %lld)\n",
+                     opt_.checkpoint_path.c_str(), s_.time, s_.step);
     } else {
       take_snapshot(s_, res_.snapshots);
     }
@@ -169,7 +186,8 @@ class RunLoop {
   void checkpoint() {
     CheckpointData ckpt{&s_, &rec_, &res_.snapshots, wall_before_ + seconds_since(t0_)};
     ++res_.checkpoints_written;
-    write_checkpoint(opt_.checkpoint_path, opt_.identity, ckpt, res_.checkpoints_written == opt_.kill_in_checkpoint);
+    write_checkpoint(opt_.checkpoint_path, opt_.identity, ckpt,
+                     res_.checkpoints_written == opt_.kill_in_checkpoint);
   }
 
   // NumericalError on a non-finite state or an overlap beyond 0.25 R
@@ -205,8 +223,8 @@ class RunLoop {
     if (!p_.progress || wall < next_report) return;
     const long long n_steps = m_.d.n_steps;
     const double rate = (s_.step - std::max(0LL, res_.resumed_from_step)) / wall;
-    std::fprintf(stderr, "bedload: t = %.2f / %.2f s  %.3g steps/s  ETA %s\n", s_.time, n_steps * p_.dt, rate,
-                 format_duration((n_steps - s_.step) / rate).c_str());
+    std::fprintf(stderr, "bedload: t = %.2f / %.2f s  %.3g steps/s  ETA %s\n", s_.time,
+                 n_steps * p_.dt, rate, format_duration((n_steps - s_.step) / rate).c_str());
     next_report = wall + 5.0;
   }
 
@@ -227,8 +245,10 @@ class RunLoop {
         if (snap_every) next = std::min(next, (s_.step / snap_every + 1) * snap_every);
         advance(m_, s_, std::max(1LL, next - s_.step));
         record(m_, s_, rec_);
-        if (p_.start_shields > 0 && s_.time <= p_.start_ramp + rec_.sample_steps * p_.dt) apply_shields_now(m_, s_);
-        if (snap_every && s_.step % snap_every == 0 && s_.step < n_steps) take_snapshot(s_, res_.snapshots);
+        if (p_.start_shields > 0 && s_.time <= p_.start_ramp + rec_.sample_steps * p_.dt)
+          apply_shields_now(m_, s_);
+        if (snap_every && s_.step % snap_every == 0 && s_.step < n_steps)
+          take_snapshot(s_, res_.snapshots);
         if (s_.step % rec_.window_steps != 0) continue;
         // health and control once per window
         check_health();
@@ -241,7 +261,8 @@ class RunLoop {
           if (!opt_.checkpoint_path.empty()) checkpoint();
           break;
         }
-        if (checkpoint_every && !opt_.checkpoint_path.empty() && s_.step % checkpoint_every == 0 && s_.step < n_steps)
+        if (checkpoint_every && !opt_.checkpoint_path.empty() && s_.step % checkpoint_every == 0 &&
+            s_.step < n_steps)
           checkpoint();
         report_progress(next_report);
       }
@@ -266,7 +287,8 @@ class RunLoop {
     size_t first = first_window_after(w, p_.window, p_.transient);
     bool detected = false;
     if (p_.adaptive) {  // at the end too, if the target was never met
-      if (adaptive_first_ == static_cast<size_t>(-1)) adaptive_first_ = mser_truncation(w.q_s, first);
+      if (adaptive_first_ == static_cast<size_t>(-1))
+        adaptive_first_ = mser_truncation(w.q_s, first);
       if (adaptive_first_ < w.t_end.size()) {
         first = adaptive_first_;
         detected = true;
@@ -286,15 +308,18 @@ class RunLoop {
     sum["pair_dissipation_power"] = mean_json(block_mean(w.pair_dissipation, first));
     sum["impact_rate"] = mean_json(block_mean(w.impacts, first));
     sum["kinetic_energy"] = mean_json(block_mean(w.kinetic, first));
-    // the momentum budget (every feedback) and, for the momentum balance, the fluid's share at the bed
+    // the momentum budget (every feedback) and, for the momentum balance, the fluid's share at the
+    // bed
     sum["drag_budget"] = mean_json(block_mean(w.drag_budget, first));
     if (p_.fluid_model->keeps_column()) {
       const FluidColumn& c = s_.column;
       sum["bed_fluid_stress"] = mean_json(block_mean(w.bed_fluid_stress, first));
-      sum["fluid"] = {{"phi_m", c.phi_m}, {"solves", c.solves},
-                      {"newton_iterations_per_solve", c.solves ? double(c.newton_iterations) / c.solves : 0.0},
-                      {"interval_s", c.solve_deposits * c.deposit_steps * p_.dt},
-                      {"deposit_interval_s", c.deposit_steps * p_.dt}};
+      sum["fluid"] = {
+          {"phi_m", c.phi_m},
+          {"solves", c.solves},
+          {"newton_iterations_per_solve", c.solves ? double(c.newton_iterations) / c.solves : 0.0},
+          {"interval_s", c.solve_deposits * c.deposit_steps * p_.dt},
+          {"deposit_interval_s", c.deposit_steps * p_.dt}};
     }
     double max_overlap = 0;
     for (double v : w.max_overlap) max_overlap = std::max(max_overlap, v);
@@ -304,9 +329,13 @@ class RunLoop {
     sum["neighbor_builds"] = s_.nl.builds;
     sum["wall_s"] = res_.wall_seconds;
     sum["ns_per_particle_step"] = res_.ns_per_particle_step;
-    sum["units"] = {{"Q_s", "kg/(m s)"}, {"Phi_E", "W/m^2"}, {"cover", "-"},
-                    {"bed_friction_power", "W/m^2"}, {"pair_dissipation_power", "W/m^2"},
-                    {"impact_rate", "1/(m^2 s)"}, {"kinetic_energy", "J"},
+    sum["units"] = {{"Q_s", "kg/(m s)"},
+                    {"Phi_E", "W/m^2"},
+                    {"cover", "-"},
+                    {"bed_friction_power", "W/m^2"},
+                    {"pair_dissipation_power", "W/m^2"},
+                    {"impact_rate", "1/(m^2 s)"},
+                    {"kinetic_energy", "J"},
                     {"drag_budget", "x drag on the pebbles / (rho_w U*^2 W L)"},
                     {"bed_fluid_stress", "fluid shear stress at z = 0 / (rho_w U*^2)"}};
   }

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "physics/step.hpp"
 #include "run/observables.hpp"
 #include "run/run_identity.hpp"
-#include "physics/step.hpp"
 
 namespace bedload {
 
@@ -19,7 +19,7 @@ struct RunResult {
   State state;
   Recorder recorder;
   Snapshots snapshots;
-  std::string status;  // "completed", "interrupted" or "failed: ..."
+  std::string status;                // "completed", "interrupted" or "failed: ..."
   long long resumed_from_step = -1;  // the checkpoint's step when the run was resumed
   int checkpoints_written = 0;
   double wall_seconds = 0;
@@ -37,8 +37,9 @@ struct RunOptions {
   std::string checkpoint_path;
   double checkpoint_interval = 0;
   RunIdentity identity;
-  bool resume = false;           // continue from checkpoint_path when it holds this run's checkpoint
-  int kill_in_checkpoint = 0;    // fault injection: SIGKILL halfway through writing checkpoint k (1-based)
+  bool resume = false;  // continue from checkpoint_path when it holds this run's checkpoint
+  int kill_in_checkpoint =
+      0;  // fault injection: SIGKILL halfway through writing checkpoint k (1-based)
 };
 
 RunResult run_simulation(const Params& p, const RunOptions& opt);

@@ -21,14 +21,15 @@ enum class KeyType { Number, Integer, Boolean, Choice };
 
 // One manifest key: documentation and validation in one line of the table.
 struct KeySpec {
-  const char* name;     // dotted path
+  const char* name;  // dotted path
   KeyType type;
   const char* fallback;  // default, as JSON text
-  double min, max;      // allowed closed range (numbers, integers)
+  double min, max;       // allowed closed range (numbers, integers)
   const char* unit;
   const char* doc;      // meaning and source
   const char* choices;  // for KeyType::Choice: '|'-separated
-  void (*store)(Params&, const nlohmann::json&);  // writes a checked value into its field (nullptr: none)
+  void (*store)(Params&,
+                const nlohmann::json&);  // writes a checked value into its field (nullptr: none)
   // for a Choice whose values are registered as the program runs (flow.feedback:
   // the fluid models), the list now; choices is then ""
   std::string (*choices_now)() = nullptr;

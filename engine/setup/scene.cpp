@@ -14,8 +14,8 @@ void Pebbles::resize(int count) {
   // many arrays at one index, and equal low address bits make the CPU's
   // store-to-load check stall on false matches (measured: 3 % at sigma = 4)
   int k = 0;
-  for (auto* a : {&x, &y, &z, &vx, &vy, &vz, &px, &py, &pz, &wx, &wy, &wz, &pwx, &pwy, &pwz, &fx,
-                  &fy, &fz, &tx, &ty, &tz, &drag_x, &drag_c}) {
+  for (auto* a : {&x,   &y,   &z,   &vx, &vy, &vz, &px, &py, &pz, &wx,     &wy,    &wz,
+                  &pwx, &pwy, &pwz, &fx, &fy, &fz, &tx, &ty, &tz, &drag_x, &drag_c}) {
     std::vector<double> fresh;
     fresh.reserve(count + 8 * (k++ % 8) + 8);
     fresh.assign(count, 0.0);
@@ -51,10 +51,9 @@ Bedrock place_bedrock(const Params& p, const Derived& d, Rng& rng) {
   long long attempts = 0;
   while (static_cast<int>(b.x.size()) < d.n_bedrock) {
     if (++attempts > max_attempts)
-      throw std::runtime_error("bedrock.chi = " + std::to_string(p.chi) +
-                               ": random sequential addition placed only " +
-                               std::to_string(b.x.size()) + " of " +
-                               std::to_string(d.n_bedrock) + " roughness spheres");
+      throw std::runtime_error(
+          "bedrock.chi = " + std::to_string(p.chi) + ": random sequential addition placed only " +
+          std::to_string(b.x.size()) + " of " + std::to_string(d.n_bedrock) + " roughness spheres");
     const double x = rng.uniform() * p.box_x, y = rng.uniform() * p.box_y;
     const int cx = std::min(gx - 1, static_cast<int>(x / p.box_x * gx));
     const int cy = std::min(gy - 1, static_cast<int>(y / p.box_y * gy));
@@ -88,18 +87,21 @@ Pebbles rain_pebbles(const Params& p, const Derived& d, const Bedrock& bed, Rng&
   const double volume = 4.0 / 3.0 * 3.14159265358979323846 * r * r * r;
   const double thickness = std::max(2.02 * r, d.n_pebbles * volume / (0.2 * p.box_x * p.box_y));
   if (z_first + thickness + r > p.box_z)
-    throw std::runtime_error("a rained start of " + std::to_string(d.n_pebbles) + " pebbles needs a layer up to z = " +
+    throw std::runtime_error("a rained start of " + std::to_string(d.n_pebbles) +
+                             " pebbles needs a layer up to z = " +
                              std::to_string(z_first + thickness + r) + " m; raise box.height_z");
   const long long max_attempts = 20000LL * std::max(1, d.n_pebbles) + 100000;
   long long attempts = 0;
   for (int placed = 0; placed < d.n_pebbles;) {
     if (++attempts > max_attempts)
       throw std::runtime_error("a rained start placed only " + std::to_string(placed) + " pebbles");
-    const double x = rng.uniform() * p.box_x, y = rng.uniform() * p.box_y, z = z_first + rng.uniform() * thickness;
+    const double x = rng.uniform() * p.box_x, y = rng.uniform() * p.box_y,
+                 z = z_first + rng.uniform() * thickness;
     bool ok = true;
     for (int k = 0; k < placed && ok; ++k) {
       const double dz = z - peb.z[k];
-      ok = dz * dz >= clear2 || periodic_dist2(x, y, peb.x[k], peb.y[k], p.box_x, p.box_y) + dz * dz >= clear2;
+      ok = dz * dz >= clear2 ||
+           periodic_dist2(x, y, peb.x[k], peb.y[k], p.box_x, p.box_y) + dz * dz >= clear2;
     }
     for (int k = 0; k < bed.n && ok; ++k) {
       const double dz = z - bed.z[k];

@@ -29,7 +29,9 @@ std::string fuzz_dictionary() {
   // what --set writes, a comment key, the fuzz target's override lines
   for (const char* s : {"__overrides__", "_comment", "set:"}) token(s);
   // JSON words and numbers at the edges of double and of exact integers
-  for (const char* s : {"true", "false", "null", "1e308", "-1e308", "1e-320", "NaN", "9007199254740993"}) token(s);
+  for (const char* s :
+       {"true", "false", "null", "1e308", "-1e308", "1e-320", "NaN", "9007199254740993"})
+    token(s);
   for (const KeySpec& k : manifest_keys()) {
     if (k.type != KeyType::Choice) continue;
     std::stringstream ss(choices_of(k));
@@ -44,14 +46,19 @@ std::vector<StudyPoint> expand_study(const json& study, const std::string& origi
   for (auto it = study.begin(); it != study.end(); ++it)
     if (std::find(study_keys().begin(), study_keys().end(), it.key()) == study_keys().end() &&
         (it.key().empty() || it.key()[0] != '_'))
-      throw ManifestError(origin + ": unknown study key '" + it.key() + "' (allowed: base, sweep, zip, seeds, seed_per_point)");
+      throw ManifestError(origin + ": unknown study key '" + it.key() +
+                          "' (allowed: base, sweep, zip, seeds, seed_per_point)");
   const json base = study.value("base", json::object());
   const json sweep = study.value("sweep", json::object());
-  if (!base.is_object()) throw ManifestError(origin + ": 'base' must be an object of manifest keys");
-  if (!sweep.is_object()) throw ManifestError(origin + ": 'sweep' must be an object: key -> list of values");
+  if (!base.is_object())
+    throw ManifestError(origin + ": 'base' must be an object of manifest keys");
+  if (!sweep.is_object())
+    throw ManifestError(origin + ": 'sweep' must be an object: key -> list of values");
   if (base.contains("__overrides__") && !base["__overrides__"].is_object())
-    throw ManifestError(origin + ": '__overrides__' in 'base' is reserved for --set and must be an object of keys");
-  if (study.contains("zip") && !study["zip"].is_boolean()) throw ManifestError(origin + ": 'zip' must be true or false");
+    throw ManifestError(
+        origin + ": '__overrides__' in 'base' is reserved for --set and must be an object of keys");
+  if (study.contains("zip") && !study["zip"].is_boolean())
+    throw ManifestError(origin + ": 'zip' must be true or false");
   const bool zip = study.value("zip", false);
   if (study.contains("seed_per_point") && !study["seed_per_point"].is_boolean())
     throw ManifestError(origin + ": 'seed_per_point' must be true or false");
@@ -76,7 +83,8 @@ std::vector<StudyPoint> expand_study(const json& study, const std::string& origi
         throw ManifestError(origin + ": with zip = true every sweep list needs the same length");
     count = values.empty() ? 1 : values[0].size();
   }
-  if (!seeds.is_array() || seeds.empty()) throw ManifestError(origin + ": 'seeds' must be a non-empty list");
+  if (!seeds.is_array() || seeds.empty())
+    throw ManifestError(origin + ": 'seeds' must be a non-empty list");
   // a study is meant to be run: refuse sizes no pipeline would finish (and
   // products that overflow)
   constexpr size_t kMaxPoints = 10000;
@@ -106,9 +114,11 @@ std::vector<StudyPoint> expand_study(const json& study, const std::string& origi
       }
       if (seed_per_point) {
         if (!seed.is_number_integer() || seed.get<long long>() < 0)
-          throw ManifestError(origin + ": with seed_per_point, 'seeds' must be non-negative integers");
+          throw ManifestError(origin +
+                              ": with seed_per_point, 'seeds' must be non-negative integers");
         std::string text = study_name + " " + seed.dump();
-        for (size_t k = 0; k < keys.size(); ++k) text += " " + keys[k] + "=" + m["__overrides__"][keys[k]].dump();
+        for (size_t k = 0; k < keys.size(); ++k)
+          text += " " + keys[k] + "=" + m["__overrides__"][keys[k]].dump();
         std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64
         for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ull;
         m["__overrides__"]["seed"] = 1 + h % 1000000000ull;
@@ -160,7 +170,8 @@ void write_study(const std::vector<StudyPoint>& points, const std::string& study
     // continues a run that was killed from its last checkpoint; $(PROGRESS):
     // a progress line after each run (make all), empty otherwise
     mk << dir << "/runs/" << p.name << ".summary.json: " << path << " | $(BEDLOAD)\n"
-       << "\t$(SUBMIT) $(BEDLOAD) run " << path << " --out " << dir << "/runs/" << p.name << ".h5 --quiet --resume\n"
+       << "\t$(SUBMIT) $(BEDLOAD) run " << path << " --out " << dir << "/runs/" << p.name
+       << ".h5 --quiet --resume\n"
        << "\t@$(PROGRESS)\n";
   }
   write_file_atomic(dir + "/points.mk", mk.str());

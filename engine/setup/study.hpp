@@ -17,7 +17,7 @@
 namespace bedload {
 
 struct StudyPoint {
-  std::string name;       // p000, p001, ...
+  std::string name;  // p000, p001, ...
   nlohmann::json manifest;
 };
 

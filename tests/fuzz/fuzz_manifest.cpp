@@ -35,11 +35,14 @@ void check_accepted(const json& resolved, const Params& p, const Derived& d) {
       if (!v.is_number()) finding(std::string(k.name) + " accepted as a non-number");
       const double x = v.get<double>();
       // sediment.count = -1 means "from sigma" (its declared minimum)
-      if (!std::isfinite(x) || x < k.min || x > k.max) finding(std::string(k.name) + " accepted out of range: " + v.dump());
-      if (k.type == KeyType::Integer && x != std::floor(x)) finding(std::string(k.name) + " accepted as a fraction");
+      if (!std::isfinite(x) || x < k.min || x > k.max)
+        finding(std::string(k.name) + " accepted out of range: " + v.dump());
+      if (k.type == KeyType::Integer && x != std::floor(x))
+        finding(std::string(k.name) + " accepted as a fraction");
     }
   }
-  if (!(p.dt > 0) || !(p.duration > 0) || !(p.radius > 0)) finding("accepted a non-positive dt, duration or radius");
+  if (!(p.dt > 0) || !(p.duration > 0) || !(p.radius > 0))
+    finding("accepted a non-positive dt, duration or radius");
   if (d.n_pebbles < 0 || d.n_bedrock < 0) finding("negative particle count");
   if (!(d.n_steps >= 1)) finding("accepted a run with no steps");
   for (double x : {d.mass, d.u_star, d.z0, d.slice, d.steps_per_collision})

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <cstdio>
 
 #include "core/fluid.hpp"
@@ -14,8 +13,9 @@ namespace bedload {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kDepositInterval = 1e-4;  // s: a pebble at 5 m/s moves 0.5 mm, a thirtieth of a slice
-constexpr int kMaxShares = 64;             // slices one sphere may cut (2R / slice + 2)
+constexpr double kDepositInterval =
+    1e-4;                       // s: a pebble at 5 m/s moves 0.5 mm, a thirtieth of a slice
+constexpr int kMaxShares = 64;  // slices one sphere may cut (2R / slice + 2)
 
 double sphere_volume(double r) { return 4.0 / 3.0 * kPi * r * r * r; }
 
@@ -138,7 +138,8 @@ int solve_fluid(const Model& m, State& s, double interval, bool inertia) {
     const double phi_m = c.phi_m > 0 ? c.phi_m : 1.0;
     int top = -1;
     for (int k = 0; k < n; ++k)
-      if (c.phi[k] >= phi_m * (1 - 1e-9)) top = k;  // (the running mean of equal maxima rounds either way)
+      if (c.phi[k] >= phi_m * (1 - 1e-9))
+        top = k;  // (the running mean of equal maxima rounds either way)
     double depth = 0;
     for (int f = 1; f < n; ++f) {
       depth += h * (f - 1 <= top ? phi_m : std::min(c.phi[f - 1], phi_m)) / phi_m;
@@ -147,7 +148,8 @@ int solve_fluid(const Model& m, State& s, double interval, bool inertia) {
     }
   }
   const double wall = std::pow(m.p.kappa / std::log(0.5 * h / m.d.z0), 2);
-  const double top_stress = rho * s.flow.u_star * s.flow.u_star;  // U* now (flow.start_shields ramps it)
+  const double top_stress =
+      rho * s.flow.u_star * s.flow.u_star;  // U* now (flow.start_shields ramps it)
   const std::vector<double> u_old = c.u;
   std::vector<double> tau(n + 1), slope(n + 1), res(n), lo(n), di(n), up(n), du(n);
   // stresses and their derivatives d tau / d g at the faces for the current u
@@ -299,22 +301,26 @@ class MomentumBalance final : public FluidModel {
   const char* name() const override { return "momentum_balance"; }
   const char* description() const override {
     return "default since the calibration of doc/model.md: a 1D fluid on the slices that loses the "
-           "momentum the pebbles gain, with a mixing length kappa (z - D(z)); Duran et al. 2012, the "
+           "momentum the pebbles gain, with a mixing length kappa (z - D(z)); Duran et al. 2012, "
+           "the "
            "physics the paper's rule simplifies, Sect. 2.3";
   }
   std::string check(const Params& p, const Derived& d) const override {
     if (d.z0 >= 0.5 * d.slice)
-      return "flow.feedback = momentum_balance needs z0 below half a slice (the wall law's first node): "
+      return "flow.feedback = momentum_balance needs z0 below half a slice (the wall law's first "
+             "node): "
              "lower flow.z0_over_radius or raise flow.slice_over_radius";
     if (p.fluid_interval < p.dt) return "flow.fluid_interval must be at least time.dt";
     return "";
   }
   std::string reading(const Params& p) const override {
     char phi_m[32], f[160];
-    if (p.mixing_phi_max > 0) std::snprintf(phi_m, sizeof phi_m, "%.3g", p.mixing_phi_max);
-    else std::snprintf(phi_m, sizeof phi_m, "the run's own");
-    std::snprintf(f, sizeof f, " (%s, every %.3g s, phi_m %s)", p.fluid_inertia ? "with inertia" : "steady",
-                  p.fluid_interval, phi_m);
+    if (p.mixing_phi_max > 0)
+      std::snprintf(phi_m, sizeof phi_m, "%.3g", p.mixing_phi_max);
+    else
+      std::snprintf(phi_m, sizeof phi_m, "the run's own");
+    std::snprintf(f, sizeof f, " (%s, every %.3g s, phi_m %s)",
+                  p.fluid_inertia ? "with inertia" : "steady", p.fluid_interval, phi_m);
     return FluidModel::reading(p) + f;
   }
   void prepare(const Model& m, State& s) const override { setup_fluid_column(m, s); }

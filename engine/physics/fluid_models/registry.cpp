@@ -34,13 +34,15 @@ const FluidModel* find_fluid_model(const std::string& name) {
 
 std::string fluid_model_names() {
   std::string names;
-  for (const FluidModel* m : registry()) names += (names.empty() ? "" : "|") + std::string(m->name());
+  for (const FluidModel* m : registry())
+    names += (names.empty() ? "" : "|") + std::string(m->name());
   return names;
 }
 
 void register_fluid_model(const FluidModel& model) {
   if (find_fluid_model(model.name()))
-    throw std::invalid_argument(std::string("a fluid model named '") + model.name() + "' exists already");
+    throw std::invalid_argument(std::string("a fluid model named '") + model.name() +
+                                "' exists already");
   registry().push_back(&model);
 }
 

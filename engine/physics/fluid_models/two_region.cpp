@@ -12,7 +12,8 @@ class TwoRegion final : public FluidModel {
  public:
   const char* name() const override { return "two_region"; }
   const char* description() const override {
-    return "the paper's rule as its text gives it: V_f = 0 in slices where phi >= phi_b, the log law "
+    return "the paper's rule as its text gives it: V_f = 0 in slices where phi >= phi_b, the log "
+           "law "
            "elsewhere";
   }
   // the paper's rule is the reading's default: the line names no feedback
