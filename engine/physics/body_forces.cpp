@@ -100,21 +100,31 @@ void body_forces(const Model& m, State& s) {
       }
     }
 #endif
-    // the rest (all of it without AVX-512)
+    // the rest (all of it without AVX-512), in blocks of 64: first the flow
+    // speed at each pebble, one table lookup after the other, then the
+    // forces. With the lookup inside it, GCC 12 left the whole loop scalar
+    // (the AVX2 kernel's fluid stage took 3.4 times the AVX-512 one's);
+    // apart, the forces vectorise
+    constexpr int kBlock = 64;
+    double flow_at[kBlock];
+    for (int b0 = i0; b0 < n; b0 += kBlock) {
+      const int end = std::min(n, b0 + kBlock);
+      for (int i = b0; i < end; ++i) flow_at[i - b0] = flow.at(z[i]);
 #pragma omp simd  // distinct arrays: no dependence between iterations
-    for (int i = i0; i < n; ++i) {
-      const double ux = flow.at(z[i]) - px[i], uy = -py[i], uz = -pz[i];
-      const double c = drag_factor(drag, ux, uy, uz);
-      const double drag = c * ux;
-      fx[i] = drag;
-      fy[i] = c * uy;
-      fz[i] = c * uz - w;
-      drag_x[i] += drag;
-      drag_c[i] += c;
-      tx[i] = -rot * qx[i];
-      ty[i] = -rot * qy[i];
-      tz[i] = -rot * qz[i];
-      on[i] = 0;
+      for (int i = b0; i < end; ++i) {
+        const double ux = flow_at[i - b0] - px[i], uy = -py[i], uz = -pz[i];
+        const double c = drag_factor(drag, ux, uy, uz);
+        const double drag = c * ux;
+        fx[i] = drag;
+        fy[i] = c * uy;
+        fz[i] = c * uz - w;
+        drag_x[i] += drag;
+        drag_c[i] += c;
+        tx[i] = -rot * qx[i];
+        ty[i] = -rot * qy[i];
+        tz[i] = -rot * qz[i];
+        on[i] = 0;
+      }
     }
   }
   plane_forces(m, s);
