@@ -25,7 +25,7 @@ add_compile_options(-ffp-contract=off)
 # (BEDLOAD_NATIVE) stops on an older one. By default the build is portable:
 # everything for x86-64-v2, and on x86-64 the engine again as kernels for AVX2
 # (x86-64-v3) and AVX-512 (x86-64-v4) that the bedload launcher picks from at
-# start-up (engine/kernel_dispatch.hpp). The tests and tools link the portable
+# start-up (engine/cli/kernel_dispatch.hpp). The tests and tools link the portable
 # engine; every kernel gives the same bits (no contraction, above).
 option(BEDLOAD_NATIVE "Compile everything for this machine's instruction set (-march=native), no kernels" OFF)
 if(BEDLOAD_NATIVE)

@@ -149,7 +149,7 @@ bench: deps-bench
 	bench/run_scaling.sh $(BENCH_BUILD) $(OUT)/bench
 	@command -v gnuplot > /dev/null && gnuplot -e 'out="$(OUT)"' figures/bench_scaling.gp && echo "figure: $(OUT)/figures/bench_scaling.png" || true
 
-# the one key table (engine/manifest.cpp) into README.md, doc/manifest.md and the
+# the one key table (engine/setup/manifest.cpp) into README.md, doc/manifest.md and the
 # fuzz dictionary; a test fails while any of them differs
 keys-table: build
 	$(BEDLOAD) keys --splice README.md

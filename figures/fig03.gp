@@ -1,3 +1,5 @@
+# Fig. 3: the sediment flux q_s in 100 ms windows against time (Eq. 17), one run at
+# Theta = 0.083, sigma = 0.6, from its series file (bedload run, make fig03).
 load "figures/common.gp"
 name = "fig03"; load "figures/output.gp"
 f = out."/fig03/runs/p0000.series.dat"

@@ -1,3 +1,5 @@
+# Fig. 4: Q_s against Theta, one curve per sigma, beside Meyer-Peter-Mueller (Eq. 21)
+# with Theta_c = 0.047, the fitted Theta_c and the paper's 0.012 (bedload-fit tables).
 load "figures/common.gp"
 name = "fig04"; load "figures/output.gp"
 f = tables."/qs_vs_theta.dat"

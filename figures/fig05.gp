@@ -1,3 +1,5 @@
+# Fig. 5: profiles at Theta = 0.061, sigma = 1.6: (a) fluid and pebble speeds and the
+# solid fraction against z, (b) the shear stress carried by the fluid and the pebbles.
 load "figures/common.gp"
 w = 1400; h = 640; name = "fig05"; load "figures/output.gp"
 f = out."/fig05/runs/p0000.profiles.dat"

@@ -1,3 +1,5 @@
+# Fig. 6: Q_s against Theta - Theta_c on log axes with the Eq. 22 power laws, one
+# curve per sigma; inset: the exponent n against sigma (bedload-fit tables).
 load "figures/common.gp"
 name = "fig06"; load "figures/output.gp"
 f = tables."/qs_vs_theta.dat"

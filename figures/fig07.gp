@@ -1,3 +1,5 @@
+# Fig. 7: Q_s against sigma with the Eq. 23 saturation curves Q_t (1 - e^(-sigma/sigma_0)),
+# one curve per Theta (bedload-fit tables).
 load "figures/common.gp"
 name = "fig07"; load "figures/output.gp"
 f = tables."/qs_vs_sigma.dat"

@@ -1,3 +1,5 @@
+# Fig. 8: the transport capacity Q_t and the saturation supply sigma_0 of the Eq. 23
+# fits against Theta - Theta_c, with the paper's sigma_0 = 20 (Theta - Theta_c) (Eq. 24).
 load "figures/common.gp"
 name = "fig08"; load "figures/output.gp"
 f = tables."/eq24_sigma0.dat"

@@ -1,3 +1,5 @@
+# Fig. 9: the static cover fraction C against sigma (Eq. 18), one curve per Theta
+# (bedload-fit tables).
 load "figures/common.gp"
 name = "fig09"; load "figures/output.gp"
 f = tables."/cover_function.dat"

@@ -1,3 +1,5 @@
+# Fig. 10: the energy flux to the bedrock Phi_E against sigma with the Eq. 27 fits
+# (dashed: p = 1), ours beside the paper's, one curve per Theta (bedload-fit tables).
 load "figures/common.gp"
 name = "fig10"; load "figures/output.gp"
 f = tables."/phie_vs_sigma.dat"

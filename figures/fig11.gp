@@ -1,3 +1,5 @@
+# Fig. 11: Phi_E against Theta - Theta_c on log axes with the Eq. 25 power laws, one
+# curve per sigma; inset: the largest Phi_E over sigma and its zero Theta_i.
 load "figures/common.gp"
 name = "fig11"; load "figures/output.gp"
 f = tables."/phie_vs_theta.dat"

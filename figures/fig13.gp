@@ -1,3 +1,5 @@
+# Fig. 13: Phi_E against sigma for (a) the roughness densities chi (h_b = 4 cm) and
+# (b) the roughness heights h_b (chi = 0.36), from the roughness studies' run tables.
 load "figures/common.gp"
 w = 1400; h = 600; name = "fig13"; load "figures/output.gp"
 f = out."/roughness/tables/runs.dat"

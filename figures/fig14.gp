@@ -1,3 +1,5 @@
+# Fig. 14: the cover function F against sigma: ours (points, Eq. 32; lines, Eq. 33) and
+# the linear (Eq. 2) and exponential (Eq. 3) cover models, one colour per Theta.
 load "figures/common.gp"
 name = "fig14"; load "figures/output.gp"
 f = tables."/fig14_cover_models.dat"

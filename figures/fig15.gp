@@ -1,3 +1,5 @@
+# Fig. 15: the cover function F (Eq. 32) with the exponential tails of Eq. 33 for
+# sigma > 1 and the static cover C (open symbols), on a log axis, one colour per Theta.
 load "figures/common.gp"
 name = "fig15"; load "figures/output.gp"
 f = tables."/cover_function.dat"

@@ -1,3 +1,6 @@
+# A synthetic year of flows and supplies (reference_data/hydrograph_example.csv):
+# the incision rate by route (Eq. 25 law, interpolated runs) and cover model, and the
+# Theta and sigma driving it (bedload-fit longterm, beyond the paper).
 load "figures/common.gp"
 w = 1200; h = 640; name = "longterm"; load "figures/output.gp"
 # beyond the paper (its Sect. 4.4 proposal): a year of floods, day by day

@@ -1,3 +1,5 @@
+# The restitution study (beyond the paper): (a) Phi_E against sigma, one curve per
+# coefficient of restitution e with its Eq. 27 fit, (b) Eq. 27's p and sigma_m against e.
 load "figures/common.gp"
 w = 1400; h = 620; name = "restitution"; load "figures/output.gp"
 # beyond the paper: Phi_E(sigma) for each coefficient of restitution, and Eq. 27's p, sigma_m against e

@@ -298,7 +298,7 @@ TEST(FitsChain, AnalyzeRecoversThresholdAndSigma0) {
   EXPECT_NE(o.tables.at("runs.dat").find("# theta excess sigma"), std::string::npos);
 }
 
-// The seed-ensemble guard's statistics (analysis/ensemble.cpp).
+// The seed-ensemble guard's statistics (analysis/lib/ensemble.cpp).
 TEST(Ensemble, WelchMatchesATextbookValueAndIdenticalSamplesGiveOne) {
   EXPECT_DOUBLE_EQ(analysis::welch_p(3.0, 0.5, 5, 3.0, 0.7, 5), 1.0);
   // t = 2 / sqrt(4/10 + 9/12) = 1.8650, Welch-Satterthwaite dof = 19.19: two-sided p = 0.0775

@@ -439,7 +439,7 @@ TEST(Output, XdmfPointsOnlyAtDatasetsThatExistWithTheShapesItStates) {
       << "three slabs and the radius per frame, bedrock position and radius";
 }
 
-// One binary, a kernel per instruction set (engine/kernel_dispatch.hpp): every kernel this CPU
+// One binary, a kernel per instruction set (engine/cli/kernel_dispatch.hpp): every kernel this CPU
 // runs gives the bits of the baseline one, under both feedbacks of the flow
 TEST(Kernels, EveryKernelGivesTheSameBits) {
   Scratch s("kernels");

@@ -1,4 +1,4 @@
-// The AVX-512 helpers (engine/simd.hpp) against plain indexing. The hot loops
+// The AVX-512 helpers (engine/physics/simd.hpp) against plain indexing. The hot loops
 // rely on them for bit-identical results; the determinism fingerprint covers
 // the loops as a whole, these cases cover the window edges one by one.
 #include <gtest/gtest.h>
