@@ -26,7 +26,7 @@ int residuals(const gsl_vector* params, void* data, gsl_vector* f) {
   const Problem& pb = *d->pb;
   for (size_t k = 0; k < d->p.size(); ++k) d->p[k] = gsl_vector_get(params, k);
   for (size_t i = 0; i < pb.x.size(); ++i) {
-    const double r = (pb.y[i] - pb.model(pb.x[i], d->p)) / pb.sigma[i];
+    const double r = (pb.y[i] - pb.curve(pb.x[i], d->p)) / pb.sigma[i];
     if (!std::isfinite(r)) return GSL_EDOM;  // the solver steps back from here
     gsl_vector_set(f, i, r);
   }

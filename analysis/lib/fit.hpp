@@ -17,7 +17,8 @@ struct FitError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-using Model = std::function<double(double x, const std::vector<double>& p)>;
+// the law fitted: y(x) for parameters p
+using Curve = std::function<double(double x, const std::vector<double>& p)>;
 
 struct Problem {
   std::string law;     // e.g. "eq22_power_law"
@@ -26,7 +27,7 @@ struct Problem {
   std::vector<std::string> names;
   std::vector<double> x, y, sigma;  // sigma: standard error of each y (> 0)
   std::vector<double> start;
-  Model model;
+  Curve curve;
 };
 
 struct Result {

@@ -115,7 +115,7 @@ fit::Result fit_threshold(const Points& pts, const std::string& subset) {
     n0 = ab[1];
   }
   pb.start = {a0, xc0, n0};
-  pb.model = [](double x, const std::vector<double>& p) { return power_law(x - p[1], p[0], p[2]); };
+  pb.curve = [](double x, const std::vector<double>& p) { return power_law(x - p[1], p[0], p[2]); };
   return fit::solve(pb);
 }
 
@@ -154,12 +154,12 @@ fit::Result fit_power_law(const Points& pts, const std::string& law, const std::
       w += wi;
     }
     pb.start = {w > 0 ? s / w : 0.0};
-    pb.model = [n](double x, const std::vector<double>& p) { return p[0] + n * x; };
+    pb.curve = [n](double x, const std::vector<double>& p) { return p[0] + n * x; };
   } else {
     pb.names = {"ln_a", "n"};
     pb.start =
         pb.x.size() >= 2 ? fit::linear_start(pb.x, pb.y, pb.sigma) : std::vector<double>{0, 1};
-    pb.model = [](double x, const std::vector<double>& p) { return p[0] + p[1] * x; };
+    pb.curve = [](double x, const std::vector<double>& p) { return p[0] + p[1] * x; };
   }
   fit::Result r = fit::solve(pb);
   r.notes.insert(r.notes.end(), notes.begin(), notes.end());
@@ -184,7 +184,7 @@ fit::Result fit_cover_saturation(const Points& pts, const std::string& subset) {
   }
   const double q0 = 1.05 * ymax;
   pb.start = {q0, slope > 0 ? q0 / slope : 1.0};
-  pb.model = [](double x, const std::vector<double>& p) { return cover_saturation(x, p[0], p[1]); };
+  pb.curve = [](double x, const std::vector<double>& p) { return cover_saturation(x, p[0], p[1]); };
   return fit::solve(pb);
 }
 
@@ -200,7 +200,7 @@ fit::Result fit_affine(const Points& pts, const std::string& law, const std::str
   pb.sigma = pts.sigma;
   pb.start =
       pts.x.size() >= 2 ? fit::linear_start(pts.x, pts.y, pts.sigma) : std::vector<double>{0, 0};
-  pb.model = [](double x, const std::vector<double>& p) { return p[0] + p[1] * x; };
+  pb.curve = [](double x, const std::vector<double>& p) { return p[0] + p[1] * x; };
   return fit::solve(pb);
 }
 
@@ -269,13 +269,13 @@ fit::Result fit_tool_cover(const Points& pts, const std::string& subset, const d
     const double pf = *p_fixed;
     pb.names = {"Psi", "gamma"};
     pb.start = {psi0, g0};
-    pb.model = [pf](double x, const std::vector<double>& p) {
+    pb.curve = [pf](double x, const std::vector<double>& p) {
       return tool_cover(x, p[0], pf, p[1]);
     };
   } else {
     pb.names = {"Psi", "p", "gamma"};
     pb.start = {psi0, p0, g0};
-    pb.model = [](double x, const std::vector<double>& p) {
+    pb.curve = [](double x, const std::vector<double>& p) {
       return tool_cover(x, p[0], p[1], p[2]);
     };
   }
@@ -313,7 +313,7 @@ fit::Result fit_cover_tail(const Points& pts, double sigma0, double sigma_min,
   } else {
     pb.start = {0, 1};
   }
-  pb.model = [c](double x, const std::vector<double>& p) { return p[0] - p[1] * c * x; };
+  pb.curve = [c](double x, const std::vector<double>& p) { return p[0] - p[1] * c * x; };
   fit::Result r = fit::solve(pb);
   if (skipped) r.notes.push_back(count_note(skipped, "sigma at or below the tail's lower bound"));
   if (nonpos) r.notes.push_back(count_note(nonpos, "F not positive (no log taken)"));

@@ -73,8 +73,24 @@ exit codes: 0 all fits converged; 2 bad usage or input; 3 some fit failed
 (fits.json still written; --keep-going makes that exit 0)
 )";
 
-template <class RockArg>
-int longterm_command(const std::vector<std::string>& a, RockArg rock_arg, const laws::Rock& rock) {
+// --tensile-strength, --young and --kv, wherever they stand
+struct RockArgs {
+  laws::Rock rock;
+  bool read(const Args& a, size_t& i) {
+    if (a[i] == "--tensile-strength")
+      rock.tensile_strength = number_arg(a, i);
+    else if (a[i] == "--young")
+      rock.young = number_arg(a, i);
+    else if (a[i] == "--kv")
+      rock.k_v = number_arg(a, i);
+    else
+      return false;
+    return true;
+  }
+};
+
+int longterm_command(const Args& a) {
+  RockArgs rock;
   namespace lt = analysis::longterm;
   lt::Options opt;
   lt::Parametric par;
@@ -86,7 +102,7 @@ int longterm_command(const std::vector<std::string>& a, RockArg rock_arg, const 
   first = 0;
   std::vector<double> sigma_grid = range_arg({"--sigma", "0.1:4:0.1"}, first);
   for (size_t i = 1; i < a.size(); ++i) {
-    if (rock_arg(i)) continue;
+    if (rock.read(a, i)) continue;
     if (a[i] == "--conditions")
       conditions_path = value_arg(a, i);
     else if (a[i] == "--theta-lognormal")
@@ -123,7 +139,7 @@ int longterm_command(const std::vector<std::string>& a, RockArg rock_arg, const 
     else
       inputs.push_back(a[i]);
   }
-  opt.rock = rock;  // as the rock options set it
+  opt.rock = rock.rock;  // as the rock options set it
   if (opt.draws < 0 || opt.draws > 1000000)
     throw std::invalid_argument("--draws must be in [0, 1e6]");
   if (par.bins < 1 || par.bins > 5000) throw std::invalid_argument("--bins must be in [1, 5000]");
@@ -235,6 +251,158 @@ int longterm_command(const std::vector<std::string>& a, RockArg rock_arg, const 
   return 0;
 }
 
+// incision: Eq. 34 for one Phi_E
+int incision_command(const Args& a) {
+  RockArgs rock;
+  double phi = std::nan("");
+  for (size_t i = 1; i < a.size(); ++i) {
+    if (rock.read(a, i)) continue;
+    if (a[i] == "--phi-e")
+      phi = number_arg(a, i);
+    else
+      throw std::invalid_argument("unknown option " + a[i]);
+  }
+  if (std::isnan(phi)) throw std::invalid_argument("incision needs --phi-e");
+  const double i_ms = laws::incision_rate(phi, rock.rock);
+  const json j = {{"phi_e_W_per_m2", phi},
+                  {"eps_v_J_per_m3", laws::eps_v(rock.rock)},
+                  {"incision_m_per_s", i_ms},
+                  {"incision_m_per_yr", i_ms * laws::kSecondsPerYear},
+                  {"incision_mm_per_day", i_ms * 86400 * 1e3}};
+  std::cout << j.dump(2) << "\n";
+  return 0;
+}
+
+// mill: the sigma of a mill experiment
+int mill_command(const Args& a) {
+  double mass = std::nan(""), d = std::nan(""), D = std::nan(""), rho = 2500;
+  for (size_t i = 1; i < a.size(); ++i) {
+    if (a[i] == "--mass")
+      mass = number_arg(a, i);
+    else if (a[i] == "--grain-d")
+      d = number_arg(a, i);
+    else if (a[i] == "--mill-d")
+      D = number_arg(a, i);
+    else if (a[i] == "--rho-s")
+      rho = number_arg(a, i);
+    else
+      throw std::invalid_argument("unknown option " + a[i]);
+  }
+  if (std::isnan(mass) || std::isnan(d) || std::isnan(D))
+    throw std::invalid_argument("mill needs --mass, --grain-d, --mill-d");
+  std::cout << json{{"sigma", laws::mill_sigma(mass, rho, d, D)}}.dump(2) << "\n";
+  return 0;
+}
+
+// regress: a fits document against a recorded one
+int regress_command(const Args& a) {
+  if (a.size() < 3) throw std::invalid_argument("regress needs RECORDED.json NOW.json");
+  double rtol = 1e-9;
+  for (size_t i = 3; i < a.size(); ++i) {
+    if (a[i] == "--rtol")
+      rtol = number_arg(a, i);
+    else
+      throw std::invalid_argument("unknown option " + a[i]);
+  }
+  const auto r = analysis::regress_fits(read_json_file(a[1]), read_json_file(a[2]), rtol);
+  for (const auto& p : r.problems) std::cerr << "bedload-fit regress: " << p << "\n";
+  std::cerr << "bedload-fit regress: " << r.compared << " values compared, " << r.problems.size()
+            << " differ beyond rtol " << rtol << " (" << a[2] << " against " << a[1] << ")\n";
+  return r.problems.empty() ? 0 : 1;
+}
+
+// convergence: an observable against one knob (speed against error)
+int convergence_command(const Args& a) {
+  std::string knob, out = "convergence.json", table_path;
+  double ref = std::nan("");
+  std::vector<std::string> in, tied;
+  for (size_t i = 1; i < a.size(); ++i) {
+    if (a[i] == "--knob")
+      knob = value_arg(a, i);
+    else if (a[i] == "--tied")
+      tied.push_back(value_arg(a, i));
+    else if (a[i] == "--reference")
+      ref = number_arg(a, i);
+    else if (a[i] == "--out")
+      out = value_arg(a, i);
+    else if (a[i] == "--table")
+      table_path = value_arg(a, i);
+    else if (is_option(a[i]))
+      throw std::invalid_argument("unknown option " + a[i]);
+    else
+      in.push_back(a[i]);
+  }
+  if (knob.empty() || std::isnan(ref) || in.empty())
+    throw std::invalid_argument("convergence needs summaries, --knob and --reference");
+  std::string table;
+  const json j = analysis::convergence(in, knob, ref, table, tied);
+  write_atomic(out, j.dump(2) + "\n");
+  if (!table_path.empty()) write_atomic(table_path, table);
+  std::cout << table;
+  return 0;
+}
+
+// the fits of the paper's laws to run summaries
+int fit_command(const Args& a) {
+  RockArgs rock;
+  analysis::Options opt;
+  std::string out_path = "fits.json", tables_dir;
+  bool keep_going = false;
+  std::vector<std::string> inputs;
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (rock.read(a, i)) continue;
+    if (a[i] == "--out")
+      out_path = value_arg(a, i);
+    else if (a[i] == "--tables")
+      tables_dir = value_arg(a, i);
+    else if (a[i] == "--theta-c")
+      opt.theta_c = number_arg(a, i);
+    else if (a[i] == "--theta-c-from") {
+      const json f = read_json_file(value_arg(a, i));
+      for (const auto& fam : f.at("families"))
+        if (fam.contains("theta_c")) {
+          opt.theta_c = fam["theta_c"]["value"].get<double>();
+          break;
+        }
+      if (!opt.theta_c) throw std::invalid_argument(a[i] + ": holds no theta_c");
+    } else if (a[i] == "--tail-sigma-min")
+      opt.tail_sigma_min = number_arg(a, i);
+    else if (a[i] == "--exp-cover-phi")
+      opt.exp_cover_phi = number_arg(a, i);
+    else if (a[i] == "--keep-going")
+      keep_going = true;
+    else if (is_option(a[i]))
+      throw std::invalid_argument("unknown option " + a[i]);
+    else
+      inputs.push_back(a[i]);
+  }
+  opt.rock = rock.rock;
+  if (inputs.empty()) throw std::invalid_argument("no summaries given");
+  const analysis::Table table = analysis::read_summaries(inputs);
+  for (const auto& s : table.skipped) std::cerr << "bedload-fit: skipped " << s << "\n";
+  if (table.runs.empty()) throw std::invalid_argument("no usable run summary among the inputs");
+  analysis::require_one_physics(table);
+  analysis::Output res = analysis::analyze(table, opt);
+  char host[256] = "unknown";
+  gethostname(host, sizeof host - 1);
+  res.fits["provenance"] = {{"program", "bedload-fit"},
+                            {"version", BEDLOAD_VERSION},
+                            {"git_describe", BEDLOAD_GIT_DESCRIBE},
+                            {"created_utc", bedload::utc_now_iso()},
+                            {"host", host}};
+  write_atomic(out_path, res.fits.dump(2) + "\n");
+  if (!tables_dir.empty()) {
+    std::filesystem::create_directories(tables_dir);
+    for (const auto& [name, text] : res.tables) write_atomic(tables_dir + "/" + name, text);
+  }
+  std::cerr << "bedload-fit: " << table.runs.size() << " runs, " << res.fits["fits"].size()
+            << " fits, " << res.failures << " failed -> " << out_path << "\n";
+  for (const auto& f : res.fits["fits"])
+    if (!f["ok"].get<bool>())
+      std::cerr << "bedload-fit: FAILED " << f["problem"].get<std::string>() << "\n";
+  return res.failures && !keep_going ? 3 : 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -248,158 +416,12 @@ int main(int argc, char** argv) {
       std::cout << "bedload-fit " << BEDLOAD_VERSION << " (" << BEDLOAD_GIT_DESCRIBE << ")\n";
       return 0;
     }
-    laws::Rock rock;
-    auto rock_arg = [&](size_t& i) {
-      if (a[i] == "--tensile-strength")
-        rock.tensile_strength = number_arg(a, i);
-      else if (a[i] == "--young")
-        rock.young = number_arg(a, i);
-      else if (a[i] == "--kv")
-        rock.k_v = number_arg(a, i);
-      else
-        return false;
-      return true;
-    };
-    if (a[0] == "incision") {
-      double phi = std::nan("");
-      for (size_t i = 1; i < a.size(); ++i) {
-        if (rock_arg(i)) continue;
-        if (a[i] == "--phi-e")
-          phi = number_arg(a, i);
-        else
-          throw std::invalid_argument("unknown option " + a[i]);
-      }
-      if (std::isnan(phi)) throw std::invalid_argument("incision needs --phi-e");
-      const double i_ms = laws::incision_rate(phi, rock);
-      const json j = {{"phi_e_W_per_m2", phi},
-                      {"eps_v_J_per_m3", laws::eps_v(rock)},
-                      {"incision_m_per_s", i_ms},
-                      {"incision_m_per_yr", i_ms * laws::kSecondsPerYear},
-                      {"incision_mm_per_day", i_ms * 86400 * 1e3}};
-      std::cout << j.dump(2) << "\n";
-      return 0;
-    }
-    if (a[0] == "mill") {
-      double mass = std::nan(""), d = std::nan(""), D = std::nan(""), rho = 2500;
-      for (size_t i = 1; i < a.size(); ++i) {
-        if (a[i] == "--mass")
-          mass = number_arg(a, i);
-        else if (a[i] == "--grain-d")
-          d = number_arg(a, i);
-        else if (a[i] == "--mill-d")
-          D = number_arg(a, i);
-        else if (a[i] == "--rho-s")
-          rho = number_arg(a, i);
-        else
-          throw std::invalid_argument("unknown option " + a[i]);
-      }
-      if (std::isnan(mass) || std::isnan(d) || std::isnan(D))
-        throw std::invalid_argument("mill needs --mass, --grain-d, --mill-d");
-      std::cout << json{{"sigma", laws::mill_sigma(mass, rho, d, D)}}.dump(2) << "\n";
-      return 0;
-    }
-    if (a[0] == "regress") {
-      if (a.size() < 3) throw std::invalid_argument("regress needs RECORDED.json NOW.json");
-      double rtol = 1e-9;
-      for (size_t i = 3; i < a.size(); ++i) {
-        if (a[i] == "--rtol")
-          rtol = number_arg(a, i);
-        else
-          throw std::invalid_argument("unknown option " + a[i]);
-      }
-      const auto r = analysis::regress_fits(read_json_file(a[1]), read_json_file(a[2]), rtol);
-      for (const auto& p : r.problems) std::cerr << "bedload-fit regress: " << p << "\n";
-      std::cerr << "bedload-fit regress: " << r.compared << " values compared, "
-                << r.problems.size() << " differ beyond rtol " << rtol << " (" << a[2]
-                << " against " << a[1] << ")\n";
-      return r.problems.empty() ? 0 : 1;
-    }
-    if (a[0] == "convergence") {
-      std::string knob, out = "convergence.json", table_path;
-      double ref = std::nan("");
-      std::vector<std::string> in, tied;
-      for (size_t i = 1; i < a.size(); ++i) {
-        if (a[i] == "--knob")
-          knob = value_arg(a, i);
-        else if (a[i] == "--tied")
-          tied.push_back(value_arg(a, i));
-        else if (a[i] == "--reference")
-          ref = number_arg(a, i);
-        else if (a[i] == "--out")
-          out = value_arg(a, i);
-        else if (a[i] == "--table")
-          table_path = value_arg(a, i);
-        else if (is_option(a[i]))
-          throw std::invalid_argument("unknown option " + a[i]);
-        else
-          in.push_back(a[i]);
-      }
-      if (knob.empty() || std::isnan(ref) || in.empty())
-        throw std::invalid_argument("convergence needs summaries, --knob and --reference");
-      std::string table;
-      const json j = analysis::convergence(in, knob, ref, table, tied);
-      write_atomic(out, j.dump(2) + "\n");
-      if (!table_path.empty()) write_atomic(table_path, table);
-      std::cout << table;
-      return 0;
-    }
-    if (a[0] == "longterm" || a[0] == "incision-table") return longterm_command(a, rock_arg, rock);
-    analysis::Options opt;
-    std::string out_path = "fits.json", tables_dir;
-    bool keep_going = false;
-    std::vector<std::string> inputs;
-    for (size_t i = 0; i < a.size(); ++i) {
-      if (rock_arg(i)) continue;
-      if (a[i] == "--out")
-        out_path = value_arg(a, i);
-      else if (a[i] == "--tables")
-        tables_dir = value_arg(a, i);
-      else if (a[i] == "--theta-c")
-        opt.theta_c = number_arg(a, i);
-      else if (a[i] == "--theta-c-from") {
-        const json f = read_json_file(value_arg(a, i));
-        for (const auto& fam : f.at("families"))
-          if (fam.contains("theta_c")) {
-            opt.theta_c = fam["theta_c"]["value"].get<double>();
-            break;
-          }
-        if (!opt.theta_c) throw std::invalid_argument(a[i] + ": holds no theta_c");
-      } else if (a[i] == "--tail-sigma-min")
-        opt.tail_sigma_min = number_arg(a, i);
-      else if (a[i] == "--exp-cover-phi")
-        opt.exp_cover_phi = number_arg(a, i);
-      else if (a[i] == "--keep-going")
-        keep_going = true;
-      else if (is_option(a[i]))
-        throw std::invalid_argument("unknown option " + a[i]);
-      else
-        inputs.push_back(a[i]);
-    }
-    opt.rock = rock;
-    if (inputs.empty()) throw std::invalid_argument("no summaries given");
-    const analysis::Table table = analysis::read_summaries(inputs);
-    for (const auto& s : table.skipped) std::cerr << "bedload-fit: skipped " << s << "\n";
-    if (table.runs.empty()) throw std::invalid_argument("no usable run summary among the inputs");
-    analysis::require_one_physics(table);
-    analysis::Output res = analysis::analyze(table, opt);
-    char host[256] = "unknown";
-    gethostname(host, sizeof host - 1);
-    res.fits["provenance"] = {{"program", "bedload-fit"},
-                              {"version", BEDLOAD_VERSION},
-                              {"git_describe", BEDLOAD_GIT_DESCRIBE},
-                              {"created_utc", bedload::utc_now_iso()},
-                              {"host", host}};
-    write_atomic(out_path, res.fits.dump(2) + "\n");
-    if (!tables_dir.empty()) {
-      std::filesystem::create_directories(tables_dir);
-      for (const auto& [name, text] : res.tables) write_atomic(tables_dir + "/" + name, text);
-    }
-    std::cerr << "bedload-fit: " << table.runs.size() << " runs, " << res.fits["fits"].size()
-              << " fits, " << res.failures << " failed -> " << out_path << "\n";
-    for (const auto& f : res.fits["fits"])
-      if (!f["ok"].get<bool>())
-        std::cerr << "bedload-fit: FAILED " << f["problem"].get<std::string>() << "\n";
-    return res.failures && !keep_going ? 3 : 0;
+    if (a[0] == "incision") return incision_command(a);
+    if (a[0] == "mill") return mill_command(a);
+    if (a[0] == "regress") return regress_command(a);
+    if (a[0] == "convergence") return convergence_command(a);
+    if (a[0] == "longterm" || a[0] == "incision-table") return longterm_command(a);
+    return fit_command(a);
   } catch (const std::invalid_argument& e) {
     std::cerr << "bedload-fit: error: " << e.what() << " (see bedload-fit --help)\n";
     return 2;
