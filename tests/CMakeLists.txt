@@ -33,6 +33,12 @@ bedload_test(test_reliability reliability test_reliability.cpp)
 target_compile_definitions(test_reliability PRIVATE BEDLOAD_EXE="$<TARGET_FILE:bedload>"
                            BEDLOAD_FIT_EXE="$<TARGET_FILE:bedload-fit>")
 add_dependencies(test_reliability bedload bedload-fit)
+# the kernels this build has (Kernels.EveryKernelGivesTheSameBits expects each the CPU runs)
+if(BEDLOAD_KERNELS)
+  target_compile_definitions(test_reliability PRIVATE BEDLOAD_BUILT_KERNELS="avx2 avx512")
+else()
+  target_compile_definitions(test_reliability PRIVATE BEDLOAD_BUILT_KERNELS="")
+endif()
 
 add_executable(test_longterm test_longterm.cpp)
 target_link_libraries(test_longterm PRIVATE bedload_analysis GTest::gtest GTest::gtest_main)
@@ -49,15 +55,15 @@ function(cli_test name expect_regex)
   add_test(NAME CLI.${name} COMMAND ${ARGN})
   set_tests_properties(CLI.${name} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "${expect_regex}")
 endfunction()
-cli_test(UnknownKeyNamesTheKey "unknown key 'flow.shield'" sh -c "$<TARGET_FILE:bedload> validate ${CASES}/bad_unknown_key.json 2>&1 || echo rc=$?")
-cli_test(UnknownKeyExitsWith2 "rc=2" sh -c "$<TARGET_FILE:bedload> validate ${CASES}/bad_unknown_key.json || echo rc=$?")
-cli_test(NegativeRadiusNamesRange "'pebble.radius' = -0.05: out of range; allowed: a number in \\[0.0001, 1\\]" sh -c "$<TARGET_FILE:bedload> validate ${CASES}/bad_negative_radius.json 2>&1")
-cli_test(SigmaTooLarge "sediment supply too large for the box.*rc=2" sh -c "$<TARGET_FILE:bedload> validate ${CASES}/bad_sigma_too_large.json 2>&1 || echo rc=$?")
-cli_test(NonNumericValue "'flow.shields' = \"high\": not a number" sh -c "$<TARGET_FILE:bedload> validate ${CASES}/bad_non_numeric.json 2>&1")
-cli_test(BadJsonSyntax "not valid JSON.*rc=2" sh -c "$<TARGET_FILE:bedload> validate ${CASES}/bad_syntax.json 2>&1 || echo rc=$?")
-cli_test(SkinBelowEdgeMarginIsRefused "neighbors.skin_over_radius = 0.001.* too small for time.dt.*rc=2" sh -c "$<TARGET_FILE:bedload> validate ${CASES}/tiny_run.json --set neighbors.skin_over_radius=0.001 --set time.dt=2e-5 2>&1 || echo rc=$?")
-cli_test(BenchTileOutOfRange "--tile must be in \\[1, 100\\], got 0.*rc=2" sh -c "$<TARGET_FILE:bedload> bench ${CASES}/tiny_run.json --tile 0 2>&1 || echo rc=$?")
-cli_test(InfoPrintsContactTypes "pebble-pebble.*pebble-sphere.*pebble-plane" sh -c "$<TARGET_FILE:bedload> info ${CASES}/tiny_run.json | tr '\\n' ' '")
+cli_test(UnknownKeyNamesTheKey "unknown key 'flow.shield'.*rc=2" sh -c "$<TARGET_FILE:bedload> validate ${CASES}/bad_unknown_key.json 2>&1\; echo rc=$?")
+cli_test(UnknownKeyExitsWith2 "^rc=2" sh -c "$<TARGET_FILE:bedload> validate ${CASES}/bad_unknown_key.json 2> /dev/null\; echo rc=$?")
+cli_test(NegativeRadiusNamesRange "'pebble.radius' = -0.05: out of range. allowed: a number in \\[0.0001, 1\\].*rc=2" sh -c "$<TARGET_FILE:bedload> validate ${CASES}/bad_negative_radius.json 2>&1\; echo rc=$?")
+cli_test(SigmaTooLarge "sediment supply too large for the box.*rc=2" sh -c "$<TARGET_FILE:bedload> validate ${CASES}/bad_sigma_too_large.json 2>&1\; echo rc=$?")
+cli_test(NonNumericValue "'flow.shields' = \"high\": not a number.*rc=2" sh -c "$<TARGET_FILE:bedload> validate ${CASES}/bad_non_numeric.json 2>&1\; echo rc=$?")
+cli_test(BadJsonSyntax "not valid JSON.*rc=2" sh -c "$<TARGET_FILE:bedload> validate ${CASES}/bad_syntax.json 2>&1\; echo rc=$?")
+cli_test(SkinBelowEdgeMarginIsRefused "neighbors.skin_over_radius = 0.001.* too small for time.dt.*rc=2" sh -c "$<TARGET_FILE:bedload> validate ${CASES}/tiny_run.json --set neighbors.skin_over_radius=0.001 --set time.dt=2e-5 2>&1\; echo rc=$?")
+cli_test(BenchTileOutOfRange "--tile must be in \\[1, 100\\], got 0.*rc=2" sh -c "$<TARGET_FILE:bedload> bench ${CASES}/tiny_run.json --tile 0 2>&1\; echo rc=$?")
+cli_test(InfoPrintsContactTypes "pebble-pebble.*pebble-sphere.*pebble-plane.*rc=0" sh -c "out=$($<TARGET_FILE:bedload> info ${CASES}/tiny_run.json)\; rc=$?\; echo \"$out\" | tr '\\n' ' '\; echo rc=$rc")
 cli_test(RunWritesH5SummaryAndSeries "ok-series" sh -c
   "d=$(mktemp -d) && $<TARGET_FILE:bedload> run ${CASES}/tiny_run.json --out $d/t.h5 --quiet && h5ls -r $d/t.h5 | grep -q '/observables/q_s/value' && echo ok-h5 && grep -q '\"Q_s\"' $d/t.summary.json && echo ok-summary && test -s $d/t.series.dat && echo ok-series")
 
@@ -94,13 +100,13 @@ endif()
 # an interrupted sweep resumes and equals an uninterrupted one; mixed physics is refused
 add_test(NAME Pipeline.InterruptedSweepResumes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline_resume.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-set_tests_properties(Pipeline.InterruptedSweepResumes PROPERTIES LABELS reliability TIMEOUT 600 PASS_REGULAR_EXPRESSION "PASS")
+set_tests_properties(Pipeline.InterruptedSweepResumes PROPERTIES LABELS reliability TIMEOUT 600)
 
 # the pipeline on a single-node Slurm cluster (make test-slurm; needs root and Debian's slurm packages)
 add_test(NAME Slurm.QuickStudyLocalSrunAndJobArray
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(Slurm.QuickStudyLocalSrunAndJobArray PROPERTIES LABELS slurm TIMEOUT 900
-                     SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "PASS")
+                     SKIP_RETURN_CODE 77)
 
 # the full report's fits from the recorded summaries of make all (reference_data/summaries)
 add_test(NAME Fits.FullReportRegression
@@ -114,21 +120,21 @@ add_test(NAME Browser.QuickReportPageLoadsWithEveryImage
          COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_report.mjs ${CMAKE_BINARY_DIR}/pipeline-test/report.html
                  ${CMAKE_BINARY_DIR}/pipeline-test/report-screenshot.png)
 set_tests_properties(Browser.QuickReportPageLoadsWithEveryImage PROPERTIES LABELS browser FIXTURES_REQUIRED quick_report
-                     ENVIRONMENT "NODE_PATH=${CMAKE_CURRENT_SOURCE_DIR}/browser/node_modules" PASS_REGULAR_EXPRESSION "PASS")
+                     ENVIRONMENT "NODE_PATH=${CMAKE_CURRENT_SOURCE_DIR}/browser/node_modules")
 # ... and the check can fail: a truncated image and a console error are caught
-add_test(NAME Browser.BrokenPageIsRefused COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_report.mjs
-                                                  ${CMAKE_CURRENT_SOURCE_DIR}/browser/broken.html)
+add_test(NAME Browser.BrokenPageIsRefused COMMAND sh -c "node ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_report.mjs \
+  ${CMAKE_CURRENT_SOURCE_DIR}/browser/broken.html\; echo rc=$?")
 set_tests_properties(Browser.BrokenPageIsRefused PROPERTIES LABELS browser
-                     PASS_REGULAR_EXPRESSION "console error: an error on purpose.*image truncated does not decode"
+                     PASS_REGULAR_EXPRESSION "console error: an error on purpose.*image truncated does not decode.*rc=1"
                      ENVIRONMENT "NODE_PATH=${CMAKE_CURRENT_SOURCE_DIR}/browser/node_modules")
 
 # the progress line counts the runs of the studies its make plans (tests/progress_count.sh)
 add_test(NAME Pipeline.ProgressCountsThePlannedStudiesOnly COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/progress_count.sh ${CMAKE_SOURCE_DIR})
-set_tests_properties(Pipeline.ProgressCountsThePlannedStudiesOnly PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "PASS")
+set_tests_properties(Pipeline.ProgressCountsThePlannedStudiesOnly PROPERTIES LABELS unit)
 # the Makefile's order on a machine without the packages (shimmed apt-get, cmake, ctest):
 # nothing configures before the install ends, goals given together run one after another
 add_test(NAME Make.OrderOnAMachineWithoutThePackages COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/make_order.sh ${CMAKE_SOURCE_DIR})
-set_tests_properties(Make.OrderOnAMachineWithoutThePackages PROPERTIES LABELS pipeline TIMEOUT 300 PASS_REGULAR_EXPRESSION "PASS")
+set_tests_properties(Make.OrderOnAMachineWithoutThePackages PROPERTIES LABELS pipeline TIMEOUT 300)
 
 # the recorded summaries (reference_data/summaries) were made by the engine in the tree: every
 # one carries its physics stamp (re-record after a physics change: make all, make record-summaries)
@@ -137,7 +143,7 @@ add_test(NAME Fits.RecordedSummariesCarryTheEnginesPhysics COMMAND sh -c
 set_tests_properties(Fits.RecordedSummariesCarryTheEnginesPhysics PROPERTIES LABELS unit)
 # make bench's roofline table: each ceiling is the counted work over its rate (tests/roofline_arithmetic.sh)
 add_test(NAME Bench.RooflineArithmetic COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/roofline_arithmetic.sh ${CMAKE_SOURCE_DIR})
-set_tests_properties(Bench.RooflineArithmetic PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "^PASS")
+set_tests_properties(Bench.RooflineArithmetic PROPERTIES LABELS unit)
 # the includes follow the floors of engine/README.md and analysis/README.md (exit code 1 on one that runs back up)
 add_test(NAME Engine.IncludesFollowTheFloors COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/include_floors.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(Engine.IncludesFollowTheFloors PROPERTIES LABELS unit)

@@ -31,7 +31,11 @@ echo "interrupted runs: $partial partial summaries, $ckpt checkpoints"
 [ "$ckpt" -ge 1 ] || { echo "FAIL: no checkpoint after the interrupt"; cat "$work/cut.log"; exit 1; }
 
 study "$work/cut" > "$work/resume.log" 2>&1 || { cat "$work/resume.log"; exit 1; }
-grep -q "resumed from" "$work/resume.log" || true
+# a resume that quietly restarted from step 0 gives the same bits: the runs that left a
+# checkpoint must say they resumed from it
+resumed=$(grep -lE '"resumed_from_step": [1-9]' "$work"/cut/tiny/runs/*.summary.json | wc -l)
+echo "runs that resumed from their checkpoint: $resumed (checkpoints left: $ckpt)"
+[ "$resumed" -ge "$ckpt" ] || { echo "FAIL: $ckpt checkpoints, $resumed runs resumed"; exit 1; }
 for f in "$work"/ref/tiny/runs/*.summary.json; do
   g="$work/cut/tiny/runs/$(basename "$f")"
   [ -f "$g" ] || { echo "FAIL: $g missing after the resume"; exit 1; }

@@ -9,6 +9,7 @@ src=$1
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 python3 - "$src" "$dir" <<'PY'
+import sys
 import json, subprocess, sys
 src, d = sys.argv[1], sys.argv[2]
 def bm(name, **counters):
@@ -52,4 +53,5 @@ near("pair divider ns", pair["ns_at_limit"]["divider"], 1.5 + 0.75)
 near("pair share of the step", pair["share_of_step"], 0.25)
 if pair["cache_level"] != "L1": fail.append("state of 1000 bytes placed in %s" % pair["cache_level"])
 print("\n".join(fail) if fail else "PASS")
+sys.exit(1 if fail else 0)
 PY

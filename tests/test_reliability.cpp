@@ -19,6 +19,8 @@
 #include <thread>
 #include <vector>
 
+#include "core/isa.hpp"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
@@ -118,6 +120,11 @@ void write_scene(const std::string& path, double duration, bool adaptive = false
                              .dump();
 }
 
+// The step a run's last life resumed from (provenance.resumed_from_step; -1: it started afresh).
+long long resumed_from(const Scratch& s, const std::string& name) {
+  return json::parse(slurp(s / (name + ".summary.json")))["provenance"]["resumed_from_step"];
+}
+
 void expect_same_run(const Scratch& s, const std::string& a, const std::string& b) {
   EXPECT_EQ(untimed_summary(s / (a + ".summary.json")), untimed_summary(s / (b + ".summary.json")));
   EXPECT_TRUE(masked_bytes(s / (a + ".h5")) == masked_bytes(s / (b + ".h5")))
@@ -159,6 +166,12 @@ TEST(Resume, KillsHalfwayThroughCheckpointWritesResumeBitForBit) {
     // the second life is killed in its own first checkpoint write, the third finishes
     ASSERT_TRUE(WIFSIGNALED(run_cli(args, -1, 0, {"BEDLOAD_FAULT_KILL_IN_CHECKPOINT=1"})));
     ASSERT_EQ(exit_code(run_cli(args)), 0) << "checkpoint " << k;
+    // a resume that quietly restarted from step 0 would give the same bits: it must have resumed
+    // (killed inside the first checkpoint, twice, the run has none whole and starts afresh)
+    if (k == 1)
+      EXPECT_EQ(resumed_from(s, name), -1) << "resumed from a half-written checkpoint";
+    else
+      EXPECT_GT(resumed_from(s, name), 0) << "checkpoint " << k << ": the last life did not resume";
     expect_same_run(s, "ref", name);
   }
 }
@@ -172,6 +185,7 @@ TEST(Resume, TheTwoRegionRuleResumesBitForBitToo) {
       "run", m, "--out", s / "a.h5", "--checkpoint-every", "0.1", "--resume"};
   ASSERT_TRUE(WIFSIGNALED(run_cli(args, -1, 0, {"BEDLOAD_FAULT_KILL_IN_CHECKPOINT=4"})));
   ASSERT_EQ(exit_code(run_cli(args)), 0);
+  EXPECT_GT(resumed_from(s, "a"), 0) << "the second life did not resume";
   expect_same_run(s, "ref", "a");
 }
 
@@ -184,6 +198,7 @@ TEST(Resume, AdaptiveRunKilledInACheckpointResumesBitForBit) {
       "run", m, "--out", s / "a.h5", "--checkpoint-every", "0.05", "--resume"};
   ASSERT_TRUE(WIFSIGNALED(run_cli(args, -1, 0, {"BEDLOAD_FAULT_KILL_IN_CHECKPOINT=12"})));
   ASSERT_EQ(exit_code(run_cli(args)), 0);
+  EXPECT_GT(resumed_from(s, "a"), 0) << "the second life did not resume";
   expect_same_run(s, "ref", "a");
 }
 
@@ -231,6 +246,7 @@ TEST(Resume, SigintWritesACheckpointAndPartialNamesOnly) {
   EXPECT_TRUE(fs::exists(s / "a.h5.checkpoint"));
   ASSERT_EQ(exit_code(run_cli(args, 100, SIGTERM)), 4) << "SIGTERM does the same";
   ASSERT_EQ(exit_code(run_cli(args)), 0);
+  EXPECT_GT(resumed_from(s, "a"), 0) << "the run after SIGTERM did not resume";
   EXPECT_FALSE(fs::exists(s / "a.partial.h5")) << "the finished run removes the partial results";
   expect_same_run(s, "ref", "a");
 }
@@ -254,6 +270,7 @@ TEST(Resume, ARunKilledBetweenItsOutputsHasNoSummaryAndIsRedone) {
     EXPECT_TRUE(fs::exists(s / (name + ".h5.checkpoint")))
         << "the checkpoint outlives a kill before the summary";
     ASSERT_EQ(exit_code(run_cli(args)), 0) << stage;
+    EXPECT_GT(resumed_from(s, name), 0) << stage << ": the rerun did not resume";
     EXPECT_TRUE(fs::exists(s / (name + ".series.dat")) &&
                 fs::exists(s / (name + ".profiles.dat")) && fs::exists(s / (name + ".xmf")));
     expect_same_run(s, "ref", name);
@@ -273,6 +290,7 @@ TEST(Resume, ACheckpointOfAnotherManifestIsSetAsideNotUsed) {
   b.insert(b.end(), {"--set", "seed=2"});
   ASSERT_EQ(exit_code(run_cli(b)), 0);
   EXPECT_TRUE(fs::exists(s / "a.h5.checkpoint.stale"));
+  EXPECT_EQ(resumed_from(s, "a"), -1) << "another manifest's checkpoint was used";
   expect_same_run(s, "ref", "a");
   // a damaged checkpoint (flipped byte) is set aside too
   ASSERT_TRUE(WIFSIGNALED(run_cli(a, -1, 0, {"BEDLOAD_FAULT_KILL_IN_CHECKPOINT=3"})));
@@ -455,7 +473,12 @@ TEST(Kernels, EveryKernelGivesTheSameBits) {
     j["provenance"].erase("isa");
     return j;
   };
-  int compared = 0;
+  // the kernels this build has (CMake) that this CPU runs: each must run and agree
+  const std::string built = BEDLOAD_BUILT_KERNELS;
+  auto expected = [&](const std::string& k) {
+    return (" " + built + " ").find(" " + k + " ") != std::string::npos && bedload::cpu_runs(k.c_str());
+  };
+  int compared = 0, expected_runs = 0;
   for (const std::string feedback : {"momentum_balance", "two_region"}) {
     const std::string base = "baseline_" + feedback;
     ASSERT_EQ(exit_code(run_cli({"run", m, "--out", s / (base + ".h5"), "--quiet", "--set",
@@ -468,10 +491,13 @@ TEST(Kernels, EveryKernelGivesTheSameBits) {
       const int st = run_cli(
           {"run", m, "--out", s / (name + ".h5"), "--quiet", "--set", "flow.feedback=" + feedback},
           -1, 0, {"BEDLOAD_KERNEL=" + kernel});
-      if (exit_code(st) != 0) {
+      if (!expected(kernel)) {
+        // refused with a message and exit code 1, never a crash
+        EXPECT_EQ(exit_code(st), 1) << kernel << ": not in this build or CPU, yet not refused";
         std::printf("kernel %s: not run here (this CPU or build lacks it)\n", kernel.c_str());
         continue;
       }
+      ASSERT_EQ(exit_code(st), 0) << kernel << ", " << feedback << ": the kernel's run failed";
       EXPECT_EQ(json::parse(slurp(s / (name + ".summary.json")))["provenance"]["isa"], kernel);
       EXPECT_EQ(without_kernel(name), without_kernel(base)) << kernel << ", " << feedback;
       EXPECT_EQ(slurp(s / (name + ".series.dat")), slurp(s / (base + ".series.dat")))
@@ -481,7 +507,9 @@ TEST(Kernels, EveryKernelGivesTheSameBits) {
       ++compared;
     }
   }
+  for (const char* k : {"avx2", "avx512"}) expected_runs += expected(k) ? 2 : 0;
   std::printf("%d kernel runs compared with the baseline\n", compared);
+  EXPECT_EQ(compared, expected_runs) << "kernels built: '" << built << "'";
   // a kernel that is not one is refused with its name
   EXPECT_EQ(exit_code(run_cli({"--version"}, -1, 0, {"BEDLOAD_KERNEL=sse9"})), 1);
 }
