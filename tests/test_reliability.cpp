@@ -476,7 +476,8 @@ TEST(Kernels, EveryKernelGivesTheSameBits) {
   // the kernels this build has (CMake) that this CPU runs: each must run and agree
   const std::string built = BEDLOAD_BUILT_KERNELS;
   auto expected = [&](const std::string& k) {
-    return (" " + built + " ").find(" " + k + " ") != std::string::npos && bedload::cpu_runs(k.c_str());
+    return (" " + built + " ").find(" " + k + " ") != std::string::npos &&
+           bedload::cpu_runs(k.c_str());
   };
   int compared = 0, expected_runs = 0;
   for (const std::string feedback : {"momentum_balance", "two_region"}) {
