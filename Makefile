@@ -127,10 +127,13 @@ test-sanitize:
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	cd $(ASAN_BUILD) && $(CTEST) -j $(JOBS) -L 'unit|physics|fuzz'
 
+# the reference scenes' fingerprints, after an intended change of the physics (the engine's
+# physics stamp follows them): review the diff, commit, then re-record (make all, make record-summaries)
 regen-determinism: build
-	BEDLOAD_WRITE_FINGERPRINT=$(CURDIR)/reference_data/physics_fingerprints.txt \
-	  $(BUILD)/tests/test_scene_run --gtest_filter='Determinism.*' || true
-	@echo "new fingerprints: $$(tr "\n" " " < reference_data/physics_fingerprints.txt)(review and commit)"
+	$(BEDLOAD) fingerprints > reference_data/physics_fingerprints.txt.tmp
+	mv reference_data/physics_fingerprints.txt.tmp reference_data/physics_fingerprints.txt
+	@git --no-pager diff --stat -- reference_data/physics_fingerprints.txt 2> /dev/null || true
+	@echo "fingerprints written; rebuild for the new physics stamp (review and commit)"
 
 # Speed: Google Benchmark stages, then both engines on the same settled scenes.
 # Installs Google Benchmark and LAMMPS on demand (never in make test).

@@ -514,3 +514,30 @@ TEST(Kernels, EveryKernelGivesTheSameBits) {
   // a kernel that is not one is refused with its name
   EXPECT_EQ(exit_code(run_cli({"--version"}, -1, 0, {"BEDLOAD_KERNEL=sse9"})), 1);
 }
+
+// The reference scenes under every kernel give the stored fingerprints
+// (reference_data/physics_fingerprints.txt): the physics stamp names what each
+// kernel does, not only the portable build
+TEST(Kernels, EveryKernelGivesTheStoredFingerprints) {
+  const std::string stored =
+      slurp(std::string(BEDLOAD_SOURCE_DIR) + "/reference_data/physics_fingerprints.txt");
+  const std::string built = BEDLOAD_BUILT_KERNELS;
+  int compared = 0;
+  for (const std::string kernel : {"baseline", "avx2", "avx512"}) {
+    const bool here = kernel == "baseline" ||
+                      ((" " + built + " ").find(" " + kernel + " ") != std::string::npos &&
+                       bedload::cpu_runs(kernel.c_str()));
+    if (!here) continue;
+    const std::string cmd = "BEDLOAD_KERNEL=" + kernel + " " + kExe + " fingerprints";
+    FILE* p = popen(cmd.c_str(), "r");
+    ASSERT_NE(p, nullptr);
+    std::string out;
+    char buf[256];
+    while (fgets(buf, sizeof buf, p)) out += buf;
+    ASSERT_EQ(pclose(p), 0) << kernel;
+    EXPECT_EQ(out, stored) << kernel << ": the reference scenes give other fingerprints";
+    ++compared;
+  }
+  EXPECT_GE(compared, 1);
+  std::printf("%d kernels gave the stored fingerprints\n", compared);
+}

@@ -28,6 +28,7 @@
 #include "io/output_xdmf.hpp"
 #include "io/series_text.hpp"
 #include "run/checkpoint.hpp"
+#include "run/reference_scenes.hpp"
 #include "run/run.hpp"
 #include "setup/manifest.hpp"
 #include "setup/physics_stamp.hpp"
@@ -57,6 +58,7 @@ usage:
                 [--set key=value ...]
   bedload expand STUDY.json --out-dir DIR [--name NAME] [--set key=value ...]
   bedload plan STUDY.json [--set key=value ...] [--ns NS]
+  bedload fingerprints [--set key=value ...]
   bedload summary RUN.h5
   bedload frame RUN.h5 [--frame K | --bedrock]
   bedload --help | --version
@@ -79,6 +81,9 @@ bench     settle the scene for S s, time N steps (median of 3), print JSON; with
 plan      the compute a study costs: runs, simulated seconds, particle-steps and
           core-hours at NS ns per particle-step (default 20, about this engine
           on one core of a 2024 server; adaptive runs may stop sooner)
+fingerprints  run the reference scenes and print their fingerprints, as
+          reference_data/physics_fingerprints.txt holds them (the physics stamp is
+          their hash with the key table's); --set changes every scene
 summary   print the summary a run file holds (without its wall-clock fields)
 frame     print snapshot K of a run file (default -1, the last) as columns
           x y z vx vy vz wx wy wz, one pebble a row; --bedrock: the roughness
@@ -504,6 +509,11 @@ int run_main(int argc, char** argv) {
       o.lammps_dir = c.lammps_dir;
       o.tile = c.tile;
       std::cout << bench_scene(l.params, o).dump() << "\n";
+      return 0;
+    }
+    if (c.command == "fingerprints") {  // the reference scenes (run/reference_scenes.hpp)
+      if (!c.manifest.empty()) throw ManifestError("fingerprints takes no manifest");
+      std::cout << fingerprints_now(c.sets);
       return 0;
     }
     if (c.command == "keys") {

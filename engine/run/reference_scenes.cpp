@@ -34,11 +34,46 @@ const std::vector<ReferenceScene>& reference_scenes() {
                 {"output", {{"progress", false}, {"snapshot_interval", 0}}},
                 {"seed", 7}};
   };
+  // the other modes the studies and the readings use (pipeline/studies, pipeline/readings):
+  // the paper's rule with the bed-surface origin, the column phi, e = 0.3 at the bedrock,
+  // every contact's energy, a staggered start; the momentum balance with inertia, its own
+  // phi_m, each impact's first collision time, the printed Gamma, a rained and ramped start;
+  // an adaptive run
+  auto modes = [&](bool paper_rule) {
+    json m = falling(paper_rule ? "two_region" : "momentum_balance");
+    if (paper_rule) {
+      m["flow"]["log_origin"] = "bed_surface";
+      m["flow"]["log_origin_depth"] = 0.47;
+      m["flow"]["solid_fraction_shape"] = "column";
+      m["contact"] = {{"damping_mode", "bedrock_restitution"}, {"restitution", 0.3}};
+      m["output"]["impact_energy"] = "all_contacts";
+      m["sediment"]["initial_lattice"] = "staggered";
+    } else {
+      m["flow"]["fluid_inertia"] = true;
+      m["flow"]["mixing_phi_max"] = 0;
+      m["flow"]["start_shields"] = 0.15;
+      m["flow"]["start_ramp"] = 0.1;
+      m["output"]["impact_duration"] = 1;
+      m["contact"] = {{"damping_mode", "literal"}};
+      m["sediment"]["initial_lattice"] = "rained";
+    }
+    return m;
+  };
+  json adaptive = campaign(0.083, 0.6);
+  adaptive["time"] = {{"dt", 1e-5},
+                      {"duration", 0.6},
+                      {"transient", 0.05},
+                      {"adaptive", true},
+                      {"target_rel_error", 0.5}};
+  adaptive["output"]["window"] = 0.01;
   static const std::vector<ReferenceScene> scenes = {
       {"momentum_balance", falling("momentum_balance")},
       {"two_region", falling("two_region")},
       {"campaign", campaign(0.061, 1.0)},
       {"campaign_at_rest", campaign(0.0, 0.3)},
+      {"two_region_modes", modes(true)},
+      {"momentum_balance_modes", modes(false)},
+      {"adaptive", adaptive},
   };
   return scenes;
 }

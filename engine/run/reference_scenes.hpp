@@ -3,8 +3,10 @@
 // determinism test holds the engine to them, and the physics stamp
 // (setup/physics_stamp.hpp) is their hash with the key table's: so a change
 // that keeps every bit keeps the stamp, and a change of the physics moves it.
-// The scenes cover both fluid models and every key the recorded campaign sets
-// (the standard preset's time step, Theta, sigma, chi, h_b, seed, no snapshots).
+// The scenes cover both fluid models, every key the recorded campaign sets
+// (the standard preset's time step, Theta, sigma, chi, h_b, seed, no snapshots)
+// and every mode the studies and readings choose (damping, impact energy, log
+// origin, phi shape, starts, the fluid's inertia and phi_m, adaptive runs).
 #pragma once
 
 #include <cstdint>
