@@ -153,15 +153,16 @@ check: report
 	echo "make check: every paper finding in its band"
 
 # CI's end-to-end check: 12 short runs, fits, two figures, and a report against
-# our own one-trajectory baselines (a change detector, printed, not enforced:
-# the seed-ensemble guard below is what CI enforces)
+# our own one-trajectory baselines (a change detector: printed, and enforced with
+# QUICK_STRICT=1, as Pipeline.QuickStudyEndToEnd does; the seed-ensemble guard
+# below is the statistical one)
 QUICK_OUT ?= $(OUT)/quick-check
 quick: build
 	+$(MAKE) --no-print-directory -f pipeline/run_study.mk STUDY=quick OUT=$(QUICK_OUT) BUILD=$(BUILD)
 	@mkdir -p $(QUICK_OUT)/figures
 	$(GNUPLOT) -e "out='$(QUICK_OUT)'; tables='$(QUICK_OUT)/quick/tables'" figures/fig06.gp
 	$(GNUPLOT) -e "out='$(QUICK_OUT)'; tables='$(QUICK_OUT)/quick/tables'" figures/fig10.gp
-	$(CHECK) --bands reference_data/baselines/quick.json --report $(QUICK_OUT)/REPORT.md \
+	$(CHECK) $(if $(filter 1,$(QUICK_STRICT)),--strict) --bands reference_data/baselines/quick.json --report $(QUICK_OUT)/REPORT.md \
 	  --title "Quick study against its one-trajectory baselines (change detector)" \
 	  --figures figures/captions_quick.txt --runs $(QUICK_OUT)/quick/runs quick=$(QUICK_OUT)/quick/fits.json
 	$(BUILD)/analysis/bedload-html $(QUICK_OUT)/REPORT.md $(QUICK_OUT)/report.html "Quick study"
@@ -220,16 +221,50 @@ record-summaries:
 	cp $(OUT)/paper/fits.json $$new/paper_fits.json; cp $(OUT)/roughness/fits.json $$new/roughness_fits.json; \
 	rm -rf $(RECORD_DIR).old; [ ! -d $(RECORD_DIR) ] || mv $(RECORD_DIR) $(RECORD_DIR).old; \
 	mv $$new $(RECORD_DIR); rm -rf $(RECORD_DIR).old
+	+$(MAKE) --no-print-directory record-fit-outputs
 	@echo "$(RECORD_DIR): $$(ls $(RECORD_DIR)/*/*.summary.json | wc -l) summaries and the fits recorded (review and commit)"
+# the analysis of make all, rerun on the recorded summaries in a scratch folder laid out like
+# out/ (same relative paths, so the outputs' texts are comparable): the fits documents whole
+# (bedload-fit regress), the tables, the incision table and the long-term example
+define refit_record
+mkdir -p $(1)/out/paper $(1)/out/roughness $(1)/out/longterm; \
+for s in $(RECORD_STUDIES); do mkdir -p $(1)/out/$$s; ln -s $(CURDIR)/$(RECORD_DIR)/$$s $(1)/out/$$s/runs; done; \
+ln -s $(CURDIR)/reference_data/hydrograph_example.csv $(1)/hydrograph_example.csv; \
+cd $(1) && \
+$(abspath $(FIT)) out/theta_sweep/runs out/sigma_sweep/runs --out out/paper/fits.json \
+  --tables out/paper/tables --keep-going 2> log && \
+$(abspath $(FIT)) out/roughness_chi/runs out/roughness_hb/runs --theta-c-from out/paper/fits.json \
+  --out out/roughness/fits.json --tables out/roughness/tables --keep-going 2>> log && \
+$(abspath $(FIT)) incision-table out/paper/fits.json out/theta_sweep/runs out/sigma_sweep/runs \
+  --csv out/paper/incision_table.csv --h5 out/paper/incision_table.h5 2>> log && \
+$(abspath $(FIT)) longterm out/paper/fits.json out/theta_sweep/runs out/sigma_sweep/runs \
+  --conditions hydrograph_example.csv --out out/longterm/example.json \
+  --table out/longterm/example.dat > /dev/null 2>> log
+endef
+RECORD_OUTPUTS := $(RECORD_DIR)/outputs
 fit-regression: build
 	@test -f $(RECORD_DIR)/paper_fits.json || { echo "no record in $(RECORD_DIR): make all, then make record-summaries"; exit 1; }
-	@d=$$(mktemp -d) && trap 'rm -rf $$d' EXIT && \
-	$(FIT) $(addprefix $(RECORD_DIR)/,theta_sweep sigma_sweep) --out $$d/paper.json --keep-going 2> $$d/log && \
-	$(FIT) $(addprefix $(RECORD_DIR)/,roughness_chi roughness_hb) --theta-c-from $$d/paper.json \
-	  --out $$d/roughness.json --keep-going 2>> $$d/log && \
-	$(FIT) regress $(RECORD_DIR)/paper_fits.json $$d/paper.json && \
-	$(FIT) regress $(RECORD_DIR)/roughness_fits.json $$d/roughness.json
-.PHONY: record-summaries fit-regression
+	@set -e; d=$$(mktemp -d); trap 'rm -rf $$d' EXIT; ( $(call refit_record,$$d) ) || { cat $$d/log; exit 1; }; \
+	$(FIT) regress $(RECORD_DIR)/paper_fits.json $$d/out/paper/fits.json; \
+	$(FIT) regress $(RECORD_DIR)/roughness_fits.json $$d/out/roughness/fits.json; \
+	$(FIT) regress $(RECORD_OUTPUTS)/longterm_example.json $$d/out/longterm/example.json; \
+	diff -r $(RECORD_OUTPUTS)/paper_tables $$d/out/paper/tables; \
+	diff -r $(RECORD_OUTPUTS)/roughness_tables $$d/out/roughness/tables; \
+	diff $(RECORD_OUTPUTS)/incision_table.csv $$d/out/paper/incision_table.csv; \
+	diff $(RECORD_OUTPUTS)/longterm_example.dat $$d/out/longterm/example.dat; \
+	echo "fit-regression: fits, tables, incision table and long-term example as recorded"
+# the fit outputs of the record, from the record itself (after make record-summaries, or
+# when the record holds summaries only): the analysis as it stands, on the recorded runs
+record-fit-outputs: build
+	@set -e; d=$$(mktemp -d); trap 'rm -rf $$d' EXIT; ( $(call refit_record,$$d) ) || { cat $$d/log; exit 1; }; \
+	rm -rf $(RECORD_OUTPUTS); mkdir -p $(RECORD_OUTPUTS); \
+	cp -r $$d/out/paper/tables $(RECORD_OUTPUTS)/paper_tables; \
+	cp -r $$d/out/roughness/tables $(RECORD_OUTPUTS)/roughness_tables; \
+	cp $$d/out/paper/incision_table.csv $(RECORD_OUTPUTS)/incision_table.csv; \
+	cp $$d/out/longterm/example.json $(RECORD_OUTPUTS)/longterm_example.json; \
+	cp $$d/out/longterm/example.dat $(RECORD_OUTPUTS)/longterm_example.dat; \
+	echo "$(RECORD_OUTPUTS): the fit outputs of the record (review and commit)"
+.PHONY: record-summaries fit-regression record-fit-outputs
 
 # speed against error (issue 3): runs differing in one knob, compared with the reference
 speed-error: $(addprefix study-,$(SPEED_STUDIES))

@@ -72,7 +72,7 @@ cli_test(RunWritesH5SummaryAndSeries "ok-series" sh -c
 # baselines are printed as a change detector, not enforced); from scratch every time
 # (runs depend on their manifests, not on the engine)
 add_test(NAME Pipeline.QuickStudyEndToEnd
-         COMMAND sh -c "rm -rf ${CMAKE_BINARY_DIR}/pipeline-test && make -C ${CMAKE_SOURCE_DIR} --no-print-directory quick QUICK_OUT=${CMAKE_BINARY_DIR}/pipeline-test BUILD=${CMAKE_BINARY_DIR}")
+         COMMAND sh -c "rm -rf ${CMAKE_BINARY_DIR}/pipeline-test && make -C ${CMAKE_SOURCE_DIR} --no-print-directory quick QUICK_STRICT=1 QUICK_OUT=${CMAKE_BINARY_DIR}/pipeline-test BUILD=${CMAKE_BINARY_DIR}")
 set_tests_properties(Pipeline.QuickStudyEndToEnd PROPERTIES LABELS pipeline TIMEOUT 1200)
 
 # the physics guard: a 5-seed ensemble of the quick scenes against its baseline (Welch, Bonferroni)
