@@ -1,8 +1,10 @@
 // The analysis tools on synthetic data from known parameters.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 
 #include "lib/analyze.hpp"
 #include "lib/ensemble.hpp"
@@ -51,12 +53,14 @@ double value(const fit::Result& r, const std::string& name, double* err) {
   return 0;
 }
 
-#define EXPECT_WITHIN_3_SIGMA(r, name, truth)                                            \
-  do {                                                                                   \
-    double e_;                                                                           \
-    const double v_ = value(r, name, &e_);                                               \
-    EXPECT_LT(std::fabs(v_ - (truth)), 3 * e_) << name << " = " << v_ << " +- " << e_;   \
-    EXPECT_LT(e_, 0.5 * std::fabs(truth) + 1e-12) << name << " error implausibly large"; \
+// within 3 standard errors of the truth; that the errors are the right size
+// is Fits.StandardErrorsMatchTheScatterOverSeeds's (an error inflated tenfold
+// would make this check weaker, and that one fail)
+#define EXPECT_WITHIN_3_SIGMA(r, name, truth)                                          \
+  do {                                                                                 \
+    double e_;                                                                         \
+    const double v_ = value(r, name, &e_);                                             \
+    EXPECT_LT(std::fabs(v_ - (truth)), 3 * e_) << name << " = " << v_ << " +- " << e_; \
   } while (0)
 
 }  // namespace
@@ -89,6 +93,100 @@ TEST(Fits, PowerLawStandardErrorsHaveTheRightCoverage) {
   // t distribution with 8 dof: 66 % and 92 %; binomial spread over 400 trials ~ 2.4 %
   EXPECT_NEAR(in1 / double(trials), 0.66, 0.07);
   EXPECT_NEAR(in2 / double(trials), 0.92, 0.04);
+}
+
+TEST(Fits, StandardErrorsMatchTheScatterOverSeeds) {
+  // every law's fit on the synthetic data of the tests here, over 60 seeds:
+  // the median reported standard error of each parameter must be within a
+  // factor 2 of the RMS deviation of the estimates from the truth (a correct
+  // error gives about 0.8-1.1 here, chi2-scaled with few degrees of freedom);
+  // an error inflated or shrunk 2x is caught, 10x by far
+  struct Case {
+    const char* law;
+    std::vector<std::pair<const char*, double>> truth;
+    std::function<fit::Result(Noise&)> fit;
+  };
+  const double s0 = 0.7;
+  const std::vector<Case> cases = {
+      {"eq22_power_law",
+       {{"n", 1.5}, {"ln_a", std::log(900.0)}},
+       [](Noise& nz) {
+         return laws::fit_power_law(
+             synth(
+                 range(0.005, 0.1, 12), [](double x) { return 900 * std::pow(x, 1.5); }, 0.05, nz),
+             "eq22_power_law", "scatter");
+       }},
+      {"eq23_cover_saturation",
+       {{"Q_t", 60.0}, {"sigma0", 0.9}},
+       [](Noise& nz) {
+         return laws::fit_cover_saturation(
+             synth(
+                 range(0.1, 4, 15), [](double s) { return laws::cover_saturation(s, 60, 0.9); },
+                 0.03, nz),
+             "scatter");
+       }},
+      {"eq24_sigma0_affine",
+       {{"slope", 20.0}, {"intercept", 0.05}},
+       [](Noise& nz) {
+         Points p;
+         for (double x : range(0.015, 0.071, 6)) {
+           p.x.push_back(x);
+           p.y.push_back(20 * x + 0.05 + 0.02 * nz.normal());
+           p.sigma.push_back(0.02);
+         }
+         return laws::fit_affine(p, "eq24_sigma0_affine", "scatter");
+       }},
+      {"eq27_tool_cover",
+       {{"p", 2.7}, {"gamma", 0.19}, {"Psi", 5000.0}},
+       [](Noise& nz) {
+         return laws::fit_tool_cover(
+             synth(
+                 range(0.1, 3.0, 25), [](double s) { return laws::tool_cover(s, 5000, 2.7, 0.19); },
+                 0.05, nz),
+             "scatter");
+       }},
+      {"eq33_cover_tail",
+       {{"phi_prime", 4.65}, {"ln_A", std::log(0.8)}},
+       [&](Noise& nz) {
+         return laws::fit_cover_tail(
+             synth(
+                 range(0.2, 4, 20), [&](double s) { return laws::cover_tail(s, 0.8, 4.65, s0); },
+                 0.04, nz),
+             s0, 1.0, "scatter");
+       }},
+      {"threshold_power_law",
+       {{"theta_c", 0.012}, {"n", 1.5}},
+       [](Noise& nz) {
+         Points p;
+         for (double th : range(0.0, 0.11, 23)) {
+           const double q = laws::power_law(th - 0.012, 2500, 1.5);
+           const double err = 0.03 * q + 0.05;
+           p.x.push_back(th);
+           p.y.push_back(std::max(0.0, q + err * nz.normal()));
+           p.sigma.push_back(err);
+         }
+         return laws::fit_threshold(p, "scatter");
+       }},
+  };
+  for (const Case& c : cases)
+    for (const auto& [name, truth] : c.truth) {
+      std::vector<double> errors;
+      double sq = 0;
+      const int seeds = 60;
+      for (int k = 0; k < seeds; ++k) {
+        Noise nz(1000 + k);
+        const fit::Result r = c.fit(nz);
+        double e;
+        const double v = value(r, name, &e);
+        sq += (v - truth) * (v - truth);
+        errors.push_back(e);
+      }
+      std::sort(errors.begin(), errors.end());
+      const double rms = std::sqrt(sq / seeds), median = errors[seeds / 2];
+      EXPECT_GT(median, rms / 2) << c.law << " " << name << ": errors too small";
+      EXPECT_LT(median, 2 * rms) << c.law << " " << name << ": errors too large";
+      std::printf("%s %s: median stderr / rms deviation = %.2f\n", c.law, name, median / rms);
+    }
 }
 
 TEST(Fits, ThresholdFitRecoversThetaCWithZeroFluxPoints) {

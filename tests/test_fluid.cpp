@@ -80,8 +80,13 @@ TEST(Fluid, DragIsFiniteAtZeroRelativeVelocity) {
   const DragLaw law{6 * kPi * 1e-3 * 0.05, 0.2 * 1000 * kPi * 0.05 * 0.05};
   const double c = drag_factor(law, 0, 0, 0);
   EXPECT_TRUE(std::isfinite(c));
-  EXPECT_DOUBLE_EQ(c * 0.0, 0.0);
-  EXPECT_DOUBLE_EQ(c, law.stokes);
+  EXPECT_EQ(c, law.stokes);  // no division by Re_p: the Stokes factor exactly
+  // and the force is continuous there: at |U| = 1e-9 m/s the Newton part adds
+  // newton |U| / stokes = 1.7e-6 of the Stokes drag, no more (a law written with
+  // C_D = 24/Re_p would blow up or lose the Stokes part)
+  const double u = 1e-9, f = drag_factor(law, u, 0, 0) * u;
+  EXPECT_NEAR(f, law.stokes * u, 2e-6 * law.stokes * u);
+  EXPECT_GT(f, law.stokes * u);
 }
 
 TEST(Fluid, ViscousTorqueDecaysSpinExponentially) {

@@ -67,21 +67,29 @@ TEST(HardCase, PebbleExactlyOnThePeriodicBoundaryIsWrappedAndFeelsItsNeighbour) 
 
 namespace {
 // Run a short scene and check it stays finite, with every overlap below the
-// elastic bound of the fastest possible impact: no pebble can move faster
-// than a fall from the lid (in vacuum) plus the flow's speed at the lid, so
-// no pair approaches faster than twice that, and an approach speed v
-// compresses a contact by at most v sqrt(m*/k).
+// elastic bound of the fastest impact it had: two pebbles approaching at v
+// compress their contact by at most v sqrt(m*/k) (undamped, the largest m*),
+// and no pair approaches faster than twice the largest speed the run
+// sampled (every 0.01 s; a 25 % margin for a peak between samples). The
+// static load of a ten-layer bed adds 10 m g / k, far below. An integration
+// that overshoots by a time step's travel at the bound (v dt, a quarter of
+// the bound) is caught; the old bound, from a fall from the lid, was 20
+// times the overlaps these runs reach.
 void expect_bounded(const Params& p, const char* what) {
   RunOptions opt;
   RunResult r = run_simulation(p, opt);
   ASSERT_EQ(r.status, "completed") << what;
   check_finite(r.state);
-  const double v_flow = log_profile(p.box_z, r.model.d.u_star, p.kappa, r.model.d.z0);
-  const double v_max = std::sqrt(2 * p.gravity * p.box_z) + v_flow;
-  const double bound = 2 * v_max * std::sqrt(r.model.d.pebble_pebble.mass_eff / p.stiffness);
+  double v_max = 0;
+  for (double v : r.recorder.series.max_speed) v_max = std::max(v_max, v);
+  const double m_eff = std::max(r.model.d.pebble_pebble.mass_eff, r.model.d.pebble_plane.mass_eff);
+  const double bound =
+      1.25 * 2 * v_max * std::sqrt(m_eff / p.stiffness) + 10 * r.model.d.weight / p.stiffness;
   const double overlap = r.summary["max_overlap_m"].get<double>();
   EXPECT_GT(overlap, 0) << what;
   EXPECT_LT(overlap, bound) << what << ": overlap beyond the elastic bound of the fastest impact";
+  std::printf("%s: largest overlap %.3g m, bound %.3g m (largest speed %.3g m/s)\n", what, overlap,
+              bound, v_max);
   EXPECT_TRUE(std::isfinite(r.summary["Q_s"]["mean"].get<double>())) << what;
 }
 }  // namespace

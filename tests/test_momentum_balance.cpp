@@ -153,8 +153,16 @@ TEST(MomentumBalance, FixedPackedBedStopsTheFluidInsideAndCarriesTheLogLawAbove)
         inertia, best_d, top, best_slope, u_star / m.p.kappa,
         s.column.u[static_cast<int>((top + r) / h)]);
     EXPECT_NEAR(best_slope, u_star / m.p.kappa, 0.01 * u_star / m.p.kappa);
-    EXPECT_GT(best_d, top - 1.5 * r);
-    EXPECT_LT(best_d, top + 0.2 * r);
+    // the closed form of the origin (Jackson 1981, doi:10.1017/S0022112081002279): the
+    // height at which the bed's drag acts, its centroid sum z f dz / sum f dz. The fit
+    // (1 mm steps, slices R/3.5) finds it within 0.1 R; drag spread a slice too high
+    // or too low moves either by 0.29 R
+    double moment = 0, total = 0;
+    for (int k = 0; k < s.column.slices; ++k)
+      moment += s.column.drag[k] * (k + 0.5) * h, total += s.column.drag[k];
+    const double d_jackson = moment / total;
+    EXPECT_NEAR(best_d, d_jackson, 0.1 * r) << "inertia " << inertia;
+    EXPECT_LT(best_d, top);
   }
 }
 
@@ -260,7 +268,14 @@ TEST(MomentumBalance, AThickMovingBedKeepsItsFluidBoundedAndItsStressBalanced) {
       int n = 0;
       for (size_t i = w.t_end.size() / 2; i < w.t_end.size(); ++i)
         sum += w.drag_budget[i] + w.bed_fluid_stress[i], ++n;
-      EXPECT_NEAR(sum / n, 1.0, 0.05);
+      // 1 in the mean, within three standard errors of the windows' mean (measured:
+      // 0.987, standard error 0.0074 over 6 windows); the old bound, 5 %, let a
+      // drag or a wall stress short by 4 % pass
+      double sq = 0;
+      for (size_t i = w.t_end.size() / 2; i < w.t_end.size(); ++i)
+        sq += std::pow(w.drag_budget[i] + w.bed_fluid_stress[i] - sum / n, 2);
+      const double se = std::sqrt(sq / (n - 1) / n);
+      EXPECT_NEAR(sum / n, 1.0, 3 * se) << "standard error " << se;
     }
   }
 }
