@@ -32,6 +32,20 @@ add_executable(bedload cli/main.cpp cli/kernel_dispatch.cpp)
 target_link_libraries(bedload PRIVATE bedload_bench_scene bedload_engine)
 add_dependencies(bedload bedload_version)
 
+# The time step for each instruction set (objects, PIC): linked into the kernels
+# below and, for AVX-512, into a second build of the physics tests (tests/CMakeLists.txt),
+# so that the AVX-512 code paths run under GoogleTest and the sanitizers too
+if(NOT BEDLOAD_NATIVE AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  foreach(kernel arch IN ZIP_LISTS BEDLOAD_KERNEL_NAMES BEDLOAD_KERNEL_ARCHS)
+    if(BEDLOAD_KERNELS OR kernel STREQUAL "avx512")
+      add_library(bedload_step_${kernel} OBJECT ${BEDLOAD_STEP_SOURCES})
+      target_compile_options(bedload_step_${kernel} PRIVATE -march=${arch})
+      set_target_properties(bedload_step_${kernel} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+      target_link_libraries(bedload_step_${kernel} PUBLIC bedload_engine)  # its includes and definitions
+    endif()
+  endforeach()
+endif()
+
 # The kernels (cli/kernel_dispatch.hpp): the engine's time step built again
 # for AVX2 and AVX-512, with the rest of the engine from the portable library,
 # beside the launcher, which loads the widest this CPU runs.
@@ -39,7 +53,7 @@ if(BEDLOAD_KERNELS)
   set_target_properties(bedload_engine bedload_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
   foreach(kernel arch IN ZIP_LISTS BEDLOAD_KERNEL_NAMES BEDLOAD_KERNEL_ARCHS)
     # the step's own objects come first, so the library's portable copies of them are never linked in
-    add_library(bedload_kernel_${kernel} MODULE ${BEDLOAD_STEP_SOURCES} cli/main.cpp)
+    add_library(bedload_kernel_${kernel} MODULE $<TARGET_OBJECTS:bedload_step_${kernel}> cli/main.cpp)
     target_compile_definitions(bedload_kernel_${kernel} PRIVATE BEDLOAD_KERNEL_LIBRARY)
     target_compile_options(bedload_kernel_${kernel} PRIVATE -march=${arch})
     target_link_libraries(bedload_kernel_${kernel} PRIVATE bedload_bench_scene bedload_engine)
