@@ -46,7 +46,7 @@ BENCH_PASSES ?= 5
 READING ?=
 OUT ?= $(if $(READING),out/readings/$(READING),out)
 
-.PHONY: all test test-all test-sanitize test-slurm test-browser build deps bench deps-bench clean regen-determinism regen-baselines keys-table help
+.PHONY: planted-bugs all test test-all test-sanitize test-slurm test-browser build deps bench deps-bench clean regen-determinism regen-baselines keys-table help
 
 help:
 	@echo "make all           build, then the whole pipeline (runs -> fits -> figures -> REPORT.md)"
@@ -59,6 +59,7 @@ help:
 	@echo "make quick         the pipeline's quick study only (minutes)"
 	@echo "make calibration   score the readings of the model against the paper's findings"
 	@echo "make keys-table    regenerate the key tables of the docs from the engine's key table"
+	@echo "make planted-bugs  plant five bugs one at a time in a scratch copy: which tests catch each (20 min)"
 	@echo "goals given together run one after another; each uses every core unless -j is given"
 
 # Install what is missing: as root with apt-get, otherwise say what to run.
@@ -126,6 +127,12 @@ test-sanitize:
 	  -DBEDLOAD_SANITIZE=ON -DBEDLOAD_FUZZ=ON -DFUZZ_SECONDS=$(FUZZ_SECONDS)
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	cd $(ASAN_BUILD) && $(CTEST) -j $(JOBS) -L 'unit|physics|fuzz'
+
+# does the suite have teeth: five planted bugs, one at a time, on a scratch copy (about 20 min;
+# not in CI); the table goes to out/planted_bugs.md (doc/tests.md shows it)
+planted-bugs: deps
+	@mkdir -p $(OUT)
+	bash tests/planted_bugs.sh $(CURDIR) $(OUT)/planted_bugs.md
 
 # the reference scenes' fingerprints, after an intended change of the physics (the engine's
 # physics stamp follows them): review the diff, commit, then re-record (make all, make record-summaries)
