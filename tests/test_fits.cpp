@@ -43,6 +43,47 @@ std::vector<double> range(double a, double b, int n) {
   return v;
 }
 
+// The synthetic data of the tests below, one function per law: each test and
+// the error calibration over seeds draw from the same
+Points power_law_data(Noise& nz) {
+  return synth(
+      range(0.005, 0.1, 12), [](double x) { return 900 * std::pow(x, 1.5); }, 0.05, nz);
+}
+Points threshold_data(Noise& nz) {
+  Points p;
+  for (double th : range(0.0, 0.11, 23)) {
+    const double q = laws::power_law(th - 0.012, 2500, 1.5);
+    const double err = 0.03 * q + 0.05;
+    p.x.push_back(th);
+    p.y.push_back(std::max(0.0, q + err * nz.normal()));
+    p.sigma.push_back(err);
+  }
+  return p;
+}
+Points saturation_data(Noise& nz) {
+  return synth(
+      range(0.1, 4, 15), [](double s) { return laws::cover_saturation(s, 60, 0.9); }, 0.03, nz);
+}
+Points affine_data(Noise& nz, int n) {
+  Points p;
+  for (double x : range(0.015, 0.071, n)) {
+    p.x.push_back(x);
+    p.y.push_back(20 * x + 0.05 + 0.02 * nz.normal());
+    p.sigma.push_back(0.02);
+  }
+  return p;
+}
+Points tool_cover_data(Noise& nz) {
+  return synth(
+      range(0.1, 3.0, 25), [](double s) { return laws::tool_cover(s, 5000, 2.7, 0.19); }, 0.05, nz);
+}
+constexpr double kTailSigma0 = 0.7;
+Points cover_tail_data(Noise& nz) {
+  return synth(
+      range(0.2, 4, 20), [](double s) { return laws::cover_tail(s, 0.8, 4.65, kTailSigma0); }, 0.04,
+      nz);
+}
+
 double value(const fit::Result& r, const std::string& name, double* err) {
   for (size_t i = 0; i < r.names.size(); ++i)
     if (r.names[i] == name) {
@@ -67,9 +108,7 @@ double value(const fit::Result& r, const std::string& name, double* err) {
 
 TEST(Fits, PowerLawRecoversExponentInLogLogSpace) {
   Noise nz(1);
-  const Points p = synth(
-      range(0.005, 0.1, 12), [](double x) { return 900 * std::pow(x, 1.5); }, 0.05, nz);
-  const fit::Result r = laws::fit_power_law(p, "eq22_power_law", "synthetic");
+  const fit::Result r = laws::fit_power_law(power_law_data(nz), "eq22_power_law", "synthetic");
   EXPECT_EQ(r.space, "log-log");
   EXPECT_WITHIN_3_SIGMA(r, "n", 1.5);
   EXPECT_WITHIN_3_SIGMA(r, "ln_a", std::log(900.0));
@@ -106,67 +145,31 @@ TEST(Fits, StandardErrorsMatchTheScatterOverSeeds) {
     std::vector<std::pair<const char*, double>> truth;
     std::function<fit::Result(Noise&)> fit;
   };
-  const double s0 = 0.7;
   const std::vector<Case> cases = {
       {"eq22_power_law",
        {{"n", 1.5}, {"ln_a", std::log(900.0)}},
        [](Noise& nz) {
-         return laws::fit_power_law(
-             synth(
-                 range(0.005, 0.1, 12), [](double x) { return 900 * std::pow(x, 1.5); }, 0.05, nz),
-             "eq22_power_law", "scatter");
+         return laws::fit_power_law(power_law_data(nz), "eq22_power_law", "scatter");
        }},
       {"eq23_cover_saturation",
        {{"Q_t", 60.0}, {"sigma0", 0.9}},
-       [](Noise& nz) {
-         return laws::fit_cover_saturation(
-             synth(
-                 range(0.1, 4, 15), [](double s) { return laws::cover_saturation(s, 60, 0.9); },
-                 0.03, nz),
-             "scatter");
-       }},
+       [](Noise& nz) { return laws::fit_cover_saturation(saturation_data(nz), "scatter"); }},
       {"eq24_sigma0_affine",
        {{"slope", 20.0}, {"intercept", 0.05}},
        [](Noise& nz) {
-         Points p;
-         for (double x : range(0.015, 0.071, 6)) {
-           p.x.push_back(x);
-           p.y.push_back(20 * x + 0.05 + 0.02 * nz.normal());
-           p.sigma.push_back(0.02);
-         }
-         return laws::fit_affine(p, "eq24_sigma0_affine", "scatter");
+         return laws::fit_affine(affine_data(nz, 6), "eq24_sigma0_affine", "scatter");
        }},
       {"eq27_tool_cover",
        {{"p", 2.7}, {"gamma", 0.19}, {"Psi", 5000.0}},
-       [](Noise& nz) {
-         return laws::fit_tool_cover(
-             synth(
-                 range(0.1, 3.0, 25), [](double s) { return laws::tool_cover(s, 5000, 2.7, 0.19); },
-                 0.05, nz),
-             "scatter");
-       }},
+       [](Noise& nz) { return laws::fit_tool_cover(tool_cover_data(nz), "scatter"); }},
       {"eq33_cover_tail",
        {{"phi_prime", 4.65}, {"ln_A", std::log(0.8)}},
-       [&](Noise& nz) {
-         return laws::fit_cover_tail(
-             synth(
-                 range(0.2, 4, 20), [&](double s) { return laws::cover_tail(s, 0.8, 4.65, s0); },
-                 0.04, nz),
-             s0, 1.0, "scatter");
+       [](Noise& nz) {
+         return laws::fit_cover_tail(cover_tail_data(nz), kTailSigma0, 1.0, "scatter");
        }},
       {"threshold_power_law",
        {{"theta_c", 0.012}, {"n", 1.5}},
-       [](Noise& nz) {
-         Points p;
-         for (double th : range(0.0, 0.11, 23)) {
-           const double q = laws::power_law(th - 0.012, 2500, 1.5);
-           const double err = 0.03 * q + 0.05;
-           p.x.push_back(th);
-           p.y.push_back(std::max(0.0, q + err * nz.normal()));
-           p.sigma.push_back(err);
-         }
-         return laws::fit_threshold(p, "scatter");
-       }},
+       [](Noise& nz) { return laws::fit_threshold(threshold_data(nz), "scatter"); }},
   };
   for (const Case& c : cases)
     for (const auto& [name, truth] : c.truth) {
@@ -191,45 +194,28 @@ TEST(Fits, StandardErrorsMatchTheScatterOverSeeds) {
 
 TEST(Fits, ThresholdFitRecoversThetaCWithZeroFluxPoints) {
   Noise nz(2);
-  Points p;
-  for (double th : range(0.0, 0.11, 23)) {
-    const double q = laws::power_law(th - 0.012, 2500, 1.5);
-    const double err = 0.03 * q + 0.05;
-    p.x.push_back(th);
-    p.y.push_back(std::max(0.0, q + err * nz.normal()));
-    p.sigma.push_back(err);
-  }
-  const fit::Result r = laws::fit_threshold(p, "synthetic");
+  const fit::Result r = laws::fit_threshold(threshold_data(nz), "synthetic");
   EXPECT_WITHIN_3_SIGMA(r, "theta_c", 0.012);
   EXPECT_WITHIN_3_SIGMA(r, "n", 1.5);
 }
 
 TEST(Fits, CoverSaturationRecoversQtAndSigma0) {
   Noise nz(3);
-  const Points p = synth(
-      range(0.1, 4, 15), [](double s) { return laws::cover_saturation(s, 60, 0.9); }, 0.03, nz);
-  const fit::Result r = laws::fit_cover_saturation(p, "synthetic");
+  const fit::Result r = laws::fit_cover_saturation(saturation_data(nz), "synthetic");
   EXPECT_WITHIN_3_SIGMA(r, "Q_t", 60.0);
   EXPECT_WITHIN_3_SIGMA(r, "sigma0", 0.9);
 }
 
 TEST(Fits, AffineRecoversSlopeAndIntercept) {
   Noise nz(4);
-  Points p;
-  for (double x : range(0.015, 0.071, 4)) {
-    p.x.push_back(x);
-    p.y.push_back(20 * x + 0.05 + 0.02 * nz.normal());
-    p.sigma.push_back(0.02);
-  }
-  const fit::Result r = laws::fit_affine(p, "eq24_sigma0_affine", "synthetic");
+  const fit::Result r = laws::fit_affine(affine_data(nz, 4), "eq24_sigma0_affine", "synthetic");
   EXPECT_WITHIN_3_SIGMA(r, "slope", 20.0);
   EXPECT_WITHIN_3_SIGMA(r, "intercept", 0.05);
 }
 
 TEST(Fits, ToolCoverRecoversTable2LikeParametersAndBeatsForcedP1) {
   Noise nz(5);
-  const Points p = synth(
-      range(0.1, 3.0, 25), [](double s) { return laws::tool_cover(s, 5000, 2.7, 0.19); }, 0.05, nz);
+  const Points p = tool_cover_data(nz);
   const fit::Result r = laws::fit_tool_cover(p, "synthetic");
   EXPECT_WITHIN_3_SIGMA(r, "p", 2.7);
   EXPECT_WITHIN_3_SIGMA(r, "gamma", 0.19);
@@ -241,10 +227,7 @@ TEST(Fits, ToolCoverRecoversTable2LikeParametersAndBeatsForcedP1) {
 
 TEST(Fits, CoverTailRecoversPhiPrimeAboveSigmaOne) {
   Noise nz(6);
-  const double s0 = 0.7;
-  const Points p = synth(
-      range(0.2, 4, 20), [&](double s) { return laws::cover_tail(s, 0.8, 4.65, s0); }, 0.04, nz);
-  const fit::Result r = laws::fit_cover_tail(p, s0, 1.0, "synthetic");
+  const fit::Result r = laws::fit_cover_tail(cover_tail_data(nz), kTailSigma0, 1.0, "synthetic");
   EXPECT_WITHIN_3_SIGMA(r, "phi_prime", 4.65);
   EXPECT_WITHIN_3_SIGMA(r, "ln_A", std::log(0.8));
   EXPECT_LT(r.n_points, 20);  // points at sigma <= 1 were left out
