@@ -2,7 +2,7 @@
 # Does the suite have teeth? Plants one bug at a time in a scratch copy of the
 # tree, rebuilds it and runs the everyday suite (make test's ctest), and lists
 # the tests that caught each bug. On demand (make planted-bugs), not in CI: it
-# takes a build and five suite runs (about 20 minutes on 2 cores).
+# takes a build and six suite runs (about 25 minutes on 2 cores).
 #   tests/planted_bugs.sh SOURCE_DIR [OUT.md]
 set -euo pipefail
 src=$(cd "${1:?usage: planted_bugs.sh SOURCE_DIR [OUT.md]}" && pwd)
@@ -19,7 +19,8 @@ cmake --build build -j "$(nproc)" >> build.log 2>&1 || { tail -30 build.log; exi
 bugs=(
   "a sign flip in the tangential force|engine/core/contact.hpp|const double scale = s2 > 0 ? t_over_s : 0.0;|const double scale = s2 > 0 ? -t_over_s : 0.0;"
   "a dropped factor in the drag (6 pi eta R as pi eta R)|engine/physics/step.cpp|m.drag = {6 * kPi * p.viscosity * p.radius,|m.drag = {kPi * p.viscosity * p.radius,"
-  "an off-by-one slice in phi (each sphere's volume one slice up)|engine/core/fluid.hpp|volume[k] += next - below;|volume[std::min(k + 1, n - 1)] += next - below;"
+  "an off-by-one slice in phi (the momentum balance's volume shares one slice up)|engine/physics/fluid_models/momentum_balance.cpp|  return k0;|  return std::min(k0 + 1, n - 1);"
+  "an off-by-one slice in phi (the roughness spheres' volume one slice up)|engine/core/fluid.hpp|volume[k] += next - below;|volume[std::min(k + 1, n - 1)] += next - below;"
   "a resume from step 0 (the checkpoint never read)|engine/run/run.cpp|if (opt_.resume && !opt_.checkpoint_path.empty()) {|if (false && opt_.resume) {"
   "a kernel that returns early (the AVX-512 pair forces do nothing)|engine/physics/contacts.cpp|void pair_forces(const Model& m, State& s) {|void pair_forces(const Model& m, State& s) {\n#ifdef BEDLOAD_AVX512\n  return;\n#endif"
 )
@@ -41,7 +42,7 @@ PY
     failed="(the build failed)"
   else
     (cd build && env -u MAKEFLAGS ctest -j "$(nproc)" -LE 'slurm|browser' --timeout 900 > ../ctest.log 2>&1) || true
-    failed=$(sed -n '/The following tests FAILED:/,$p' ctest.log | grep -E '^\s+[0-9]+ - ' |
+    failed=$(sed -n '/The following tests FAILED:/,$p' ctest.log | { grep -E '^\s+[0-9]+ - ' || true; } |
              sed -E 's/^\s+[0-9]+ - ([^ ]+).*/\1/' | tr '\n' ' ')
   fi
   mv "$file.orig" "$file"

@@ -1,6 +1,7 @@
 // Fluid laws (Eqs. 11-16) against closed forms.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -231,6 +232,16 @@ TEST(Fluid, SliceVolumesOfOneSphereSumToItsVolume) {
     const double full = 4.0 / 3.0 * kPi * std::pow(0.05, 3);
     const double expected = full - sphere_volume_below(0.0, c, 0.05);
     EXPECT_NEAR(sum, expected, 1e-15) << "centre " << c;
+    // and each slice holds its own part: the cap between its faces, pi t^2 (3R - t) / 3 with t
+    // the height of each face above the sphere's bottom (a volume one slice off keeps the sum)
+    const double h = 0.05 / 3.5, r = 0.05;
+    auto cap = [&](double z) {
+      const double t = std::clamp(z - (c - r), 0.0, 2 * r);
+      return kPi * t * t * (3 * r - t) / 3;
+    };
+    for (int k = 0; k < 200; ++k)
+      EXPECT_NEAR(v[k], cap((k + 1) * h) - cap(std::max(0.0, k * h)), 1e-15)
+          << "centre " << c << ", slice " << k;
   }
   // a cap of height t: pi t^2 (3R - t)/3
   EXPECT_NEAR(sphere_volume_below(0.02, 0.05, 0.05), kPi * 0.02 * 0.02 * (0.15 - 0.02) / 3, 1e-18);
