@@ -46,6 +46,7 @@ PY
              sed -E 's/^\s+[0-9]+ - ([^ ]+).*/\1/' | tr '\n' ' ')
   fi
   mv "$file.orig" "$file"
+  touch "$file"  # newer than the objects built with the bug, so the next build drops it
   if [ -n "$failed" ]; then caught=yes; else caught="**no**"; all_caught=0; fi
   n=$(echo "$failed" | wc -w)
   shown=$(echo "$failed" | tr ' ' '\n' | head -6 | tr '\n' ' ')
