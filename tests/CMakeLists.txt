@@ -152,8 +152,9 @@ add_test(NAME Browser.QuickReportPageLoadsWithEveryImage
 set_tests_properties(Browser.QuickReportPageLoadsWithEveryImage PROPERTIES LABELS browser FIXTURES_REQUIRED quick_report
                      ENVIRONMENT "NODE_PATH=${CMAKE_CURRENT_SOURCE_DIR}/browser/node_modules")
 # ... and the check can fail: a truncated image and a console error are caught
-add_test(NAME Browser.BrokenPageIsRefused COMMAND sh -c "node ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_report.mjs \
-  ${CMAKE_CURRENT_SOURCE_DIR}/browser/broken.html\; echo rc=$?")
+# (the exit code printed only when it is not 0: a ';' would split CTest's command)
+add_test(NAME Browser.BrokenPageIsRefused COMMAND sh -c
+  "node ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_report.mjs ${CMAKE_CURRENT_SOURCE_DIR}/browser/broken.html || echo rc=$?")
 set_tests_properties(Browser.BrokenPageIsRefused PROPERTIES LABELS browser
                      PASS_REGULAR_EXPRESSION "console error: an error on purpose.*image truncated does not decode.*rc=1"
                      ENVIRONMENT "NODE_PATH=${CMAKE_CURRENT_SOURCE_DIR}/browser/node_modules")
