@@ -457,6 +457,15 @@ TEST(Output, XdmfPointsOnlyAtDatasetsThatExistWithTheShapesItStates) {
       << "three slabs and the radius per frame, bedrock position and radius";
 }
 
+namespace {
+// A kernel this build has (CMake's BEDLOAD_BUILT_KERNELS) and this CPU runs
+bool kernel_here(const std::string& k) {
+  return (" " + std::string(BEDLOAD_BUILT_KERNELS) + " ").find(" " + k + " ") !=
+             std::string::npos &&
+         bedload::cpu_runs(k.c_str());
+}
+}  // namespace
+
 // One binary, a kernel per instruction set (engine/cli/kernel_dispatch.hpp): every kernel this CPU
 // runs gives the bits of the baseline one, under both feedbacks of the flow
 TEST(Kernels, EveryKernelGivesTheSameBits) {
@@ -475,10 +484,6 @@ TEST(Kernels, EveryKernelGivesTheSameBits) {
   };
   // the kernels this build has (CMake) that this CPU runs: each must run and agree
   const std::string built = BEDLOAD_BUILT_KERNELS;
-  auto expected = [&](const std::string& k) {
-    return (" " + built + " ").find(" " + k + " ") != std::string::npos &&
-           bedload::cpu_runs(k.c_str());
-  };
   int compared = 0, expected_runs = 0;
   for (const std::string feedback : {"momentum_balance", "two_region"}) {
     const std::string base = "baseline_" + feedback;
@@ -492,7 +497,7 @@ TEST(Kernels, EveryKernelGivesTheSameBits) {
       const int st = run_cli(
           {"run", m, "--out", s / (name + ".h5"), "--quiet", "--set", "flow.feedback=" + feedback},
           -1, 0, {"BEDLOAD_KERNEL=" + kernel});
-      if (!expected(kernel)) {
+      if (!kernel_here(kernel)) {
         // refused with a message and exit code 1, never a crash
         EXPECT_EQ(exit_code(st), 1) << kernel << ": not in this build or CPU, yet not refused";
         std::printf("kernel %s: not run here (this CPU or build lacks it)\n", kernel.c_str());
@@ -508,7 +513,7 @@ TEST(Kernels, EveryKernelGivesTheSameBits) {
       ++compared;
     }
   }
-  for (const char* k : {"avx2", "avx512"}) expected_runs += expected(k) ? 2 : 0;
+  for (const char* k : {"avx2", "avx512"}) expected_runs += kernel_here(k) ? 2 : 0;
   std::printf("%d kernel runs compared with the baseline\n", compared);
   EXPECT_EQ(compared, expected_runs) << "kernels built: '" << built << "'";
   // a kernel that is not one is refused with its name
@@ -521,13 +526,9 @@ TEST(Kernels, EveryKernelGivesTheSameBits) {
 TEST(Kernels, EveryKernelGivesTheStoredFingerprints) {
   const std::string stored =
       slurp(std::string(BEDLOAD_SOURCE_DIR) + "/reference_data/physics_fingerprints.txt");
-  const std::string built = BEDLOAD_BUILT_KERNELS;
   int compared = 0;
   for (const std::string kernel : {"baseline", "avx2", "avx512"}) {
-    const bool here = kernel == "baseline" ||
-                      ((" " + built + " ").find(" " + kernel + " ") != std::string::npos &&
-                       bedload::cpu_runs(kernel.c_str()));
-    if (!here) continue;
+    if (kernel != "baseline" && !kernel_here(kernel)) continue;
     const std::string cmd = "BEDLOAD_KERNEL=" + kernel + " " + kExe + " fingerprints";
     FILE* p = popen(cmd.c_str(), "r");
     ASSERT_NE(p, nullptr);

@@ -24,7 +24,6 @@ Params params_of(const json& in) {
 }
 double periodic_dist(double dx, double l) { return dx - l * std::round(dx / l); }
 
-std::uint64_t hash_state(const State& s) { return state_fingerprint(s); }
 }  // namespace
 
 TEST(Scene, RoughnessPlacementHitsChiWithoutOverlaps) {
@@ -225,7 +224,7 @@ TEST(Determinism, AdvanceEqualsSteppingOneStepAtATime) {
   for (int chunk : {1, 2, 7, 990, 19000}) advance(m, b, chunk);
   ASSERT_EQ(a.step, b.step);
   EXPECT_EQ(a.time, b.time);
-  EXPECT_EQ(hash_state(a), hash_state(b));
+  EXPECT_EQ(state_fingerprint(a), state_fingerprint(b));
   EXPECT_EQ(0, std::memcmp(&a.acc, &b.acc, sizeof a.acc));
   EXPECT_GT(a.acc.bed_impacts, 0);
   EXPECT_GT(a.acc.momentum_x_dt, 0);
