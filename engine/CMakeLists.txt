@@ -11,7 +11,7 @@ target_link_libraries(bedload_io PUBLIC ${HDF5_C_LIBRARIES})
 # the time step: the stages and the fluid models (built again for each kernel, below)
 set(BEDLOAD_STEP_SOURCES
   physics/step.cpp physics/integrate.cpp physics/body_forces.cpp physics/contacts.cpp
-  physics/neighbors.cpp physics/solid_fraction.cpp
+  physics/neighbors.cpp physics/solid_fraction.cpp physics/flow_extras.cpp
   physics/fluid_models/registry.cpp physics/fluid_models/none.cpp
   physics/fluid_models/two_region.cpp physics/fluid_models/momentum_balance.cpp)
 set(BEDLOAD_ENGINE_SOURCES

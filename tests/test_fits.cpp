@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "lib/analyze.hpp"
+#include "lib/fidelity_table.hpp"
 #include "lib/ensemble.hpp"
 #include "lib/laws.hpp"
 #include "setup/scene.hpp"  // bedload::Rng, a portable generator
@@ -377,6 +378,49 @@ TEST(FitsChain, AnalyzeRecoversThresholdAndSigma0) {
   EXPECT_TRUE(found);
   EXPECT_FALSE(o.tables.at("table2.dat").empty());
   EXPECT_NE(o.tables.at("runs.dat").find("# theta excess sigma"), std::string::npos);
+}
+
+// The fidelity table reads its numbers from the runs and the chain's fits:
+// synthetic runs from Eq. 27 with p = 2.5, gamma = 0.2 (sigma_m = 0.5) and a
+// threshold at 0.012 give them back, and the ratios and ranges are the runs'.
+TEST(FitsChain, TheFidelityRowReadsTheRunsAndTheFits) {
+  Noise nz(4);
+  analysis::Table t;
+  for (double th : {0.005, 0.015, 0.027, 0.043, 0.061, 0.083})
+    for (double s : {0.1, 0.2, 0.3, 0.5, 0.6, 1.0, 2.0, 4.0}) {
+      analysis::Run r;
+      r.file = "synthetic";
+      r.theta = th;
+      r.sigma = r.sigma_nominal = s;
+      r.chi = 0.36;
+      r.h_b = 0.04;
+      const double ex = th - 0.012;
+      const double q = ex > 0 ? laws::cover_saturation(s, laws::power_law(ex, 3000, 1.5), 0.6) : 0;
+      r.q_s_err = 0.02 * q + 1e-3;
+      r.q_s = std::max(0.0, q + r.q_s_err * nz.normal());
+      const double phi = ex > 0 ? laws::tool_cover(s, 4000 * ex, 2.5, 0.2) : 0.0;
+      r.phi_e_err = 0.02 * phi + 1e-4;
+      r.phi_e = std::max(0.0, phi + r.phi_e_err * nz.normal());
+      r.drag_budget = s;  // stand-ins with known ranges
+      r.shields_total = th * (1 + s);
+      t.runs.push_back(r);
+    }
+  const analysis::FidelityRow row = analysis::fidelity_row("synthetic", t);
+  EXPECT_LT(std::fabs(row.p - 2.5), 3 * row.p_err) << row.p << " +- " << row.p_err;
+  EXPECT_LT(std::fabs(row.sigma_m - 0.5), 3 * row.sigma_m_err) << row.sigma_m;
+  EXPECT_LT(std::fabs(row.theta_c_bedrock - 0.012), 0.004) << row.theta_c_bedrock;
+  const auto at = [&](double th, double s) {
+    for (const auto& r : t.runs)
+      if (r.theta == th && r.sigma_nominal == s) return r;
+    return analysis::Run{};
+  };
+  EXPECT_DOUBLE_EQ(row.q_ratio_083, at(0.083, 4.0).q_s / at(0.083, 1.0).q_s);
+  EXPECT_DOUBLE_EQ(row.phi_e_083[0], at(0.083, 0.1).phi_e);
+  EXPECT_DOUBLE_EQ(row.phi_e_061_06, at(0.061, 0.6).phi_e);
+  EXPECT_DOUBLE_EQ(row.budget_min, 0.1);
+  EXPECT_DOUBLE_EQ(row.budget_max, 4.0);
+  EXPECT_DOUBLE_EQ(row.shields_total_max, 0.083 * 5);
+  EXPECT_NE(analysis::fidelity_markdown({row}).find("| synthetic |"), std::string::npos);
 }
 
 // The seed-ensemble guard's statistics (analysis/lib/ensemble.cpp).

@@ -74,6 +74,7 @@ Run run_from_summary(const json& j, const std::string& file) {
   };
   optional_mean("drag_budget", r.drag_budget, &r.drag_budget_err);
   optional_mean("bed_fluid_stress", r.bed_fluid_stress, nullptr);
+  optional_mean("shields_total", r.shields_total, nullptr);
   return r;
 }
 

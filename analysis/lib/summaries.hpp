@@ -20,6 +20,7 @@ struct Run {
   // stress on the bedrock / rho_w U*^2; NaN where the summary has none (older engines, other
   // feedbacks)
   double drag_budget = NAN, drag_budget_err = NAN, bed_fluid_stress = NAN;
+  double shields_total = NAN;  // the stress the bed took in Shields units (NaN: not recorded)
   double g = 9.8, rho_s = 2500, rho_w = 1000, radius = 0.05;
   long long seed = 0;   // the run's random seed (ensembles group by it)
   std::string reading;  // the model reading the run used (derived.reading), "" for older engines

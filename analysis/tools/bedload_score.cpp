@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/atomic_file.hpp"
+#include "lib/fidelity_table.hpp"
 #include "lib/score.hpp"
 #include "tools/tool_args.hpp"
 
@@ -19,9 +20,12 @@ int main(int argc, char** argv) {
   if (a.empty() || a[0] == "--help") {
     std::cout
         << "usage: bedload-score --findings FINDINGS.json [--md SCORE.md] [--title T] [--dat DIR] "
-           "[--budget-md B.md] NAME=DIR[,DIR...] ...\n"
+           "[--budget-md B.md] [--fidelity-md F.md] NAME=DIR[,DIR...] ...\n"
            "--budget-md: the momentum budget of every scene and reading (drag on the pebbles / rho "
            "U*^2 W L).\n"
+           "--fidelity-md: the fidelity table (doc/model.md): saturation, Phi_E along sigma, Eq. 27,\n"
+           "the thresholds, Theta_total and the budget per reading (give each reading its\n"
+           "calibration and fidelity runs: NAME=CAL_DIR,FIDELITY_DIR).\n"
            "Scores each reading's calibration runs (NAME=directory of *.summary.json) against the\n"
            "findings; prints the table (Markdown), writes it to --md, and with --dat writes\n"
            "DIR/NAME.dat (Theta sigma Q_s err Phi_E err C err) for figures/calibration.gp.\n"
@@ -30,7 +34,7 @@ int main(int argc, char** argv) {
     return a.empty() ? 2 : 0;
   }
   try {
-    std::string findings_path, md, dat, budget_md,
+    std::string findings_path, md, dat, budget_md, fidelity_md,
         title = "Calibration: readings of the model against the paper's findings";
     std::vector<std::pair<std::string, std::string>> readings;
     bool strict = false;
@@ -43,6 +47,8 @@ int main(int argc, char** argv) {
         dat = value_arg(a, i);
       else if (a[i] == "--budget-md")
         budget_md = value_arg(a, i);
+      else if (a[i] == "--fidelity-md")
+        fidelity_md = value_arg(a, i);
       else if (a[i] == "--title")
         title = value_arg(a, i);
       else if (a[i] == "--strict")
@@ -138,6 +144,14 @@ int main(int argc, char** argv) {
         b << "\n";
       }
       bedload::write_file_atomic(budget_md, "# The momentum budget\n\n" + b.str());
+    }
+    if (!fidelity_md.empty()) {
+      std::vector<analysis::FidelityRow> rows;
+      for (size_t k = 0; k < tables.size(); ++k)
+        rows.push_back(analysis::fidelity_row(readings[k].first, tables[k]));
+      bedload::write_file_atomic(fidelity_md,
+                                 "# Fidelity: each reading's numbers\n\n" +
+                                     analysis::fidelity_markdown(rows));
     }
     const std::string table = analysis::score_markdown(scores, findings);
     std::cout << table;

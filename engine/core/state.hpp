@@ -90,6 +90,14 @@ struct NeighborGrid {
   std::vector<int> cell_start, cell_index, cell_of;  // pebble grid, reused between builds
 };
 
+// Turbulent fluctuations (flow.fluctuations, physics/flow_extras.cpp): the
+// eddy velocity each pebble feels now and the time its eddy ends.
+struct Eddies {
+  std::vector<double> ux, uy, uz;  // (n) m/s
+  std::vector<double> until;       // (n) s
+  std::uint64_t rng = 0;           // state of the draws' own stream (core/rng.hpp)
+};
+
 struct State {
   Pebbles peb;
   Bedrock bed;
@@ -98,6 +106,7 @@ struct State {
   NeighborGrid grid;
   FlowProfile flow;               // V_f(z) table with the current feedback mask
   FluidColumn column;             // the momentum-balance fluid (flow.feedback = momentum_balance)
+  Eddies eddies;                  // turbulent fluctuations (empty unless flow.fluctuations)
   std::vector<double> phi;        // (slices) solid fraction, slice k = [k h, (k+1) h), at the
                                   // last exact update (the mask is always exact; step.cpp)
   std::vector<double> phi_fixed;  // (slices) roughness-sphere part (static)

@@ -11,6 +11,7 @@
 
 #include "physics/body_forces.hpp"
 #include "physics/contacts.hpp"
+#include "physics/flow_extras.hpp"
 #include "physics/fluid_models/fluid_model.hpp"
 #include "physics/integrate.hpp"
 #include "physics/neighbors.hpp"
@@ -72,7 +73,9 @@ void prepare_state(const Model& m, State& s) {
     b.speed[i] = std::sqrt(b.px[i] * b.px[i] + b.py[i] * b.py[i] + b.pz[i] * b.pz[i]);
   build_neighbors(p, s);
   p.fluid_model->prepare(m, s);
+  prepare_eddies(m, s);
   body_forces(m, s);
+  if (has_flow_extras(p)) flow_extra_forces(m, s);
   pair_forces(m, s);
   bedrock_forces(m, s);
   b.was_on_bed = b.on_bed;
@@ -107,6 +110,7 @@ void forces(const Model& m, State& s) {
     build_near_lists(m.p, s);
   m.p.fluid_model->before_forces(m, s);
   body_forces(m, s);
+  if (has_flow_extras(m.p)) flow_extra_forces(m, s);
   pair_forces(m, s);
   bedrock_forces(m, s);
   m.p.fluid_model->after_forces(m, s);

@@ -78,7 +78,8 @@ static_assert(sizeof(Recorder) ==
                   sizeof(WindowSeries) + sizeof(Profiles) + 4 * 8 + 8 + 4 * 8 + 2 * 4 + 24,
               "Recorder changed: update the checkpoint fields");
 static_assert(sizeof(Snapshots) == 5 * 24, "Snapshots changed: update the checkpoint fields");
-static_assert(sizeof(FluidColumn) == 8 + 4 * 8 + 7 * 24 + 3 * 8 + 2 * 8,
+static_assert(sizeof(Eddies) == 4 * 24 + 8, "Eddies changed: update the checkpoint fields");
+static_assert(sizeof(FluidColumn) == 8 + 4 * 8 + 9 * 24 + 7 * 8 + 2 * 8,
               "FluidColumn changed: update the checkpoint fields");
 
 template <class A>
@@ -113,9 +114,13 @@ void fields(A& a, State& s) {
   FluidColumn& col = s.column;
   a(col.slices), a(col.deposit_steps), a(col.solve_deposits), a(col.steps_since_deposit),
       a(col.deposits);
-  a(col.u), a(col.impulse), a(col.volume), a(col.response), a(col.phi_max_sum),
+  a(col.u), a(col.impulse), a(col.volume), a(col.response), a(col.roughness_impulse),
+      a(col.phi_max_sum),
       a(col.phi_max_count);
-  a(col.stress), a(col.drag), a(col.phi), a(col.phi_m), a(col.solves), a(col.newton_iterations);
+  a(col.stress), a(col.drag), a(col.phi), a(col.reynolds), a(col.mixing), a(col.phi_m),
+      a(col.displacement), a(col.roughness_stress), a(col.wall_u_star), a(col.solves),
+      a(col.newton_iterations);
+  a(s.eddies.ux), a(s.eddies.uy), a(s.eddies.uz), a(s.eddies.until), a(s.eddies.rng);
   a(s.step), a(s.time);
 }
 

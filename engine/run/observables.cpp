@@ -122,7 +122,8 @@ void record(const Model& m, State& s, Recorder& r) {
     r.cover_sum += static_cover(m, s, r, &vmax);
     r.kinetic_sum += kinetic_energy(m, s);
     r.max_speed = std::max(r.max_speed, vmax);
-    if (!s.column.stress.empty()) r.bed_stress_sum += s.column.stress[0];
+    if (!s.column.stress.empty())  // the bedrock's share: its wall, and its roughness spheres' drag
+      r.bed_stress_sum += s.column.stress[0] + s.column.roughness_stress;
     ++r.samples_in_window;
     if (s.time >= m.p.transient) sample_profiles(m, s, r.profiles);
   }

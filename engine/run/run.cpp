@@ -84,7 +84,13 @@ std::string reading_text(const Params& p) {
     std::snprintf(r, sizeof r, "; Theta from %.3g over %.3g s", p.start_shields, p.start_ramp);
     extra += r;
   }
+  if (p.scattered_layer) extra += "; partial layer scattered";
   extra += p.fluid_model->reading(p);
+  if (p.lift_coefficient > 0) {
+    char r[48];
+    std::snprintf(r, sizeof r, "; lift C_L %.3g", p.lift_coefficient);
+    extra += r;
+  }
   return std::string(b) + extra;
 }
 
@@ -311,6 +317,17 @@ class RunLoop {
     // the momentum budget (every feedback) and, for the momentum balance, the fluid's share at the
     // bed
     sum["drag_budget"] = mean_json(block_mean(w.drag_budget, first));
+    {
+      // Theta_total: the stress the bed took (the pebbles' drag, plus the wall
+      // where there is a column) in Shields units; Theta itself under stress
+      // forcing in a steady state, more under velocity forcing when the bed drags
+      std::vector<double> total(w.drag_budget);
+      for (size_t i = 0; i < total.size(); ++i)
+        total[i] = p_.shields * (total[i] + (p_.fluid_model->keeps_column()
+                                                 ? w.bed_fluid_stress[i]
+                                                 : 0.0));
+      sum["shields_total"] = mean_json(block_mean(total, first));
+    }
     if (p_.fluid_model->keeps_column()) {
       const FluidColumn& c = s_.column;
       sum["bed_fluid_stress"] = mean_json(block_mean(w.bed_fluid_stress, first));
@@ -319,7 +336,9 @@ class RunLoop {
           {"solves", c.solves},
           {"newton_iterations_per_solve", c.solves ? double(c.newton_iterations) / c.solves : 0.0},
           {"interval_s", c.solve_deposits * c.deposit_steps * p_.dt},
-          {"deposit_interval_s", c.deposit_steps * p_.dt}};
+          {"deposit_interval_s", c.deposit_steps * p_.dt},
+          {"forcing", p_.velocity_forcing ? "velocity" : "stress"},
+          {"displacement_m", c.displacement}};
     }
     double max_overlap = 0;
     for (double v : w.max_overlap) max_overlap = std::max(max_overlap, v);
@@ -337,7 +356,11 @@ class RunLoop {
                     {"impact_rate", "1/(m^2 s)"},
                     {"kinetic_energy", "J"},
                     {"drag_budget", "x drag on the pebbles / (rho_w U*^2 W L)"},
-                    {"bed_fluid_stress", "fluid shear stress at z = 0 / (rho_w U*^2)"}};
+                    {"bed_fluid_stress",
+                     "the bedrock's share: fluid shear stress at z = 0, plus the roughness "
+                     "spheres' drag per area under flow.roughness_drag, / (rho_w U*^2)"},
+                    {"shields_total",
+                     "the stress the bed took (pebbles' drag + wall) / ((rho_s - rho_w) g 2R)"}};
   }
 };
 

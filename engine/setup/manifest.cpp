@@ -71,6 +71,11 @@ const std::vector<KeySpec>& manifest_keys() {
          p.staggered_lattice = v == "staggered";
          p.rained_start = v == "rained";
        }},
+      {"sediment.partial_layer", KeyType::Choice, "\"block\"", 0, 0, "-",
+       "the lattice's top layer when N does not fill it: block (its sites in order, so it starts "
+       "as one solid block along x) or scattered (sites drawn at random over the whole area, from "
+       "the seed: no start memory of a block; doc/model.md Scene)",
+       "block|scattered", [](Params& p, const json& v) { p.scattered_layer = v == "scattered"; }},
       {"bedrock.chi", KeyType::Number, "0.36", 0, 0.54, "-",
        "roughness density chi = N_b pi R^2/(WL), Eq. 4 (RSA below jamming)", nullptr, NUMBER(chi)},
       {"bedrock.height", KeyType::Number, "0.04", 0, 0.1, "m",
@@ -109,6 +114,29 @@ const std::vector<KeySpec>& manifest_keys() {
        "at which the bed stops the flow's mixing (0.6, near the 0.61 of Maurin et al. 2015; 0: the "
        "run determines it, the running mean of its densest slice's phi, doc/model.md)",
        nullptr, NUMBER(mixing_phi_max)},
+      {"flow.forcing", KeyType::Choice, "\"stress\"", 0, 0, "-",
+       "momentum_balance: what drives the column at its top, z = box.height_z: stress (the shear "
+       "stress rho U*^2, so that the bed as a whole takes Theta) or velocity (the speed of the "
+       "clear-water log law, Eq. 11, so that Theta is the Shields number of the undisturbed flow, "
+       "Eqs. 12-13, and the stress the bed takes grows with its drag; doc/model.md)",
+       "stress|velocity", [](Params& p, const json& v) { p.velocity_forcing = v == "velocity"; }},
+      {"flow.roughness_drag", KeyType::Boolean, "false", 0, 0, "-",
+       "momentum_balance: the roughness spheres are drag elements of the fluid (the drag law on "
+       "the fluid's speed over their exposed part, its frontal area) and count in the mixing "
+       "length's phi, over a hydraulically smooth plane (z0 = 0.13 nu/u_w, Nikuradse); false: the "
+       "wall law with flow.z0_over_radius stands for the whole bedrock (doc/model.md)",
+       nullptr, FLAG(roughness_drag)},
+      {"flow.fluctuations", KeyType::Boolean, "false", 0, 0, "-",
+       "momentum_balance: each pebble feels a turbulent eddy besides the mean flow, drawn from "
+       "the column's Reynolds stress R at its height (w' = r1 u_R, u' = (r3 - r1) u_R, u_R = "
+       "sqrt(R/rho_w), normal r from the seed) and renewed after 0.33 l/u_R (Maurin et al. 2015); "
+       "the drag it changes is the fluid's too (doc/model.md)",
+       nullptr, FLAG(fluctuations)},
+      {"flow.lift_coefficient", KeyType::Number, "0", 0, 2, "-",
+       "C_L of a vertical lift 1/2 rho_w C_L pi R^2 (u_T^2 - u_B^2), u_T and u_B the flow's speed "
+       "relative to the pebble at its top and bottom (Wiberg & Smith 1985 use 0.2; 0: no lift, "
+       "the paper's model)",
+       nullptr, NUMBER(lift_coefficient)},
       {"flow.feedback_counts_fixed", KeyType::Boolean, "false", 0, 0, "-",
        "roughness spheres count in phi (doc/model.md: mobile only)", nullptr,
        FLAG(feedback_counts_fixed)},
@@ -434,6 +462,13 @@ void check_consistency(const Params& p, const Derived& d, const std::string& ori
         "flow.start_shields needs flow.start_ramp > 0 (the time over which Theta falls to "
         "flow.shields)");
   if (const std::string why = p.fluid_model->check(p, d); !why.empty()) fail(why);
+  if (!p.fluid_model->keeps_column() && p.velocity_forcing)
+    fail("flow.forcing = velocity needs a fluid column: flow.feedback = momentum_balance");
+  if (!p.fluid_model->keeps_column() && p.roughness_drag)
+    fail("flow.roughness_drag = true needs a fluid column: flow.feedback = momentum_balance");
+  if (!p.fluid_model->keeps_column() && p.fluctuations)
+    fail("flow.fluctuations = true needs a fluid column (its Reynolds stress): flow.feedback = "
+         "momentum_balance");
   if (p.bedrock_height > 2 * p.radius)
     fail("bedrock.height must be at most 2 pebble.radius (roughness spheres sit on z = 0)");
   // neighbour grid needs 3 cells per periodic direction

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace bedload {
 
@@ -115,7 +117,7 @@ Pebbles rain_pebbles(const Params& p, const Derived& d, const Bedrock& bed, Rng&
 }
 }  // namespace
 
-Pebbles place_pebbles(const Params& p, const Derived& d, const Bedrock& bed) {
+Pebbles place_pebbles(const Params& p, const Derived& d, const Bedrock& bed, Rng& rng) {
   Pebbles peb;
   peb.resize(d.n_pebbles);
   const double a = 2.02 * p.radius;  // lattice spacing, slightly above 2R
@@ -130,8 +132,10 @@ Pebbles place_pebbles(const Params& p, const Derived& d, const Bedrock& bed) {
       throw std::runtime_error("the box holds only " + std::to_string(placed) + " of " +
                                std::to_string(d.n_pebbles) +
                                " pebbles on the initial lattice; raise box.height_z");
-    for (int i = 0; i < nx && placed < d.n_pebbles; ++i)
-      for (int j = 0; j < ny && placed < d.n_pebbles; ++j) {
+    // the layer's free sites, in order (i along x, then j along y)
+    std::vector<std::pair<double, double>> sites;
+    for (int i = 0; i < nx; ++i)
+      for (int j = 0; j < ny; ++j) {
         // staggered: odd layers over the pockets of the layer below (wrapped into the box)
         const double shift = p.staggered_lattice && layer % 2 == 1 ? 0.5 : 0.0;
         const double x = std::fmod((i + 0.5 + shift) * p.box_x / nx, p.box_x);
@@ -142,12 +146,20 @@ Pebbles place_pebbles(const Params& p, const Derived& d, const Bedrock& bed) {
             const double dz = z - bed.z[k];
             touches = periodic_dist2(x, y, bed.x[k], bed.y[k], p.box_x, p.box_y) + dz * dz < clear2;
           }
-        if (touches) continue;
-        peb.x[placed] = x;
-        peb.y[placed] = y;
-        peb.z[placed] = z;
-        ++placed;
+        if (!touches) sites.emplace_back(x, y);
       }
+    const size_t wanted = static_cast<size_t>(d.n_pebbles - placed);
+    if (p.scattered_layer && wanted < sites.size())  // a partial layer: a random subset (Fisher-Yates)
+      for (size_t q = 0; q < wanted; ++q) {
+        const size_t pick = q + static_cast<size_t>(rng.uniform() * (sites.size() - q));
+        std::swap(sites[q], sites[std::min(pick, sites.size() - 1)]);
+      }
+    for (size_t q = 0; q < sites.size() && placed < d.n_pebbles; ++q) {
+      peb.x[placed] = sites[q].first;
+      peb.y[placed] = sites[q].second;
+      peb.z[placed] = z;
+      ++placed;
+    }
   }
   return peb;
 }
@@ -156,7 +168,7 @@ State make_initial_state(const Params& p, const Derived& d) {
   State s;
   Rng rng(p.seed);
   s.bed = place_bedrock(p, d, rng);
-  s.peb = p.rained_start ? rain_pebbles(p, d, s.bed, rng) : place_pebbles(p, d, s.bed);
+  s.peb = p.rained_start ? rain_pebbles(p, d, s.bed, rng) : place_pebbles(p, d, s.bed, rng);
   return s;
 }
 

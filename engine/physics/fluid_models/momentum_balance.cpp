@@ -35,7 +35,38 @@ double pebble_drag_x(const Model& m, const State& s, int i, double* factor, doub
 // log-consistent mixing-length factor of face f >= 1: with it clear water
 // holds the log law exactly at the slice centres on either side
 double face_factor(int f) { return 1.0 / (f * std::log((f + 0.5) / (f - 0.5))); }
+// the same for the top face n under velocity forcing, where the gradient is
+// taken over the half slice from the last centre to the held speed at z = n h
+double top_factor(int n) { return 1.0 / (2.0 * n * std::log(n / (n - 0.5))); }
 
+// Share of the part above z = 0 of a roughness sphere (centre c, radius r)
+// in each slice from 0 up; returns the count of slices written
+int exposed_shares(double c, double r, double h, int n, double* w) {
+  const int top = std::clamp(static_cast<int>(std::floor((c + r) / h)), 0, std::min(n, kMaxShares) - 1);
+  const double base = sphere_volume_below(0.0, c, r);
+  const double exposed = sphere_volume(r) - base;
+  double below = base;
+  for (int k = 0; k <= top; ++k) {
+    const double next = k == top ? sphere_volume(r) : sphere_volume_below((k + 1) * h, c, r);
+    w[k] = exposed > 0 ? (next - below) / exposed : 0.0;
+    below = next;
+  }
+  return top + 1;
+}
+
+// The share of a roughness sphere's frontal disc above z = 0 (its exposed
+// frontal area over pi r^2): the circle's segment above the chord at -c
+double exposed_frontal_share(double c, double r) {
+  const double a = std::clamp(-c, -r, r);
+  return (r * r * std::acos(a / r) - a * std::sqrt(r * r - a * a)) / (kPi * r * r);
+}
+
+// flow.roughness_drag: the plane under the roughness spheres is smooth,
+// z0 = 0.13 nu / u_w (Nikuradse's smooth-wall law, u/u_w = ln(z u_w/nu)/kappa + 5),
+// with u_w the wall's shear velocity of the last solve; below half a slice
+double smooth_wall_z0(double nu, double u_w, double h) {
+  return std::min(0.13 * nu / std::max(u_w, 1e-4), 0.25 * h);
+}
 }  // namespace
 
 int volume_shares(double c, double r, double h, int n, double* w, int* count) {
@@ -71,7 +102,7 @@ void fill_drag_table(const Model& m, State& s) {
   f.speed[f.nodes] = f.speed[f.nodes + 1] = f.speed[f.nodes - 1];
 }
 
-void deposit_drag(const Model& m, State& s) {
+void deposit_drag(const Model& m, State& s, double span) {
   Pebbles& b = s.peb;
   FluidColumn& col = s.column;
   const double h = m.d.slice, r = m.p.radius, dt = m.p.dt, v = sphere_volume(r);
@@ -101,6 +132,27 @@ void deposit_drag(const Model& m, State& s) {
     b.drag_c[i] = 0;
   }
   s.acc.drag_impulse += total;
+  if (m.p.roughness_drag) {
+    // the roughness spheres at rest: their drag over the span since the last
+    // deposit (the fluid's speed changes only at solves), taken where it acts,
+    // as for a pebble; it is the bedrock's, not the pebbles' budget
+    if (span < 0) span = col.deposit_steps * dt;
+    const Bedrock& bed = s.bed;
+    for (int k = 0; k < bed.n; ++k) {
+      const int count = exposed_shares(bed.z[k], r, h, col.slices, w);
+      double mean = 0;
+      for (int q = 0; q < count; ++q) mean += w[q] * col.u[q];
+      const double share = exposed_frontal_share(bed.z[k], r);
+      const double c = share * (m.drag.stokes + m.drag.newton * std::fabs(mean));
+      const double dfdu = share * (m.drag.stokes + 2 * m.drag.newton * std::fabs(mean));
+      const double impulse = c * mean * span, factor = c * span;
+      for (int q = 0; q < count; ++q) {
+        col.impulse[q] += w[q] * (impulse + (col.u[q] - mean) * factor);
+        col.response[q] += w[q] * dfdu;
+      }
+      col.roughness_impulse += impulse;
+    }
+  }
   ++col.deposits;
 }
 
@@ -116,7 +168,7 @@ int solve_fluid(const Model& m, State& s, double interval, bool inertia) {
   std::vector<double> a(n);  // coefficient of (u - u_old) in the balance, kg/(m^3 s)
   double densest = 0;
   for (int k = 0; k < n; ++k) {
-    c.phi[k] = c.volume[k] / (deposits * slab);
+    c.phi[k] = c.volume[k] / (deposits * slab) + (m.p.roughness_drag ? s.phi_fixed[k] : 0.0);
     c.drag[k] = c.impulse[k] / (interval * slab);
     densest = std::max(densest, c.phi[k]);
   }
@@ -134,6 +186,7 @@ int solve_fluid(const Model& m, State& s, double interval, bool inertia) {
   // mixing length at the faces: l_f = c_f kappa (z_f - D_f), phi clamped to
   // phi_m up to the highest slice that reaches it
   std::vector<double> mix(n + 1, 0.0);
+  c.mixing.assign(n + 1, 0.0);
   {
     const double phi_m = c.phi_m > 0 ? c.phi_m : 1.0;
     int top = -1;
@@ -141,15 +194,22 @@ int solve_fluid(const Model& m, State& s, double interval, bool inertia) {
       if (c.phi[k] >= phi_m * (1 - 1e-9))
         top = k;  // (the running mean of equal maxima rounds either way)
     double depth = 0;
-    for (int f = 1; f < n; ++f) {
+    for (int f = 1; f <= n; ++f) {
       depth += h * (f - 1 <= top ? phi_m : std::min(c.phi[f - 1], phi_m)) / phi_m;
-      const double l = face_factor(f) * m.p.kappa * std::max(0.0, f * h - depth);
+      const double factor = f < n ? face_factor(f) : top_factor(n);
+      const double l = factor * m.p.kappa * std::max(0.0, f * h - depth);
       mix[f] = l * l;
+      c.mixing[f] = m.p.kappa * std::max(0.0, f * h - depth);  // without the log factor
     }
+    c.displacement = depth;  // D at the top: the origin of the log law above the bed
   }
-  const double wall = std::pow(m.p.kappa / std::log(0.5 * h / m.d.z0), 2);
+  const double wall_z0 = m.p.roughness_drag ? smooth_wall_z0(nu, c.wall_u_star, h) : m.d.z0;
+  const double wall = std::pow(m.p.kappa / std::log(0.5 * h / wall_z0), 2);
   const double top_stress =
       rho * s.flow.u_star * s.flow.u_star;  // U* now (flow.start_shields ramps it)
+  // velocity forcing: the clear-water log law's speed held at z = n h
+  const bool by_velocity = m.p.velocity_forcing;
+  const double top_speed = log_profile(n * h, s.flow.u_star, m.p.kappa, m.d.z0);
   const std::vector<double> u_old = c.u;
   std::vector<double> tau(n + 1), slope(n + 1), res(n), lo(n), di(n), up(n), du(n);
   // stresses and their derivatives d tau / d g at the faces for the current u
@@ -172,8 +232,14 @@ int solve_fluid(const Model& m, State& s, double interval, bool inertia) {
         slope[f] = rho * nu;
       }
     }
-    tau[n] = top_stress;
-    slope[n] = 0;
+    if (by_velocity) {  // as at the wall, over the half slice below z = n h
+      const double g = (top_speed - u[n - 1]) / (0.5 * h), turb = mix[n] * std::fabs(g);
+      tau[n] = rho * std::max(turb, nu) * g;
+      slope[n] = turb > nu ? 2 * rho * turb : rho * nu;
+    } else {
+      tau[n] = top_stress;
+      slope[n] = 0;
+    }
   };
   auto residual = [&](const std::vector<double>& u) {
     stresses(u);
@@ -190,7 +256,7 @@ int solve_fluid(const Model& m, State& s, double interval, bool inertia) {
     // Jacobian: tau_f depends on u_f and u_{f-1} through g = (u_f - u_{f-1}) / h
     for (int k = 0; k < n; ++k) {
       const double below = k == 0 ? slope[0] / (0.5 * h) / h : slope[k] / (h * h);
-      const double above = k + 1 < n ? slope[k + 1] / (h * h) : 0.0;
+      const double above = k + 1 < n ? slope[k + 1] / (h * h) : slope[n] / (0.5 * h) / h;
       di[k] = a[k] + below + above;
       lo[k] = k > 0 ? -slope[k] / (h * h) : 0.0;
       up[k] = k + 1 < n ? -slope[k + 1] / (h * h) : 0.0;
@@ -226,6 +292,23 @@ int solve_fluid(const Model& m, State& s, double interval, bool inertia) {
   }
   stresses(c.u);
   c.stress = tau;
+  // the turbulent part (the Reynolds stress the fluctuations are drawn from)
+  c.reynolds.assign(n + 1, 0.0);
+  {
+    const double turb0 = wall * std::fabs(c.u[0]);
+    if (turb0 > nu / (0.5 * h)) c.reynolds[0] = tau[0];
+    for (int f = 1; f < n; ++f) {
+      const double g = (c.u[f] - c.u[f - 1]) / h;
+      if (mix[f] * std::fabs(g) > nu) c.reynolds[f] = tau[f];
+    }
+    c.reynolds[n] = by_velocity ? (mix[n] * std::fabs((top_speed - c.u[n - 1]) / (0.5 * h)) > nu
+                                       ? tau[n]
+                                       : 0.0)
+                                : c.reynolds[n - 1];
+  }
+  c.wall_u_star = std::sqrt(std::fabs(tau[0]) / rho);
+  c.roughness_stress = c.roughness_impulse / (interval * m.p.box_x * m.p.box_y);
+  c.roughness_impulse = 0;
   std::fill(c.impulse.begin(), c.impulse.end(), 0.0);
   std::fill(c.volume.begin(), c.volume.end(), 0.0);
   std::fill(c.response.begin(), c.response.end(), 0.0);
@@ -250,6 +333,7 @@ void setup_fluid_column(const Model& m, State& s) {
   c.response.assign(n, 0.0);
   c.phi.assign(n, 0.0);
   c.drag.assign(n, 0.0);
+  c.wall_u_star = s.flow.u_star;
   // the steady balance with the pebbles as they are: deposit their drag as one
   // second's impulse and solve without inertia until the speeds settle
   fill_drag_table(m, s);
@@ -260,7 +344,7 @@ void setup_fluid_column(const Model& m, State& s) {
       b.drag_x[i] = pebble_drag_x(m, s, i, &c, nullptr) / dt;
       b.drag_c[i] = c / dt;
     }
-    deposit_drag(m, s);
+    deposit_drag(m, s, 1.0);
     const std::vector<double> before = c.u;
     solve_fluid(m, s, 1.0, false);
     fill_drag_table(m, s);
@@ -314,13 +398,16 @@ class MomentumBalance final : public FluidModel {
     return "";
   }
   std::string reading(const Params& p) const override {
-    char phi_m[32], f[160];
+    char phi_m[32], f[224];
     if (p.mixing_phi_max > 0)
       std::snprintf(phi_m, sizeof phi_m, "%.3g", p.mixing_phi_max);
     else
       std::snprintf(phi_m, sizeof phi_m, "the run's own");
-    std::snprintf(f, sizeof f, " (%s, every %.3g s, phi_m %s)",
-                  p.fluid_inertia ? "with inertia" : "steady", p.fluid_interval, phi_m);
+    std::snprintf(f, sizeof f, " (%s, every %.3g s, phi_m %s%s%s%s)",
+                  p.fluid_inertia ? "with inertia" : "steady", p.fluid_interval, phi_m,
+                  p.velocity_forcing ? ", forced by velocity" : "",
+                  p.roughness_drag ? ", roughness spheres dragged over a smooth plane" : "",
+                  p.fluctuations ? ", turbulent fluctuations" : "");
     return FluidModel::reading(p) + f;
   }
   void prepare(const Model& m, State& s) const override { setup_fluid_column(m, s); }

@@ -41,8 +41,10 @@ void setup_fluid_column(const Model& m, State& s);
 void couple_fluid(const Model& m, State& s);
 
 // The stages, exposed for tests:
-// spreads b.drag_x (times dt) of every pebble over the slices (and zeroes it)
-void deposit_drag(const Model& m, State& s);
+// spreads b.drag_x (times dt) of every pebble over the slices (and zeroes it);
+// with flow.roughness_drag also the roughness spheres' drag over `span`
+// seconds (negative: the deposit interval)
+void deposit_drag(const Model& m, State& s, double span = -1);
 // advances the fluid over `interval` seconds with the sums since the last solve
 // (inertia false: the steady balance); returns the Newton iterations it took
 int solve_fluid(const Model& m, State& s, double interval, bool inertia);
