@@ -15,6 +15,10 @@ SUBMIT  ?=
 # a progress line after each run when make all counts them (pipeline/progress.sh)
 PROGRESS ?= sh pipeline/progress.sh $(OUT)
 
+# a study's own fit options: the matched-stage study is read in the model's own
+# reduced units, so its threshold is fixed at the bedrock's (doc/model.md)
+FIT_FLAGS_matched_stage ?= --theta-c 0.041
+
 ifeq ($(STUDY),)
 $(error STUDY is not set: make -f pipeline/run_study.mk STUDY=name)
 endif

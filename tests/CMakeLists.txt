@@ -144,6 +144,18 @@ add_test(NAME Fits.FullReportRegression
          COMMAND make -C ${CMAKE_SOURCE_DIR} --no-print-directory fit-regression BUILD=${CMAKE_BINARY_DIR})
 set_tests_properties(Fits.FullReportRegression PROPERTIES LABELS unit TIMEOUT 300)
 
+# the report and every figure from the recorded campaign, no simulation (make report-recorded)
+add_test(NAME Pipeline.ReportFromTheRecords
+         COMMAND make -C ${CMAKE_SOURCE_DIR} --no-print-directory report-recorded BUILD=${CMAKE_BINARY_DIR}
+                 RECORDED_OUT=${CMAKE_BINARY_DIR}/recorded)
+set_tests_properties(Pipeline.ReportFromTheRecords PROPERTIES LABELS pipeline TIMEOUT 300
+                     FIXTURES_SETUP recorded_report)
+add_test(NAME Browser.RecordedReportOpensWithTheVerdict
+         COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_report.mjs ${CMAKE_BINARY_DIR}/recorded/report.html
+                 ${CMAKE_BINARY_DIR}/recorded/report-screenshot.png --verdict-first)
+set_tests_properties(Browser.RecordedReportOpensWithTheVerdict PROPERTIES LABELS browser FIXTURES_REQUIRED recorded_report
+                     ENVIRONMENT "NODE_PATH=${CMAKE_CURRENT_SOURCE_DIR}/browser/node_modules")
+
 # the quick report's HTML page in a real headless browser (make test-browser: Debian's
 # chromium, playwright-core from npm): it loads, every image decodes, no console error
 set_tests_properties(Pipeline.QuickStudyEndToEnd PROPERTIES FIXTURES_SETUP quick_report)
@@ -171,7 +183,7 @@ set_tests_properties(Make.OrderOnAMachineWithoutThePackages PROPERTIES LABELS pi
 # the recorded summaries (reference_data/summaries) were made by the engine in the tree: every
 # one carries its physics stamp (re-record after a physics change: make all, make record-summaries)
 add_test(NAME Fits.RecordedSummariesCarryTheEnginesPhysics COMMAND sh -c
-  "stamp=$($<TARGET_FILE:bedload> --version | sed -E 's/.*physics ([0-9a-f]+).*/\\1/'); n=0; bad=0; for f in ${CMAKE_SOURCE_DIR}/reference_data/summaries/*/*.summary.json; do n=$((n+1)); grep -q \"\\\"physics\\\": \\\"$stamp\\\"\" $f || bad=$((bad+1)); done; echo \"$n recorded summaries, $bad not of physics $stamp\"; [ $n -gt 0 ] && [ $bad -eq 0 ]")
+  "stamp=$($<TARGET_FILE:bedload> --version | sed -E 's/.*physics ([0-9a-f]+).*/\\1/'); n=0; bad=0; for f in $(find ${CMAKE_SOURCE_DIR}/reference_data/summaries -name '*.summary.json'); do n=$((n+1)); grep -q \"\\\"physics\\\": \\\"$stamp\\\"\" $f || bad=$((bad+1)); done; echo \"$n recorded summaries, $bad not of physics $stamp\"; [ $n -gt 0 ] && [ $bad -eq 0 ]")
 set_tests_properties(Fits.RecordedSummariesCarryTheEnginesPhysics PROPERTIES LABELS unit)
 # make bench's roofline table: each ceiling is the counted work over its rate (tests/roofline_arithmetic.sh)
 add_test(NAME Bench.RooflineArithmetic COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/roofline_arithmetic.sh ${CMAKE_SOURCE_DIR})
@@ -182,3 +194,6 @@ set_tests_properties(Engine.IncludesFollowTheFloors PROPERTIES LABELS unit)
 # C++ within 100 columns, every figure script opening with what it draws (exit code 1 otherwise)
 add_test(NAME Docs.FormatHolds COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(Docs.FormatHolds PROPERTIES LABELS unit)
+# the project speaks of itself, not of how it was made (tests/project_voice.sh)
+add_test(NAME Docs.SpeaksOfItself COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/project_voice.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(Docs.SpeaksOfItself PROPERTIES LABELS unit)

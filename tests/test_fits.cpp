@@ -419,7 +419,8 @@ TEST(FitsChain, TheFidelityRowReadsTheRunsAndTheFits) {
   EXPECT_DOUBLE_EQ(row.phi_e_061_06, at(0.061, 0.6).phi_e);
   EXPECT_DOUBLE_EQ(row.budget_min, 0.1);
   EXPECT_DOUBLE_EQ(row.budget_max, 4.0);
-  EXPECT_DOUBLE_EQ(row.shields_total_max, 0.083 * 5);
+  EXPECT_DOUBLE_EQ(row.shields_total_max, 5.0);
+  EXPECT_DOUBLE_EQ(row.shields_total_min, 1.1);
   EXPECT_NE(analysis::fidelity_markdown({row}).find("| synthetic |"), std::string::npos);
 }
 

@@ -100,7 +100,7 @@ std::vector<CheckRow> check_bands(const json& bands, const std::map<std::string,
 }
 
 std::string report_markdown(const std::vector<CheckRow>& rows, const std::string& title,
-                            const std::string& preamble) {
+                            const std::string& preamble, const std::string& verdict) {
   int pass = 0, fail = 0, undetermined = 0, missing = 0;
   for (const auto& r : rows)
     (r.verdict == "pass"           ? pass
@@ -108,7 +108,7 @@ std::string report_markdown(const std::vector<CheckRow>& rows, const std::string
      : r.verdict == "undetermined" ? undetermined
                                    : missing)++;
   std::ostringstream s;
-  s << "# " << title << "\n\n" << preamble << "\n\n";
+  s << "# " << title << "\n\n" << (verdict.empty() ? preamble : verdict) << "\n\n";
   s << "**" << pass << " pass, " << fail << " fail, " << undetermined << " undetermined, "
     << missing << " missing** (of " << rows.size()
     << "; undetermined: our standard error is wider than the band, so the "
@@ -125,6 +125,10 @@ std::string report_markdown(const std::vector<CheckRow>& rows, const std::string
     s << " | " << r.band_text << " | " << (r.verdict == "FAIL" ? "**FAIL**" : r.verdict) << " | "
       << r.figure << " | " << r.study << " | " << r.source << " | " << r.detail << " |\n";
   }
+  if (!verdict.empty())
+    s << "\n<details>\n<summary>How these numbers were made: the model reading, the engines, the "
+         "bands</summary>\n\n"
+      << preamble << "\n\n</details>\n";
   return s.str();
 }
 

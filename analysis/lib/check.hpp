@@ -28,8 +28,10 @@ struct CheckRow {
 std::vector<CheckRow> check_bands(const nlohmann::json& bands,
                                   const std::map<std::string, nlohmann::json>& fits_by_study);
 
+// The report's head: the title, then (when a verdict is given) the verdict, the counts and the
+// table, with the preamble (provenance) folded after them; without a verdict the preamble first.
 std::string report_markdown(const std::vector<CheckRow>& rows, const std::string& title,
-                            const std::string& preamble);
+                            const std::string& preamble, const std::string& verdict = "");
 
 // One section per figure: the image (figures/figNN.png beside the report) and
 // two lines, what matches (items in band) and what does not. `figures` lists

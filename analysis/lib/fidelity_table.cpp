@@ -57,12 +57,11 @@ FidelityRow fidelity_row(const std::string& reading, const Table& t) {
   for (const Run& r : t.runs) {
     if (!(r.theta > 0)) continue;
     if (!std::isnan(r.shields_total)) {
-      row.shields_total_min = std::isnan(row.shields_total_min)
-                                  ? r.shields_total
-                                  : std::min(row.shields_total_min, r.shields_total);
-      row.shields_total_max = std::isnan(row.shields_total_max)
-                                  ? r.shields_total
-                                  : std::max(row.shields_total_max, r.shields_total);
+      const double x = r.shields_total / r.theta;
+      row.shields_total_min =
+          std::isnan(row.shields_total_min) ? x : std::min(row.shields_total_min, x);
+      row.shields_total_max =
+          std::isnan(row.shields_total_max) ? x : std::max(row.shields_total_max, x);
     }
     if (!std::isnan(r.drag_budget)) {
       row.budget_min =
@@ -80,7 +79,10 @@ FidelityRow fidelity_row(const std::string& reading, const Table& t) {
   for (const auto& f : out.fits["fits"]) {
     const std::string law = f.value("law", ""), sub = f.value("subset", "");
     if (!f.value("ok", false)) {
-      if (law == "eq27_tool_cover" || law == "threshold_power_law")
+      const bool wanted = (law == "eq27_tool_cover" && ends_with(sub, "theta=0.083")) ||
+                          (law == "threshold_power_law" &&
+                           (ends_with(sub, "sigma=0.3") || ends_with(sub, "sigma=4")));
+      if (wanted)
         row.problems += (row.problems.empty() ? "" : "; ") + f.value("problem", law + " failed");
       continue;
     }
@@ -105,7 +107,7 @@ std::string fidelity_markdown(const std::vector<FidelityRow>& rows) {
   std::ostringstream o;
   o << "| reading | Q_s(4)/Q_s(1) at Θ 0.083 / 0.043 | Φ_E (W/m²) at Θ 0.083, σ 0.1 / 0.3 / "
        "0.6 / 1 / 2 | Φ_E(0.061, 0.6) | Eq. 27 at 0.083: p | σ_m | Θc bedrock (σ 0.3) | Θc cover "
-       "(σ 4) | Θ_total | budget | Q_s(0.083, 4)/MPM |\n"
+       "(σ 4) | Θ_total/Θ | budget | Q_s(0.083, 4)/MPM |\n"
        "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const FidelityRow& r : rows) {
     std::string phi;
@@ -121,7 +123,7 @@ std::string fidelity_markdown(const std::vector<FidelityRow>& rows) {
       << " |\n";
   }
   o << "\nΘ_total: the stress the bed took (pebbles' drag plus the bedrock's share) in Shields "
-       "units, over the scenes with flow; budget: the pebbles' drag over ρ_w U*² W L; MPM: Eq. 21 "
+       "units, its ratio to Θ over the scenes with flow; budget: the pebbles' drag over ρ_w U*² W L; MPM: Eq. 21 "
        "with Θc = 0.047. A dash: no run, or the fit failed";
   bool any = false;
   for (const FidelityRow& r : rows) any = any || !r.problems.empty();

@@ -21,7 +21,7 @@ struct FidelityRow {
   double p = NAN, p_err = NAN, sigma_m = NAN, sigma_m_err = NAN;  // Eq. 27 at Theta 0.083
   double theta_c_bedrock = NAN, theta_c_bedrock_err = NAN;        // sigma 0.3
   double theta_c_cover = NAN, theta_c_cover_err = NAN;            // sigma 4
-  double shields_total_min = NAN, shields_total_max = NAN;        // over the moving scenes
+  double shields_total_min = NAN, shields_total_max = NAN;        // Theta_total/Theta, range
   double budget_min = NAN, budget_max = NAN;
   double mpm_ratio = NAN;  // Q_s(0.083, sigma 4) / MPM(0.083, Theta_c 0.047)
   std::string problems;    // fits that failed, why

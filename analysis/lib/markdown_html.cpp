@@ -127,7 +127,14 @@ std::string markdown_to_html(const std::string& md, const std::string& base_dir,
       ++i;
       continue;
     }
-    if (l[0] == '#') {
+    if (l == "<details>" || l == "</details>") {  // a folded part (the report's provenance)
+      o << l << "\n";
+      ++i;
+    } else if (l.rfind("<summary>", 0) == 0 && l.size() > 19 &&
+               l.compare(l.size() - 10, 10, "</summary>") == 0) {
+      o << "<summary>" << inline_html(l.substr(9, l.size() - 19)) << "</summary>\n";
+      ++i;
+    } else if (l[0] == '#') {
       size_t h = 0;
       while (h < l.size() && l[h] == '#') ++h;
       h = std::min<size_t>(h, 6);
@@ -163,9 +170,9 @@ std::string markdown_to_html(const std::string& md, const std::string& base_dir,
         o << "<li>" << inline_html(lines[i].substr(2)) << "</li>\n";
       o << "</ul>\n";
     } else {
-      std::string para;
+      std::string para = lines[i++];  // at least this line (one starting with '<' included)
       for (; i < lines.size() && !lines[i].empty() && lines[i][0] != '#' && lines[i][0] != '|' &&
-             lines[i].rfind("- ", 0) != 0 && lines[i].rfind("![", 0) != 0;
+             lines[i][0] != '<' && lines[i].rfind("- ", 0) != 0 && lines[i].rfind("![", 0) != 0;
            ++i)
         para += (para.empty() ? "" : " ") + lines[i];
       o << "<p>" << inline_html(para) << "</p>\n";

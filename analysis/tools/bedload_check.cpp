@@ -17,8 +17,11 @@ int main(int argc, char** argv) {
   if (a.empty() || a[0] == "--help") {
     std::cout
         << "usage: bedload-check --bands BANDS.json --report REPORT.md [--title T] [--strict]\n"
-           "                     [--figures CAPTIONS.txt] [--runs DIR ...] [--append MD ...] "
+           "                     [--figures CAPTIONS.txt] [--runs DIR ...] [--append MD ...] [--verdict MD] "
            "STUDY=FITS.json ...\n"
+           "--verdict: a Markdown file (its headings one level down) right after the title, before "
+           "the\n"
+           "table; the preamble (provenance) then follows the table, folded.\n"
            "--append: a Markdown file added at the end, its headings one level down (the report "
            "is\n"
            "written once, under a temporary name first).\n"
@@ -38,6 +41,7 @@ int main(int argc, char** argv) {
     std::map<std::string, json> fits;
     std::string figures_path;
     std::vector<std::string> run_dirs, appendices;
+    std::string verdict_path;
     for (size_t i = 0; i < a.size(); ++i) {
       if (a[i] == "--bands")
         bands_path = value_arg(a, i);
@@ -55,6 +59,8 @@ int main(int argc, char** argv) {
         run_dirs.push_back(value_arg(a, i));
       else if (a[i] == "--append")
         appendices.push_back(value_arg(a, i));
+      else if (a[i] == "--verdict")
+        verdict_path = value_arg(a, i);
       else {
         const auto [study, path] = assignment_arg(a[i], "STUDY=FITS.json");
         if (!std::ifstream(path)) {
@@ -82,10 +88,21 @@ int main(int argc, char** argv) {
       }
     }
     preamble += used;
+    // a Markdown file's text with its headings one level down (under the report's title)
+    auto demoted = [](const std::string& path, const char* option) {
+      std::ifstream in(path);
+      if (!in) throw std::invalid_argument(path + " (" + option + "): cannot open");
+      std::string out;
+      for (std::string line; std::getline(in, line);)
+        out += (line.rfind("#", 0) == 0 ? "#" : "") + line + "\n";
+      return out;
+    };
+    const std::string verdict = verdict_path.empty() ? "" : demoted(verdict_path, "--verdict");
     std::string text = analysis::report_markdown(
         rows, title,
         preamble +
-            (bands.contains("source") ? "\n\nBands: " + bands["source"].get<std::string>() : ""));
+            (bands.contains("source") ? "\n\nBands: " + bands["source"].get<std::string>() : ""),
+        verdict);
     if (!figures_path.empty()) {
       std::ifstream fin(figures_path);
       if (!fin) throw std::invalid_argument(figures_path + ": cannot open");
@@ -109,13 +126,7 @@ int main(int argc, char** argv) {
       for (const auto& [r, n] : readings) c << "- reading: " << r << " (" << n << " runs)\n";
       text += "\n" + c.str();
     }
-    for (const auto& path : appendices) {
-      std::ifstream in(path);
-      if (!in) throw std::invalid_argument(path + " (--append): cannot open");
-      text += "\n";
-      for (std::string line; std::getline(in, line);)
-        text += (line.rfind("#", 0) == 0 ? "#" : "") + line + "\n";
-    }
+    for (const auto& path : appendices) text += "\n" + demoted(path, "--append");
     bedload::write_file_atomic(report, text);
     int bad = 0, passed = 0;
     for (const auto& r : rows) {

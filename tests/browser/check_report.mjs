@@ -1,12 +1,16 @@
 // Opens a report page in headless Chromium (Debian's /usr/bin/chromium, driven
 // by playwright-core) and checks what a reader would notice: it loads, every
-// image decodes, no console error or page error, no request leaves the page.
-// usage: node check_report.mjs REPORT.html [SCREENSHOT.png]
+// image decodes, no console error or page error, no request leaves the page;
+// with --verdict-first, the verdict (a heading "What reproduces ..." or "... verdict")
+// comes before the first table.
+// usage: node check_report.mjs REPORT.html [SCREENSHOT.png] [--verdict-first]
 import { chromium } from 'playwright-core';
 import { pathToFileURL } from 'node:url';
 import { existsSync } from 'node:fs';
 
-const [page_path, shot] = process.argv.slice(2);
+const args = process.argv.slice(2);
+const verdict_first = args.includes('--verdict-first');
+const [page_path, shot] = args.filter(a => a !== '--verdict-first');
 if (!page_path || !existsSync(page_path)) {
   console.error(`check_report: no page at ${page_path}`);
   process.exit(2);
@@ -30,6 +34,17 @@ try {
   console.log(`check_report: "${title}": ${images.length} images (${images.map(i => `${i.alt} ${i.w}x${i.h}`).join(', ')}), ${tables} tables`);
   if (images.length === 0) problems.push('no image in the report');
   if (tables === 0) problems.push('no table in the report');
+  if (verdict_first) {
+    const order = await page.evaluate(() => {
+      const h = [...document.querySelectorAll('h1, h2')].find(e => /what reproduces|verdict/i.test(e.textContent));
+      const t = document.querySelector('table');
+      if (!h) return 'no verdict heading';
+      if (!t) return 'no table';
+      return (h.compareDocumentPosition(t) & Node.DOCUMENT_POSITION_FOLLOWING) ? 'ok' : 'the verdict comes after the first table';
+    });
+    if (order !== 'ok') problems.push(`verdict first: ${order}`);
+    else console.log('check_report: the verdict comes before the first table');
+  }
   if (shot) await page.screenshot({ path: shot, fullPage: false });
 } finally {
   await browser.close();
