@@ -23,8 +23,8 @@ plot for [j=0:n-1] f index j u 1:($2 / emax(j)):($3 / emax(j)) w yerrorbars ls j
 set title "Fig. 11 in reduced units: {/Symbol F}_E against ({/Symbol Q} - {/Symbol Q}_c)/{/Symbol Q}_c"
 set autoscale y; set logscale y; set xlabel "({/Symbol Q} - {/Symbol Q}_c) / {/Symbol Q}_c"
 set ylabel "{/Symbol F}_E (W m^{-2})"; set key bottom right; set format y "10^{%L}"
-m = blocks(g)
-plot for [j=0:m-1] g index j u ($1 / thc):($2 > 0 ? $2 : 1/0):3 w yerrorbars ls (j % 6) + 1 \
-       t "{/Symbol s} = ".title_of(g, j), \
+keep = keep_blocks(g, "0.1 0.3 0.5 1 2")
+plot for [j=1:words(keep)] g index (word(keep,j)+0) u ($1 / thc):($2 > 0 ? $2 : 1/0):3 w yerrorlines ls j \
+       t "{/Symbol s} = ".title_of(g, word(keep,j)+0), \
      "+" u (0.049 / 0.012):(40) w p pt 3 ps 2.5 lc rgb "#777777" t "paper, Sect. 4.3: 40 W m^{-2} at {/Symbol s} 0.6"
 unset multiplot

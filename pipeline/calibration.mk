@@ -8,8 +8,8 @@
 #   make calibration READINGS="default per_pair_e03"
 #   make cal-NAME                        one reading's runs
 #   make fidelity                        the fidelity readings (FIDELITY_READINGS), each on the
-#                                        calibration and the fidelity study
-#                                        (pipeline/studies/fidelity.json): the score table and
+#                                        calibration and the fidelity studies
+#                                        (pipeline/studies/fidelity*.json): the score table and
 #                                        FIDELITY.md (doc/model.md, "Fidelity beyond the text")
 #
 # Readings run in parallel with make -j like any other runs.
@@ -27,6 +27,8 @@ $(addprefix cal-,$(READINGS)): cal-%: build
 $(addprefix fid-,$(READINGS)): fid-%: build
 	+$(MAKE) --no-print-directory -f pipeline/run_study.mk STUDY=fidelity OUT=$(CAL_OUT)/$* BUILD=$(BUILD) \
 	  EXPAND_SETS="$(call reading_sets,$*)" runs
+	+$(MAKE) --no-print-directory -f pipeline/run_study.mk STUDY=fidelity_cover OUT=$(CAL_OUT)/$* BUILD=$(BUILD) \
+	  EXPAND_SETS="$(call reading_sets,$*)" runs
 
 # each change of the flow's physics alone on two beds and starts, and the best combination
 FIDELITY_READINGS ?= default default_seed2 velocity_forcing velocity_forcing_seed2 \
@@ -36,7 +38,7 @@ FIDELITY_READINGS ?= default default_seed2 velocity_forcing velocity_forcing_see
 fidelity: $(addprefix cal-,$(FIDELITY_READINGS)) $(addprefix fid-,$(FIDELITY_READINGS))
 	$(SCORE) --findings reference_data/calibration_findings.json --md $(CAL_OUT)/FIDELITY_SCORE.md \
 	  --title "Fidelity readings against the paper's findings" --fidelity-md $(CAL_OUT)/FIDELITY.md \
-	  $(foreach r,$(FIDELITY_READINGS),$(r)=$(CAL_OUT)/$(r)/calibration/runs,$(CAL_OUT)/$(r)/fidelity/runs)
+	  $(foreach r,$(FIDELITY_READINGS),$(r)=$(CAL_OUT)/$(r)/calibration/runs,$(CAL_OUT)/$(r)/fidelity/runs,$(CAL_OUT)/$(r)/fidelity_cover/runs)
 	@echo "wrote $(CAL_OUT)/FIDELITY.md and $(CAL_OUT)/FIDELITY_SCORE.md"
 
 calibration: $(addprefix cal-,$(READINGS))
