@@ -159,10 +159,9 @@ bench: deps-bench
 	bench/run_scaling.sh $(BENCH_BUILD) $(OUT)/bench
 	@command -v gnuplot > /dev/null && gnuplot -e 'out="$(OUT)"' figures/bench_scaling.gp && echo "figure: $(OUT)/figures/bench_scaling.png" || true
 
-# the one key table (engine/setup/manifest.cpp) into README.md, doc/manifest.md and the
-# fuzz dictionary; a test fails while any of them differs
+# the one key table (engine/setup/manifest.cpp) into doc/manifest.md and the fuzz
+# dictionary; a test fails while either differs
 keys-table: build
-	$(BEDLOAD) keys --splice README.md
 	$(BEDLOAD) keys --splice doc/manifest.md
 	$(BEDLOAD) keys --fuzz-dict > tests/fuzz/manifest.dict.tmp
 	mv tests/fuzz/manifest.dict.tmp tests/fuzz/manifest.dict

@@ -126,7 +126,7 @@ longterm-example: $(OUT)/paper/fits.json
 # default model on the calibration scenes (pipeline/studies/calibration.json, 14 runs each)
 COMPARE_READINGS ?= two_region default
 # the report of the tree $(1) (laid out as out/: studies' runs, paper/ and roughness/ fits,
-# calibration/, figures/), its preamble $(2)
+# calibration/, figures/), its first line $(2) (what it is drawn from)
 define write_report
 	$(BUILD)/analysis/bedload-score --findings reference_data/calibration_findings.json --md $(1)/paper/findings.md \
 	  --title "The paper's findings: these runs, and the calibration scenes under the two-region rule and the default model (reference_data/calibration_findings.json; doc/model.md)" \
@@ -136,7 +136,7 @@ define write_report
 	$(CHECK) --bands reference_data/paper_bands.json --report $(1)/REPORT.md \
 	  --title "Reproduction of Aubert, Langlois & Allemand (2016)" \
 	  --figures figures/captions.txt $(addprefix --runs $(1)/,$(addsuffix /runs,$(PAPER_STUDIES))) \
-	  --preamble "$(2)" \
+	  --lead "$(2)" \
 	  --verdict reference_data/report_verdict.md --append $(1)/paper/findings.md --append $(1)/paper/budget.md \
 	  paper=$(1)/paper/fits.json roughness=$(1)/roughness/fits.json
 	$(BUILD)/analysis/bedload-html $(1)/REPORT.md $(1)/report.html "Reproduction of Aubert, Langlois & Allemand (2016)"

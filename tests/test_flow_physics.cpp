@@ -100,7 +100,8 @@ TEST(VelocityForcing, OverAFixedPackedBedTheTopSpeedHoldsAndTheStressIsTheDispla
   const double h = ms.d.slice, top = n * h, kappa = ms.p.kappa, u_star = ms.d.u_star;
   // the bed's origin (the drag centroid, Jackson 1981) and roughness from the stress-forced column
   double moment = 0, total = 0;
-  for (int k = 0; k < n; ++k) moment += ss.column.drag[k] * (k + 0.5) * h, total += ss.column.drag[k];
+  for (int k = 0; k < n; ++k)
+    moment += ss.column.drag[k] * (k + 0.5) * h, total += ss.column.drag[k];
   const double d = moment / total;
   const double z_last = (n - 0.5) * h;
   const double z0b = (z_last - d) * std::exp(-kappa * ss.column.u[n - 1] / u_star);
@@ -164,11 +165,13 @@ TEST(Lift, APebbleAtRestInTheLogLawTakesTheClosedForm) {
                                              {"flow.feedback", "two_region"}}));
     State s = custom_state(m, {{0.5, 0.5, z}}), s0 = custom_state(m0, {{0.5, 0.5, z}});
     const double r = p.radius, k = m.p.kappa, z0 = m.d.z0, u = m.d.u_star / k;
-    const double closed = 0.5 * 1000 * 0.2 * kPi * r * r * u * u *
-                          (std::pow(std::log((z + r) / z0), 2) - std::pow(std::log((z - r) / z0), 2));
+    const double closed =
+        0.5 * 1000 * 0.2 * kPi * r * r * u * u *
+        (std::pow(std::log((z + r) / z0), 2) - std::pow(std::log((z - r) / z0), 2));
     const double lift = s.peb.fz[0] - s0.peb.fz[0];
     EXPECT_NEAR(lift, closed, 1e-4 * closed) << "z = " << z;
-    EXPECT_EQ(s.peb.fx[0], s0.peb.fx[0]) << "lift is vertical: the drag and the budget are untouched";
+    EXPECT_EQ(s.peb.fx[0], s0.peb.fx[0])
+        << "lift is vertical: the drag and the budget are untouched";
   }
 }
 
@@ -195,7 +198,8 @@ TEST(Fluctuations, TheEddiesHaveThePrescribedMomentsAndLifetime) {
   // the column's Reynolds stress and mixing length at z (faces at k h, linear between)
   const double x = z / m.d.slice, t = x - std::floor(x);
   const size_t f = static_cast<size_t>(x);
-  const double stress = s.column.reynolds[f] + t * (s.column.reynolds[f + 1] - s.column.reynolds[f]);
+  const double stress =
+      s.column.reynolds[f] + t * (s.column.reynolds[f + 1] - s.column.reynolds[f]);
   const double mixing = s.column.mixing[f] + t * (s.column.mixing[f + 1] - s.column.mixing[f]);
   const double u_r2 = stress / 1000;
   EXPECT_NEAR(mixing, m.p.kappa * z, 1e-3 * mixing) << "one pebble barely moves the origin";
@@ -264,7 +268,9 @@ TEST(Fluctuations, ColumnlessModelsRefuseThem) {
 // scattered, its sites spread over the whole length, from the seed.
 TEST(PartialLayer, ScatteredSitesSpreadOverTheBoxFromTheSeed) {
   auto layer_x = [](const std::string& mode, int seed) {
-    const Params p = vacuum_params({{"sediment.count", 0}, {"bedrock.chi", 0.3}, {"seed", seed},
+    const Params p = vacuum_params({{"sediment.count", 0},
+                                    {"bedrock.chi", 0.3},
+                                    {"seed", seed},
                                     {"sediment.partial_layer", mode}});
     Params q = p;
     const int per_layer = 19 * 9;  // floor(2 / 2.02 R) x floor(1 / 2.02 R)
@@ -311,10 +317,8 @@ struct RoughnessLaw {
   double d, z0, slope_error, bed_share;
 };
 RoughnessLaw roughness_law(double chi, double h_b, const std::vector<Body>& pebbles = {}) {
-  const Params p = column_params({{"flow.roughness_drag", true},
-                                  {"bedrock.chi", chi},
-                                  {"bedrock.height", h_b},
-                                  {"seed", 3}});
+  const Params p = column_params(
+      {{"flow.roughness_drag", true}, {"bedrock.chi", chi}, {"bedrock.height", h_b}, {"seed", 3}});
   const Model m = model_of(p);
   Derived d = derive(p);
   Rng rng(p.seed);
@@ -354,8 +358,11 @@ TEST(RoughnessDrag, TheLogLawAboveTheSpheresFollowsChiAndHb) {
   const RoughnessLaw base = roughness_law(0.36, 0.04);
   const RoughnessLaw sparse = roughness_law(0.08, 0.04), dense = roughness_law(0.52, 0.04);
   const RoughnessLaw low = roughness_law(0.36, 0.02), high = roughness_law(0.36, 0.08);
-  for (const auto& [name, law] : {std::pair{"defaults", base}, {"chi 0.08", sparse},
-                                  {"chi 0.52", dense}, {"h_b 0.02", low}, {"h_b 0.08", high}})
+  for (const auto& [name, law] : {std::pair{"defaults", base},
+                                  {"chi 0.08", sparse},
+                                  {"chi 0.52", dense},
+                                  {"h_b 0.02", low},
+                                  {"h_b 0.08", high}})
     std::printf("%-9s d = %.4f m, z0 = %.5f m (R/15 = %.5f), misfit %.4f U*/kappa\n", name, law.d,
                 law.z0, r / 15, law.slope_error);
   for (const RoughnessLaw& law : {base, sparse, dense, low, high})
@@ -364,8 +371,8 @@ TEST(RoughnessDrag, TheLogLawAboveTheSpheresFollowsChiAndHb) {
   // small part of the protrusion h_b and grows with it; with chi it peaks
   // at an intermediate density (denser spheres shelter each other, as in
   // Raupach 1992's partition)
-  for (const auto& [law, h_b] : {std::pair{base, 0.04}, {sparse, 0.04}, {dense, 0.04},
-                                 {low, 0.02}, {high, 0.08}}) {
+  for (const auto& [law, h_b] :
+       {std::pair{base, 0.04}, {sparse, 0.04}, {dense, 0.04}, {low, 0.02}, {high, 0.08}}) {
     EXPECT_GT(law.d, 0);
     EXPECT_LT(law.d, h_b);
     EXPECT_GT(law.z0, 0);
@@ -383,7 +390,8 @@ TEST(RoughnessDrag, TheLogLawAboveTheSpheresFollowsChiAndHb) {
   auto resting = [](double h_b) {
     std::vector<Body> pebbles;
     for (int i = 0; i < 8; ++i)
-      for (int j = 0; j < 4; ++j) pebbles.push_back({(i + 0.5) * 0.25, (j + 0.5) * 0.25, h_b + 0.05});
+      for (int j = 0; j < 4; ++j)
+        pebbles.push_back({(i + 0.5) * 0.25, (j + 0.5) * 0.25, h_b + 0.05});
     return pebbles;
   };
   const double s_sparse = roughness_law(0.08, 0.04, resting(0.04)).bed_share;
@@ -391,9 +399,10 @@ TEST(RoughnessDrag, TheLogLawAboveTheSpheresFollowsChiAndHb) {
   const double s_dense = roughness_law(0.52, 0.04, resting(0.04)).bed_share;
   const double s_low = roughness_law(0.36, 0.02, resting(0.02)).bed_share;
   const double s_high = roughness_law(0.36, 0.08, resting(0.08)).bed_share;
-  std::printf("bedrock's share with 32 pebbles resting: chi 0.08 / 0.36 / 0.52: %.3f / %.3f / %.3f; "
-              "h_b 0.02 / 0.04 / 0.08: %.3f / %.3f / %.3f\n",
-              s_sparse, s_base, s_dense, s_low, s_base, s_high);
+  std::printf(
+      "bedrock's share with 32 pebbles resting: chi 0.08 / 0.36 / 0.52: %.3f / %.3f / %.3f; "
+      "h_b 0.02 / 0.04 / 0.08: %.3f / %.3f / %.3f\n",
+      s_sparse, s_base, s_dense, s_low, s_base, s_high);
   EXPECT_LT(s_sparse, s_base);
   EXPECT_LT(s_dense, s_base) << "the densest spheres shelter each other";
   EXPECT_LT(s_low, s_base);

@@ -105,7 +105,7 @@ std::string source_file(const std::string& rel) {
 }
 
 TEST(Manifest, TheDocsKeyTablesAreTheCodesTable) {
-  for (const char* doc : {"README.md", "doc/manifest.md"}) {
+  for (const char* doc : {"doc/manifest.md"}) {  // the one page with the table
     const std::string text = source_file(doc);
     EXPECT_EQ(splice_key_table(text, doc), text)
         << doc << ": its key table is not the engine's (make keys-table)";

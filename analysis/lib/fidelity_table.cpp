@@ -105,9 +105,10 @@ FidelityRow fidelity_row(const std::string& reading, const Table& t) {
 
 std::string fidelity_markdown(const std::vector<FidelityRow>& rows) {
   std::ostringstream o;
-  o << "| reading | Q_s(4)/Q_s(1) at Θ 0.083 / 0.043 | Φ_E (W/m²) at Θ 0.083, σ 0.1 / 0.3 / "
-       "0.6 / 1 / 2 | Φ_E(0.061, 0.6) | Eq. 27 at 0.083: p | σ_m | Θc bedrock (σ 0.3) | Θc cover "
-       "(σ 4) | Θ_total/Θ | budget | Q_s(0.083, 4)/MPM |\n"
+  o << "| reading | Q_s(4)/Q_s(1) at Θ 0.083 / 0.043 "
+       "| Φ_E (W/m²) at Θ 0.083, σ 0.1 / 0.3 / 0.6 / 1 / 2 | Φ_E(0.061, 0.6) "
+       "| Eq. 27 at 0.083: p | σ_m | Θc bedrock (σ 0.3) | Θc cover (σ 4) "
+       "| Θ_total/Θ | budget | Q_s(0.083, 4)/MPM |\n"
        "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const FidelityRow& r : rows) {
     std::string phi;
@@ -117,14 +118,14 @@ std::string fidelity_markdown(const std::vector<FidelityRow>& rows) {
       << " | " << phi << " | " << number(r.phi_e_061_06) << " | " << with_error(r.p, r.p_err)
       << " | " << with_error(r.sigma_m, r.sigma_m_err) << " | "
       << with_error(r.theta_c_bedrock, r.theta_c_bedrock_err) << " | "
-      << with_error(r.theta_c_cover, r.theta_c_cover_err) << " | "
-      << number(r.shields_total_min) << "–" << number(r.shields_total_max) << " | "
-      << number(r.budget_min) << "–" << number(r.budget_max) << " | " << number(r.mpm_ratio)
-      << " |\n";
+      << with_error(r.theta_c_cover, r.theta_c_cover_err) << " | " << number(r.shields_total_min)
+      << "–" << number(r.shields_total_max) << " | " << number(r.budget_min) << "–"
+      << number(r.budget_max) << " | " << number(r.mpm_ratio) << " |\n";
   }
-  o << "\nΘ_total: the stress the bed took (pebbles' drag plus the bedrock's share) in Shields "
-       "units, its ratio to Θ over the scenes with flow; budget: the pebbles' drag over ρ_w U*² W L; MPM: Eq. 21 "
-       "with Θc = 0.047. A dash: no run, or the fit failed";
+  o << "\nΘ_total: the stress the bed took (pebbles' drag plus the bedrock's share) "
+       "in Shields units, its ratio to Θ over the scenes with flow; "
+       "budget: the pebbles' drag over ρ_w U*² W L; "
+       "MPM: Eq. 21 with Θc = 0.047. A dash: no run, or the fit failed";
   bool any = false;
   for (const FidelityRow& r : rows) any = any || !r.problems.empty();
   o << (any ? ":\n\n" : ".\n");

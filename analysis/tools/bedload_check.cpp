@@ -17,8 +17,11 @@ int main(int argc, char** argv) {
   if (a.empty() || a[0] == "--help") {
     std::cout
         << "usage: bedload-check --bands BANDS.json --report REPORT.md [--title T] [--strict]\n"
-           "                     [--figures CAPTIONS.txt] [--runs DIR ...] [--append MD ...] [--verdict MD] "
+           "                     [--figures CAPTIONS.txt] [--runs DIR ...] [--append MD ...] "
+           "[--verdict MD] "
+           "[--lead TEXT] "
            "STUDY=FITS.json ...\n"
+           "--lead: one line on top, under the title (what the report is drawn from).\n"
            "--verdict: a Markdown file (its headings one level down) right after the title, before "
            "the\n"
            "table; the preamble (provenance) then follows the table, folded.\n"
@@ -41,7 +44,7 @@ int main(int argc, char** argv) {
     std::map<std::string, json> fits;
     std::string figures_path;
     std::vector<std::string> run_dirs, appendices;
-    std::string verdict_path;
+    std::string verdict_path, lead;
     for (size_t i = 0; i < a.size(); ++i) {
       if (a[i] == "--bands")
         bands_path = value_arg(a, i);
@@ -61,6 +64,8 @@ int main(int argc, char** argv) {
         appendices.push_back(value_arg(a, i));
       else if (a[i] == "--verdict")
         verdict_path = value_arg(a, i);
+      else if (a[i] == "--lead")
+        lead = value_arg(a, i);
       else {
         const auto [study, path] = assignment_arg(a[i], "STUDY=FITS.json");
         if (!std::ifstream(path)) {
@@ -97,7 +102,9 @@ int main(int argc, char** argv) {
         out += (line.rfind("#", 0) == 0 ? "#" : "") + line + "\n";
       return out;
     };
-    const std::string verdict = verdict_path.empty() ? "" : demoted(verdict_path, "--verdict");
+    // what the page is drawn from (one line, on top), then the verdict
+    const std::string verdict = (lead.empty() ? "" : "*" + lead + "*\n\n") +
+                                (verdict_path.empty() ? "" : demoted(verdict_path, "--verdict"));
     std::string text = analysis::report_markdown(
         rows, title,
         preamble +

@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
            "[--budget-md B.md] [--fidelity-md F.md] NAME=DIR[,DIR...] ...\n"
            "--budget-md: the momentum budget of every scene and reading (drag on the pebbles / rho "
            "U*^2 W L).\n"
-           "--fidelity-md: the fidelity table (doc/model.md): saturation, Phi_E along sigma, Eq. 27,\n"
+           "--fidelity-md: the fidelity table (doc/model.md): saturation, Phi_E along sigma, Eq. "
+           "27,\n"
            "the thresholds, Theta_total and the budget per reading (give each reading its\n"
            "calibration and fidelity runs: NAME=CAL_DIR,FIDELITY_DIR).\n"
            "Scores each reading's calibration runs (NAME=directory of *.summary.json) against the\n"
@@ -149,9 +150,8 @@ int main(int argc, char** argv) {
       std::vector<analysis::FidelityRow> rows;
       for (size_t k = 0; k < tables.size(); ++k)
         rows.push_back(analysis::fidelity_row(readings[k].first, tables[k]));
-      bedload::write_file_atomic(fidelity_md,
-                                 "# Fidelity: each reading's numbers\n\n" +
-                                     analysis::fidelity_markdown(rows));
+      bedload::write_file_atomic(fidelity_md, "# Fidelity: each reading's numbers\n\n" +
+                                                  analysis::fidelity_markdown(rows));
     }
     const std::string table = analysis::score_markdown(scores, findings);
     std::cout << table;

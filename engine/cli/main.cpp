@@ -522,7 +522,7 @@ int run_main(int argc, char** argv) {
         write_file_atomic(c.manifest, splice_key_table(read_whole_file(c.manifest), c.manifest));
         std::cout << c.manifest << ": key table written\n";
       } else if (c.splice) {
-        throw ManifestError("--splice needs a file: bedload keys --splice README.md");
+        throw ManifestError("--splice needs a file: bedload keys --splice doc/manifest.md");
       } else if (c.fuzz_dict) {
         std::cout << fuzz_dictionary();
       } else {

@@ -71,14 +71,14 @@ struct Params {
   double fluid_interval = 0;                // s, momentum balance: time between two fluid solves
   bool fluid_inertia =
       false;  // momentum balance: rho eps du/dt kept (false: the steady balance each solve)
-  double mixing_phi_max = 0;  // phi_m of the mixing length (0: the run's own, a running mean)
+  double mixing_phi_max = 0;      // phi_m of the mixing length (0: the run's own, a running mean)
   bool velocity_forcing = false;  // momentum balance: the top holds the clear-water log-law speed
                                   // (false: the top holds the stress rho U*^2)
-  bool roughness_drag = false;     // momentum balance: roughness spheres take drag and count in
-                                   // phi, over a hydraulically smooth wall (false: the wall law
-                                   // with z0 stands for them)
-  bool fluctuations = false;       // momentum balance: each pebble feels a turbulent eddy (Maurin)
-  double lift_coefficient = 0;     // C_L of the lift on the speed difference across a pebble (0: none)
+  bool roughness_drag = false;    // momentum balance: roughness spheres take drag and count in
+                                  // phi, over a hydraulically smooth wall (false: the wall law
+                                  // with z0 stands for them)
+  bool fluctuations = false;      // momentum balance: each pebble feels a turbulent eddy (Maurin)
+  double lift_coefficient = 0;  // C_L of the lift on the speed difference across a pebble (0: none)
   bool feedback_counts_fixed = false;  // roughness spheres count in phi
   double phi_b = 0;                    // solid-fraction threshold
   PhiShape phi_shape = PhiShape::ExactCaps;

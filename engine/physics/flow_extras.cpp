@@ -12,11 +12,12 @@ namespace bedload {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kEddyLife = 0.33;       // lifetime = 0.33 l / u_R (Maurin et al. 2015)
-constexpr double kViscousFloor = 11.6;   // l >= kappa 11.6 nu / u_R: no eddy smaller than the
-                                         // viscous sublayer
-constexpr double kLongestEddy = 10.0;    // s, as Maurin's cap
-constexpr std::uint64_t kEddyStream = 0x5EEDEDD1E5ull;  // the eddies' stream differs from the scene's
+constexpr double kEddyLife = 0.33;      // lifetime = 0.33 l / u_R (Maurin et al. 2015)
+constexpr double kViscousFloor = 11.6;  // l >= kappa 11.6 nu / u_R: no eddy smaller than the
+                                        // viscous sublayer
+constexpr double kLongestEddy = 10.0;   // s, as Maurin's cap
+constexpr std::uint64_t kEddyStream =
+    0x5EEDEDD1E5ull;  // the eddies' stream differs from the scene's
 
 // a face quantity (faces at f h, f = 0..n) at height z, linearly
 double at_faces(const std::vector<double>& v, double z, double h) {
@@ -44,8 +45,7 @@ void renew_eddy(const Model& m, State& s, int i, Rng& rng) {
   e.uz[i] = r1 * u_r;
   e.uy[i] = r2 * u_r;
   e.ux[i] = (r3 - r1) * u_r;
-  const double l =
-      std::max(at_faces(s.column.mixing, z, h), m.p.kappa * kViscousFloor * nu / u_r);
+  const double l = std::max(at_faces(s.column.mixing, z, h), m.p.kappa * kViscousFloor * nu / u_r);
   e.until[i] = s.time + std::min(kEddyLife * l / u_r, kLongestEddy);
 }
 }  // namespace

@@ -241,11 +241,13 @@ const std::vector<KeySpec>& manifest_keys() {
       {"output.progress", KeyType::Boolean, "true", 0, 0, "-",
        "progress lines on stderr for runs longer than a few seconds", nullptr, FLAG(progress)},
       {"fidelity", KeyType::Choice, "\"custom\"", 0, 0, "-",
-       "preset of time.dt, time.duration, time.transient (keys given explicitly win); see README, "
-       "Fidelity presets",
+       "preset of time.dt, time.duration, time.transient (keys given explicitly win); see "
+       "doc/manifest.md, Fidelity presets",
        "custom|paper|long|standard|fast", nullptr},
       {"seed", KeyType::Integer, "1", 0, 9.007199254740992e15, "-",
-       "random seed (roughness placement)", nullptr,
+       "random seed (the roughness placement; a scattered partial layer, a rained start and the "
+       "turbulent fluctuations draw from it too)",
+       nullptr,
        [](Params& p, const json& v) { p.seed = v.get<std::uint64_t>(); }},
   };
   return keys;
@@ -255,7 +257,7 @@ const std::vector<KeySpec>& manifest_keys() {
 #undef FLAG
 
 // Fidelity presets: defaults for the keys that trade cost against error,
-// chosen from the speed-against-error study (README, Fidelity presets).
+// chosen from the speed-against-error study (doc/manifest.md, Fidelity presets).
 const std::vector<std::pair<std::string, std::vector<std::pair<std::string, double>>>>& presets() {
   static const std::vector<std::pair<std::string, std::vector<std::pair<std::string, double>>>> p =
       {

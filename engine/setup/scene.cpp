@@ -149,7 +149,8 @@ Pebbles place_pebbles(const Params& p, const Derived& d, const Bedrock& bed, Rng
         if (!touches) sites.emplace_back(x, y);
       }
     const size_t wanted = static_cast<size_t>(d.n_pebbles - placed);
-    if (p.scattered_layer && wanted < sites.size())  // a partial layer: a random subset (Fisher-Yates)
+    if (p.scattered_layer &&
+        wanted < sites.size())  // a partial layer: a random subset (Fisher-Yates)
       for (size_t q = 0; q < wanted; ++q) {
         const size_t pick = q + static_cast<size_t>(rng.uniform() * (sites.size() - q));
         std::swap(sites[q], sites[std::min(pick, sites.size() - 1)]);

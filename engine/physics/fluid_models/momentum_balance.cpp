@@ -42,7 +42,8 @@ double top_factor(int n) { return 1.0 / (2.0 * n * std::log(n / (n - 0.5))); }
 // Share of the part above z = 0 of a roughness sphere (centre c, radius r)
 // in each slice from 0 up; returns the count of slices written
 int exposed_shares(double c, double r, double h, int n, double* w) {
-  const int top = std::clamp(static_cast<int>(std::floor((c + r) / h)), 0, std::min(n, kMaxShares) - 1);
+  const int top =
+      std::clamp(static_cast<int>(std::floor((c + r) / h)), 0, std::min(n, kMaxShares) - 1);
   const double base = sphere_volume_below(0.0, c, r);
   const double exposed = sphere_volume(r) - base;
   double below = base;
@@ -301,10 +302,9 @@ int solve_fluid(const Model& m, State& s, double interval, bool inertia) {
       const double g = (c.u[f] - c.u[f - 1]) / h;
       if (mix[f] * std::fabs(g) > nu) c.reynolds[f] = tau[f];
     }
-    c.reynolds[n] = by_velocity ? (mix[n] * std::fabs((top_speed - c.u[n - 1]) / (0.5 * h)) > nu
-                                       ? tau[n]
-                                       : 0.0)
-                                : c.reynolds[n - 1];
+    c.reynolds[n] =
+        by_velocity ? (mix[n] * std::fabs((top_speed - c.u[n - 1]) / (0.5 * h)) > nu ? tau[n] : 0.0)
+                    : c.reynolds[n - 1];
   }
   c.wall_u_star = std::sqrt(std::fabs(tau[0]) / rho);
   c.roughness_stress = c.roughness_impulse / (interval * m.p.box_x * m.p.box_y);
