@@ -144,6 +144,11 @@ add_test(NAME Fits.FullReportRegression
          COMMAND make -C ${CMAKE_SOURCE_DIR} --no-print-directory fit-regression BUILD=${CMAKE_BINARY_DIR})
 set_tests_properties(Fits.FullReportRegression PROPERTIES LABELS unit TIMEOUT 300)
 
+# pipeline/README.md's recipe for a new study, followed with a toy study (tests/new_study_recipe.sh)
+add_test(NAME Pipeline.NewStudyRecipe
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/new_study_recipe.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(Pipeline.NewStudyRecipe PROPERTIES LABELS pipeline TIMEOUT 300)
+
 # the report and every figure from the recorded campaign, no simulation (make report-recorded)
 add_test(NAME Pipeline.ReportFromTheRecords
          COMMAND make -C ${CMAKE_SOURCE_DIR} --no-print-directory report-recorded BUILD=${CMAKE_BINARY_DIR}
