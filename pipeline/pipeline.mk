@@ -122,14 +122,15 @@ longterm-example: $(OUT)/paper/fits.json
 	$(call draw_figure,longterm)
 .PHONY: longterm-example
 
-# the paper's findings on these runs and, side by side, under the text's two-region rule and the
-# default model on the calibration scenes (pipeline/studies/calibration.json, 14 runs each)
-COMPARE_READINGS ?= two_region default
+# the paper's findings on these runs and, side by side, under the text's two-region rule, the
+# default model and the best momentum-conserving combination (pipeline/readings/best.sets) on
+# the calibration scenes (pipeline/studies/calibration.json, 14 runs each)
+COMPARE_READINGS ?= two_region default best
 # the report of the tree $(1) (laid out as out/: studies' runs, paper/ and roughness/ fits,
 # calibration/, figures/), its first line $(2) (what it is drawn from)
 define write_report
 	$(BUILD)/analysis/bedload-score --findings reference_data/calibration_findings.json --md $(1)/paper/findings.md \
-	  --title "The paper's findings: these runs, and the calibration scenes under the two-region rule and the default model (reference_data/calibration_findings.json; doc/model.md)" \
+	  --title "The paper's findings: these runs, and the calibration scenes under the two-region rule, the default model and the best combination (reference_data/calibration_findings.json; doc/model.md)" \
 	  --budget-md $(1)/paper/budget.md \
 	  this_run=$(1)/sigma_sweep/runs,$(1)/theta_sweep/runs \
 	  $(foreach r,$(COMPARE_READINGS),$(r)=$(1)/calibration/$(r)/calibration/runs) > /dev/null

@@ -122,9 +122,15 @@ int main(int argc, char** argv) {
             std::snprintf(cell, sizeof cell, "not recorded");
           else if (std::isnan(r.bed_fluid_stress))
             std::snprintf(cell, sizeof cell, "%.3g ± %.2g", r.drag_budget, r.drag_budget_err);
-          else
+          else if (std::isnan(r.shields_total))
             std::snprintf(cell, sizeof cell, "%.3g ± %.2g (+ %.2g on the bedrock)", r.drag_budget,
                           r.drag_budget_err, r.bed_fluid_stress);
+          else  // the stress the bed took, in units of Theta (1 under stress forcing)
+            std::snprintf(cell, sizeof cell,
+                          "%.3g ± %.2g (+ %.2g on the bedrock; "
+                          "Θ_total/Θ %.3g)",
+                          r.drag_budget, r.drag_budget_err, r.bed_fluid_stress,
+                          r.shields_total / r.theta);
           row[k] = cell;
         }
       std::ostringstream b;
@@ -133,8 +139,9 @@ int main(int argc, char** argv) {
            "error). The flow has ρ_w U*² per unit area to give: a value above 1 is momentum the "
            "fluid does not have. "
            "Under the momentum balance the grains and the fluid's stress on the bedrock share it "
-           "(their sum is 1 in "
-           "a steady state).\n\n| Θ | σ |";
+           "(their sum is 1 in a steady state when the column is forced by stress); Θ_total is "
+           "the stress the bed took in Shields units, given where the summary records it.\n\n"
+           "| Θ | σ |";
       for (const auto& [name, dir] : readings) b << " " << name << " |";
       b << "\n|---|---|";
       for (size_t k = 0; k < readings.size(); ++k) b << "---|";
