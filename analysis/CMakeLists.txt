@@ -4,7 +4,7 @@
 # Includes are written from this folder ("lib/laws.hpp") and from engine/ ("core/...").
 add_library(bedload_analysis STATIC lib/fit.cpp lib/laws.cpp lib/summaries.cpp lib/analyze.cpp lib/check.cpp
             lib/convergence.cpp lib/score.cpp lib/ensemble.cpp lib/markdown_html.cpp lib/regress.cpp
-            lib/longterm.cpp lib/fidelity_table.cpp)
+            lib/longterm.cpp lib/fidelity_table.cpp lib/fit_domain.cpp)
 target_include_directories(bedload_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bedload_analysis PUBLIC bedload_io GSL::gsl nlohmann_json::nlohmann_json)
 

@@ -299,7 +299,8 @@ fit-regression: build
 	diff $(RECORD_OUTPUTS)/longterm_example.dat $$d/out/longterm/example.dat; \
 	echo "fit-regression: fits, tables, incision table and long-term example as recorded"
 # the fit outputs of the record, from the record itself (after make record-summaries, or
-# when the record holds summaries only): the analysis as it stands, on the recorded runs
+# when the record holds summaries only, or after a change of the analysis): the analysis as
+# it stands, on the recorded runs, the two fits documents included
 record-fit-outputs: build
 	@set -e; d=$$(mktemp -d); trap 'rm -rf $$d' EXIT; ( $(call refit_record,$$d) ) || { cat $$d/log; exit 1; }; \
 	rm -rf $(RECORD_OUTPUTS); mkdir -p $(RECORD_OUTPUTS); \
@@ -308,7 +309,9 @@ record-fit-outputs: build
 	cp $$d/out/paper/incision_table.csv $(RECORD_OUTPUTS)/incision_table.csv; \
 	cp $$d/out/longterm/example.json $(RECORD_OUTPUTS)/longterm_example.json; \
 	cp $$d/out/longterm/example.dat $(RECORD_OUTPUTS)/longterm_example.dat; \
-	echo "$(RECORD_OUTPUTS): the fit outputs of the record (review and commit)"
+	cp $$d/out/paper/fits.json $(RECORD_DIR)/paper_fits.json; \
+	cp $$d/out/roughness/fits.json $(RECORD_DIR)/roughness_fits.json; \
+	echo "$(RECORD_OUTPUTS) and the two fits documents: the fit outputs of the record (review and commit)"
 .PHONY: record-summaries fit-regression record-fit-outputs
 
 # speed against error: runs differing in one knob, compared with the reference

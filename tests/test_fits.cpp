@@ -7,6 +7,8 @@
 #include <functional>
 
 #include "lib/analyze.hpp"
+#include "lib/check.hpp"
+#include "lib/fit_domain.hpp"
 #include "lib/fidelity_table.hpp"
 #include "lib/ensemble.hpp"
 #include "lib/laws.hpp"
@@ -422,6 +424,102 @@ TEST(FitsChain, TheFidelityRowReadsTheRunsAndTheFits) {
   EXPECT_DOUBLE_EQ(row.shields_total_max, 5.0);
   EXPECT_DOUBLE_EQ(row.shields_total_min, 1.1);
   EXPECT_NE(analysis::fidelity_markdown({row}).find("| synthetic |"), std::string::npos);
+}
+
+// Fits that mean something (analysis/lib/fit_domain.cpp): a converged fit outside its law's
+// physical domain is marked invalid, and a check reads it as "invalid", never as a pass.
+namespace {
+nlohmann::json converged(const std::string& law, const nlohmann::json& pars) {
+  return {{"law", law}, {"subset", "s"}, {"ok", true}, {"parameters", pars}};
+}
+nlohmann::json par(double v, double e) { return {{"value", v}, {"stderr", e}}; }
+}  // namespace
+
+TEST(FitDomain, EachRuleFiresAloneAndAValidFitPasses) {
+  using analysis::domain_problems;
+  const auto thr = [](double tc, double tce, double n) {
+    return converged("threshold_power_law",
+                     {{"a", par(3000, 5000)}, {"theta_c", par(tc, tce)}, {"n", par(n, 0.2)}});
+  };
+  // a good threshold fit, its prefactor poorly known (a scale: not judged)
+  EXPECT_TRUE(domain_problems(thr(0.040, 0.002, 1.5), 0.05).empty());
+  EXPECT_EQ(domain_problems(thr(-0.050, 0.002, 1.5), 0.05).size(), 1u);  // below still water
+  EXPECT_EQ(domain_problems(thr(0.060, 0.002, 1.5), 0.05).size(), 1u);   // above the onset
+  EXPECT_EQ(domain_problems(thr(0.040, 0.050, 1.5), 0.05).size(), 1u);   // error > value
+  EXPECT_EQ(domain_problems(thr(0.040, 0.002, 4.2 + 1.0), 0.05).size(), 1u);  // n outside
+  EXPECT_EQ(domain_problems(thr(0.040, 0.002, 0.3), 0.05).size(), 1u);
+  EXPECT_TRUE(domain_problems(thr(0.060, 0.002, 1.5)).empty());  // no onset known: no ceiling
+  const auto tool = [](double p, double pe) {
+    return converged("eq27_tool_cover",
+                     {{"Psi", par(100, 500)}, {"p", par(p, pe)}, {"gamma", par(0.2, 0.05)}});
+  };
+  EXPECT_TRUE(domain_problems(tool(2.5, 0.4)).empty());
+  EXPECT_EQ(domain_problems(tool(-0.9, 0.3)).size(), 1u);  // no tools effect
+  EXPECT_EQ(domain_problems(tool(0.1, 3.0)).size(), 1u);   // p unknown
+  EXPECT_EQ(domain_problems(converged("eq23_cover_saturation",
+                                      {{"Q_t", par(20, 1)}, {"sigma0", par(0.5, 0.9)}}))
+                .size(),
+            1u);
+  EXPECT_EQ(domain_problems(converged("eq22_power_law", {{"ln_a", par(0, 3)}, {"n", par(0.1, 0.01)}}))
+                .size(),
+            1u);  // ln_a = 0 +- 3 says nothing; n = 0.1 is no transport law
+  EXPECT_TRUE(domain_problems({{"law", "eq22_power_law"}, {"ok", false}}).empty());
+}
+
+TEST(FitDomain, OnsetIsWhereEveryPointUpMoves) {
+  // a settling pebble's flux at Theta = 0.005 is not the onset: 0.05 is
+  const std::vector<double> th{0, 0.005, 0.01, 0.043, 0.05, 0.061, 0.083};
+  const std::vector<double> q{0, 0.55, 0.06, 0.25, 1.09, 2.2, 4.7};
+  const std::vector<double> qe{0.01, 0.03, 0.03, 0.18, 0.24, 0.17, 0.27};
+  EXPECT_DOUBLE_EQ(analysis::onset_theta(th, q, qe), 0.05);
+  EXPECT_TRUE(std::isnan(analysis::onset_theta({0.01, 0.02}, {1.0, 0.0}, {0.1, 0.1})));
+}
+
+TEST(FitDomain, TheChainMarksEveryFitAndTheCheckSaysInvalid) {
+  // Eq. 27 data that fall with sigma from the first point: p < 0, outside the domain
+  analysis::Table t;
+  Noise nz(5);
+  for (double th : {0.0, 0.02, 0.03, 0.04, 0.05, 0.06, 0.083})
+    for (double s : {0.1, 0.3, 0.6, 1.0, 2.0, 4.0}) {
+      analysis::Run r;
+      r.file = "synthetic";
+      r.theta = th;
+      r.sigma = r.sigma_nominal = s;
+      r.chi = 0.36;
+      r.h_b = 0.04;
+      const double ex = th - 0.012;
+      const double q = ex > 0 ? laws::cover_saturation(s, laws::power_law(ex, 3000, 1.5), 0.6) : 0;
+      r.q_s_err = 0.02 * q + 1e-3;
+      r.q_s = std::max(0.0, q + r.q_s_err * nz.normal());
+      const double phi = ex > 0 ? 4000 * ex * std::exp(-s / 0.4) : 0.0;
+      r.phi_e_err = 0.02 * phi + 1e-4;
+      r.phi_e = std::max(0.0, phi + r.phi_e_err * nz.normal());
+      t.runs.push_back(r);
+    }
+  const analysis::Output o = analysis::analyze(t, {});
+  int marked = 0, tool_invalid = 0;
+  for (const auto& f : o.fits["fits"]) {
+    if (!f["ok"].get<bool>()) continue;
+    ++marked;
+    EXPECT_TRUE(f.contains("domain")) << f["law"];
+    if (f["law"] == "eq27_tool_cover" && f["domain"] == "invalid") ++tool_invalid;
+  }
+  EXPECT_GT(marked, 10);
+  EXPECT_GT(tool_invalid, 3);
+  EXPECT_EQ(o.fits["families"][0]["theta_c"]["domain"], "valid");
+  const nlohmann::json bands = {
+      {"items",
+       {{{"id", "p"},
+         {"study", "s"},
+         {"fit", {{"law", "eq27_tool_cover"}, {"subset_contains", "theta=0.083"}}},
+         {"parameter", "p"},
+         {"band", {-100, 100}}},  // a band that any number passes
+        {{"id", "theta_c"}, {"study", "s"}, {"family", "theta_c"}, {"band", {0.0, 0.03}}}}}};
+  const auto rows = analysis::check_bands(bands, {{"s", o.fits}});
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].verdict, "invalid") << rows[0].detail;
+  EXPECT_EQ(rows[1].verdict, "pass") << rows[1].detail;
+  EXPECT_NE(analysis::report_markdown(rows, "t", "").find("1 invalid"), std::string::npos);
 }
 
 // The seed-ensemble guard's statistics (analysis/lib/ensemble.cpp).

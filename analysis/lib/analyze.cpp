@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/number_text.hpp"
+#include "lib/fit_domain.hpp"
 
 namespace analysis {
 
@@ -235,11 +236,16 @@ class Chain {
   json& doc() { return out_.fits; }
 
   // try a fit; record it (ok or not) and return it if ok
+  // (moving_theta: the smallest Theta with sustained transport among the points, the ceiling
+  // of a threshold; the fit is marked valid or invalid against its law's domain)
   std::optional<fit::Result> attempt(const std::function<fit::Result()>& f, const std::string& law,
-                                     const std::string& subset) {
+                                     const std::string& subset,
+                                     double moving_theta = std::nan("")) {
     try {
       fit::Result r = f();
-      doc()["fits"].push_back(result_json(r));
+      json fj = result_json(r);
+      mark_domain(fj, domain_problems(fj, moving_theta));
+      doc()["fits"].push_back(fj);
       return r;
     } catch (const fit::FitError& e) {
       doc()["fits"].push_back(
@@ -334,7 +340,12 @@ class Chain {
     e["first_sustained_theta"] = json_number(first);
     if (rs.size() < 4) return false;
     const std::string sub = tag + ",sigma=" + format_number("%g", s);
-    auto r = attempt([&] { return laws::fit_threshold(p, sub); }, "threshold_power_law", sub);
+    std::vector<double> th, q, qe;
+    for (const Run& run : rs) th.push_back(run.theta), q.push_back(run.q_s), qe.push_back(run.q_s_err);
+    const double onset = onset_theta(th, q, qe);
+    e["onset_theta"] = json_number(onset);
+    auto r =
+        attempt([&] { return laws::fit_threshold(p, sub); }, "threshold_power_law", sub, onset);
     if (!r) return false;
     theta_c = par(*r, "theta_c", &err);
     e["theta_c"] = theta_c;
@@ -347,10 +358,18 @@ class Chain {
                            double& theta_c_err) {
     json tc = {{"per_sigma", json::array()}};
     std::vector<double> tc_values, tc_errors;
+    double all_moving = std::nan("");
     for (const auto& [s, rs] : g.by_sigma) {
       json e = {{"sigma", s}, {"points", rs.size()}};
       double v, err;
-      if (threshold_at_sigma(tag, s, rs, e, v, err)) {
+      const bool fitted = threshold_at_sigma(tag, s, rs, e, v, err);
+      const double first =
+          e.contains("onset_theta") && e["onset_theta"].is_number() ? e["onset_theta"].get<double>()
+                                                                     : std::nan("");
+      // the family's ceiling: the Theta from which every sigma moves (per sigma the thresholds
+      // differ, bedrock against cover, and the combination lies between them)
+      if (std::isfinite(first) && !(first <= all_moving)) all_moving = first;
+      if (fitted) {
         tc_values.push_back(v);
         tc_errors.push_back(err);
       }
@@ -381,6 +400,7 @@ class Chain {
     }
     tc["value"] = theta_c;
     tc["stderr"] = theta_c_err;
+    if (!opt_.theta_c) mark_domain(tc, threshold_problems(theta_c, theta_c_err, all_moving));
     fj["theta_c"] = tc;
     return true;
   }
@@ -556,9 +576,15 @@ class Chain {
     const double var = g * g * pe * pe + p * p * ge * ge + 2 * p * g * tool->covariance[ip][ig];
     // sigma_m = p gamma, recorded with the fit for the checks
     for (auto& fj : doc()["fits"])
-      if (fj["law"] == "eq27_tool_cover" && fj["subset"] == sub)
-        fj["derived"] = {
-            {"sigma_m", {{"value", p * g}, {"stderr", std::sqrt(std::max(0.0, var))}}}};
+      if (fj["law"] == "eq27_tool_cover" && fj["subset"] == sub) {
+        const double sm = p * g, sme = std::sqrt(std::max(0.0, var));
+        fj["derived"] = {{"sigma_m", {{"value", sm}, {"stderr", sme}}}};
+        std::vector<std::string> problems = fj.value("domain_problems", std::vector<std::string>{});
+        if (sme > std::fabs(sm))
+          problems.push_back("sigma_m's error " + number_text(sme) + " larger than its value " +
+                             number_text(sm));
+        mark_domain(fj, problems);
+      }
     for (int i = 1; i <= 80; ++i) {
       const double x = smax * i / 80.0;
       tables_.c27.row(
@@ -627,11 +653,14 @@ class Chain {
       const double x = x0 + (xhi - x0) * i / 10.0;
       tables_.c11.row({x, b + s * x});
     }
+    const double ti = theta_c + x0, tie = std::sqrt(std::max(0.0, var) + theta_c_err * theta_c_err);
     fj["theta_i"] = {
-        {"value", theta_c + x0},
-        {"stderr", std::sqrt(std::max(0.0, var) + theta_c_err * theta_c_err)},
+        {"value", ti},
+        {"stderr", tie},
         {"excess", x0},
         {"method", "zero of the affine fit of max over sigma of Phi_E against Theta - Theta_c"}};
+    // the impact threshold: positive, and known better than its own size
+    mark_domain(fj["theta_i"], threshold_problems(ti, tie, std::nan(""), "Theta_i"));
   }
 
   void finish() {

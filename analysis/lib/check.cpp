@@ -5,20 +5,25 @@
 #include <sstream>
 
 #include "core/number_text.hpp"
+#include "lib/fit_domain.hpp"
 
 namespace analysis {
 
 using nlohmann::json;
 
 namespace {
-// finds {value, stderr} for an item; returns false with a reason
-bool lookup(const json& item, const json& fits, double& v, double& e, std::string& why) {
+// finds {value, stderr} for an item; returns false with a reason. `invalid` gets the reasons
+// the fit left its law's domain (fit_domain.hpp), empty when it did not.
+bool lookup(const json& item, const json& fits, double& v, double& e, std::string& why,
+            std::string& invalid) {
+  invalid.clear();
   if (item.contains("family")) {
     const std::string key = item["family"];
     for (const auto& fam : fits.at("families")) {
       if (fam.contains(key) && fam[key].contains("value")) {
         v = fam[key]["value"];
         e = fam[key].value("stderr", 0.0);
+        marked_invalid(fam[key], invalid);
         return true;
       }
     }
@@ -39,6 +44,7 @@ bool lookup(const json& item, const json& fits, double& v, double& e, std::strin
       if (r.contains(block) && r[block].contains(par)) {
         v = r[block][par]["value"];
         e = r[block][par]["stderr"];
+        marked_invalid(r, invalid);
         return true;
       }
     }
@@ -62,13 +68,20 @@ std::vector<CheckRow> check_bands(const json& bands, const std::map<std::string,
     r.paper = item.contains("paper") && item["paper"].is_number() ? item["paper"].get<double>()
                                                                   : std::nan("");
     auto it = fits.find(r.study);
-    std::string why;
+    std::string why, invalid;
     if (it == fits.end()) {
       r.verdict = "missing";
       r.detail = "study '" + r.study + "' was not run";
-    } else if (!lookup(item, it->second, r.value, r.stderr_, why)) {
+    } else if (!lookup(item, it->second, r.value, r.stderr_, why, invalid)) {
       r.verdict = "missing";
       r.detail = why;
+    } else if (!invalid.empty()) {
+      // outside its law's domain: neither a pass nor a fail, whatever the band says
+      r.verdict = "invalid";
+      r.detail = "fit outside its domain: " + invalid;
+      if (item.contains("band"))
+        r.band_text = "[" + number_text(item["band"][0].get<double>()) + ", " +
+                      number_text(item["band"][1].get<double>()) + "]";
     } else if (item.contains("band")) {
       const double lo = item["band"][0], hi = item["band"][1];
       r.band_text = "[" + number_text(lo) + ", " + number_text(hi) + "]";
@@ -101,18 +114,21 @@ std::vector<CheckRow> check_bands(const json& bands, const std::map<std::string,
 
 std::string report_markdown(const std::vector<CheckRow>& rows, const std::string& title,
                             const std::string& preamble, const std::string& verdict) {
-  int pass = 0, fail = 0, undetermined = 0, missing = 0;
+  int pass = 0, fail = 0, undetermined = 0, invalid = 0, missing = 0;
   for (const auto& r : rows)
     (r.verdict == "pass"           ? pass
      : r.verdict == "FAIL"         ? fail
      : r.verdict == "undetermined" ? undetermined
+     : r.verdict == "invalid"      ? invalid
                                    : missing)++;
   std::ostringstream s;
   s << "# " << title << "\n\n" << (verdict.empty() ? preamble : verdict) << "\n\n";
   s << "**" << pass << " pass, " << fail << " fail, " << undetermined << " undetermined, "
-    << missing << " missing** (of " << rows.size()
+    << invalid << " invalid, " << missing << " missing** (of " << rows.size()
     << "; undetermined: our standard error is wider than the band, so the "
-       "value neither passes nor fails)\n\n";
+       "value neither passes nor fails; invalid: the fit left its law's physical domain, a "
+       "threshold at or below zero or above the first Theta that moves, an exponent outside "
+       "[0.5, 5], an error larger than its value)\n\n";
   s << "| id | quantity | paper | ours | band | verdict | figure | study | source | note "
        "|\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {

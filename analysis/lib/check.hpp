@@ -19,7 +19,7 @@
 namespace analysis {
 
 struct CheckRow {
-  std::string id, what, source, study, verdict;  // verdict: pass, FAIL, undetermined, missing
+  std::string id, what, source, study, verdict;  // verdict: pass, FAIL, undetermined, invalid, missing
   std::string figure;                            // the figure it belongs to (figNN), "" if none
   double paper = 0, value = 0, stderr_ = 0;
   std::string band_text, detail;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "lib/analyze.hpp"
+#include "lib/fit_domain.hpp"
 #include "lib/laws.hpp"
 
 namespace analysis {
@@ -87,21 +88,37 @@ FidelityRow fidelity_row(const std::string& reading, const Table& t) {
       continue;
     }
     const auto& par = f["parameters"];
+    const bool wanted = (law == "eq27_tool_cover" && ends_with(sub, "theta=0.083")) ||
+                        (law == "threshold_power_law" &&
+                         (ends_with(sub, "sigma=0.3") || ends_with(sub, "sigma=4")));
+    std::string why;
+    const bool invalid = wanted && marked_invalid(f, why);
+    if (invalid) row.problems += (row.problems.empty() ? "" : "; ") + law + " at " + sub + ": " + why;
     if (law == "eq27_tool_cover" && ends_with(sub, "theta=0.083")) {
+      row.p_invalid = invalid;
       row.p = par["p"]["value"], row.p_err = par["p"]["stderr"];
       if (f.contains("derived") && f["derived"].contains("sigma_m")) {
         row.sigma_m = f["derived"]["sigma_m"]["value"];
         row.sigma_m_err = f["derived"]["sigma_m"]["stderr"];
       }
     }
-    if (law == "threshold_power_law" && ends_with(sub, "sigma=0.3"))
-      row.theta_c_bedrock = par["theta_c"]["value"],
+    if (law == "threshold_power_law" && ends_with(sub, "sigma=0.3")) {
+      row.theta_c_bedrock = par["theta_c"]["value"];
       row.theta_c_bedrock_err = par["theta_c"]["stderr"];
-    if (law == "threshold_power_law" && ends_with(sub, "sigma=4"))
-      row.theta_c_cover = par["theta_c"]["value"], row.theta_c_cover_err = par["theta_c"]["stderr"];
+      row.theta_c_bedrock_invalid = invalid;
+    }
+    if (law == "threshold_power_law" && ends_with(sub, "sigma=4")) {
+      row.theta_c_cover = par["theta_c"]["value"];
+      row.theta_c_cover_err = par["theta_c"]["stderr"];
+      row.theta_c_cover_invalid = invalid;
+    }
   }
   return row;
 }
+
+namespace {
+std::string flag(bool invalid) { return invalid ? " (invalid)" : ""; }
+}  // namespace
 
 std::string fidelity_markdown(const std::vector<FidelityRow>& rows) {
   std::ostringstream o;
@@ -116,16 +133,19 @@ std::string fidelity_markdown(const std::vector<FidelityRow>& rows) {
       phi += (k ? " / " : "") + number(r.phi_e_083[k]);
     o << "| " << r.reading << " | " << number(r.q_ratio_083) << " / " << number(r.q_ratio_043)
       << " | " << phi << " | " << number(r.phi_e_061_06) << " | " << with_error(r.p, r.p_err)
-      << " | " << with_error(r.sigma_m, r.sigma_m_err) << " | "
-      << with_error(r.theta_c_bedrock, r.theta_c_bedrock_err) << " | "
-      << with_error(r.theta_c_cover, r.theta_c_cover_err) << " | " << number(r.shields_total_min)
+      << flag(r.p_invalid) << " | " << with_error(r.sigma_m, r.sigma_m_err) << flag(r.p_invalid)
+      << " | " << with_error(r.theta_c_bedrock, r.theta_c_bedrock_err)
+      << flag(r.theta_c_bedrock_invalid) << " | "
+      << with_error(r.theta_c_cover, r.theta_c_cover_err) << flag(r.theta_c_cover_invalid)
+      << " | " << number(r.shields_total_min)
       << "–" << number(r.shields_total_max) << " | " << number(r.budget_min) << "–"
       << number(r.budget_max) << " | " << number(r.mpm_ratio) << " |\n";
   }
   o << "\nΘ_total: the stress the bed took (pebbles' drag plus the bedrock's share) "
        "in Shields units, its ratio to Θ over the scenes with flow; "
        "budget: the pebbles' drag over ρ_w U*² W L; "
-       "MPM: Eq. 21 with Θc = 0.047. A dash: no run, or the fit failed";
+       "MPM: Eq. 21 with Θc = 0.047. A dash: no run, or the fit failed; (invalid): the fit left "
+       "its law's physical domain";
   bool any = false;
   for (const FidelityRow& r : rows) any = any || !r.problems.empty();
   o << (any ? ":\n\n" : ".\n");

@@ -24,7 +24,9 @@ struct FidelityRow {
   double shields_total_min = NAN, shields_total_max = NAN;        // Theta_total/Theta, range
   double budget_min = NAN, budget_max = NAN;
   double mpm_ratio = NAN;  // Q_s(0.083, sigma 4) / MPM(0.083, Theta_c 0.047)
-  std::string problems;    // fits that failed, why
+  // a fit outside its law's domain (fit_domain.hpp) is printed "(invalid)"
+  bool p_invalid = false, theta_c_bedrock_invalid = false, theta_c_cover_invalid = false;
+  std::string problems;  // fits that failed or left their domain, why
 };
 
 // sigma at which phi_e_083 is read

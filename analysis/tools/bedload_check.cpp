@@ -34,8 +34,11 @@ int main(int argc, char** argv) {
            "in\n"
            "DIR (summaries). bedload-html turns the report into one self-contained page.\n"
            "Compares fitted values with the bands; writes the report. A value whose standard\n"
-           "error is wider than its band is 'undetermined', counted apart. Exit 0, or 1 with\n"
-           "--strict when an item fails or is missing; 2 on bad input.\n";
+           "error is wider than its band is 'undetermined', counted apart; a fit outside its\n"
+           "law's physical domain (a threshold <= 0 or above the first moving Theta, an exponent\n"
+           "outside [0.5, 5], an error larger than its value) is 'invalid', never a pass.\n"
+           "Exit 0, or 1 with --strict when an item fails, is invalid or is missing; 2 on bad\n"
+           "input.\n";
     return a.empty() ? 2 : 0;
   }
   try {
@@ -140,11 +143,11 @@ int main(int argc, char** argv) {
       std::cerr << "bedload-check: " << r.verdict << " " << r.id << " = " << r.value << " +- "
                 << r.stderr_ << (r.band_text.empty() ? "" : " band " + r.band_text)
                 << (r.detail.empty() ? "" : " (" + r.detail + ")") << "\n";
-      bad += r.verdict == "FAIL" || r.verdict == "missing";
+      bad += r.verdict == "FAIL" || r.verdict == "invalid" || r.verdict == "missing";
       passed += r.verdict == "pass";
     }
     std::cerr << "bedload-check: " << passed << "/" << rows.size() << " pass, " << bad
-              << " fail or missing -> " << report << "\n";
+              << " fail, invalid or missing -> " << report << "\n";
     return strict && bad ? 1 : 0;
   } catch (const std::exception& e) {
     std::cerr << "bedload-check: error: " << e.what() << "\n";
