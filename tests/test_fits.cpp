@@ -520,6 +520,10 @@ TEST(FitDomain, TheChainMarksEveryFitAndTheCheckSaysInvalid) {
   EXPECT_EQ(rows[0].verdict, "invalid") << rows[0].detail;
   EXPECT_EQ(rows[1].verdict, "pass") << rows[1].detail;
   EXPECT_NE(analysis::report_markdown(rows, "t", "").find("1 invalid"), std::string::npos);
+  EXPECT_FALSE(rows[0].known_invalid);
+  nlohmann::json known = bands;
+  known["items"][0]["known_invalid"] = true;  // a baseline made from an invalid fit says so
+  EXPECT_TRUE(analysis::check_bands(known, {{"s", o.fits}})[0].known_invalid);
 }
 
 // The seed-ensemble guard's statistics (analysis/lib/ensemble.cpp).

@@ -65,6 +65,7 @@ std::vector<CheckRow> check_bands(const json& bands, const std::map<std::string,
     r.source = item.value("source", "");
     r.study = item.value("study", "");
     r.figure = item.value("figure", "");
+    r.known_invalid = item.value("known_invalid", false);
     r.paper = item.contains("paper") && item["paper"].is_number() ? item["paper"].get<double>()
                                                                   : std::nan("");
     auto it = fits.find(r.study);

@@ -23,6 +23,7 @@ struct CheckRow {
   std::string figure;                            // the figure it belongs to (figNN), "" if none
   double paper = 0, value = 0, stderr_ = 0;
   std::string band_text, detail;
+  bool known_invalid = false;  // the item says its fit was already invalid where it came from
 };
 
 std::vector<CheckRow> check_bands(const nlohmann::json& bands,

@@ -1,6 +1,7 @@
 // bedload-baseline: a bands file from one fits.json, for regression checks of
 // our own results (make regen-baselines). Each converged fit parameter and the
-// family thresholds become an item with band value +- 4 standard errors
+// family thresholds become an item with band value +- 4 standard errors (a fit
+// outside its law's domain too, marked known_invalid)
 // (at least 1e-12): the runs are chaotic, so a different compiler or CPU moves
 // results within their statistical error, not bit for bit.
 #include <cmath>
@@ -29,6 +30,10 @@ int main(int argc, char** argv) {
     const double w = std::max(4 * e, 1e-12);
     return json::array({v - w, v + w});
   };
+  // a fit outside its law's domain (fit_domain.hpp) is kept as an item that reads "invalid"
+  // (shown, never a pass) and marked known_invalid, so that --strict fails only on a fit that
+  // was valid in the baseline and is not now
+  const auto known_invalid = [](const json& j) { return j.value("domain", "") == "invalid"; };
   for (const auto& fam : f.at("families"))
     for (const char* key : {"theta_c", "theta_i"})
       if (fam.contains(key) && fam[key].contains("value"))
@@ -38,6 +43,7 @@ int main(int argc, char** argv) {
                          {"family", key},
                          {"paper", nullptr},
                          {"band", band(fam[key]["value"], fam[key]["stderr"])},
+                         {"known_invalid", known_invalid(fam[key])},
                          {"source", "our run, make regen-baselines"}});
   for (const auto& r : f.at("fits")) {
     if (!r.at("ok").get<bool>()) continue;
@@ -50,6 +56,7 @@ int main(int argc, char** argv) {
                        {"parameter", it.key()},
                        {"paper", nullptr},
                        {"band", band(it.value()["value"], it.value()["stderr"])},
+                       {"known_invalid", known_invalid(r)},
                        {"source", "our run, make regen-baselines"}});
     }
   }

@@ -37,8 +37,8 @@ int main(int argc, char** argv) {
            "error is wider than its band is 'undetermined', counted apart; a fit outside its\n"
            "law's physical domain (a threshold <= 0 or above the first moving Theta, an exponent\n"
            "outside [0.5, 5], an error larger than its value) is 'invalid', never a pass.\n"
-           "Exit 0, or 1 with --strict when an item fails, is invalid or is missing; 2 on bad\n"
-           "input.\n";
+           "Exit 0, or 1 with --strict when an item fails, is missing or is invalid (unless the\n"
+           "item says known_invalid: its baseline fit was invalid too); 2 on bad input.\n";
     return a.empty() ? 2 : 0;
   }
   try {
@@ -138,16 +138,18 @@ int main(int argc, char** argv) {
     }
     for (const auto& path : appendices) text += "\n" + demoted(path, "--append");
     bedload::write_file_atomic(report, text);
-    int bad = 0, passed = 0;
+    int bad = 0, passed = 0, invalid = 0;
     for (const auto& r : rows) {
       std::cerr << "bedload-check: " << r.verdict << " " << r.id << " = " << r.value << " +- "
                 << r.stderr_ << (r.band_text.empty() ? "" : " band " + r.band_text)
                 << (r.detail.empty() ? "" : " (" + r.detail + ")") << "\n";
-      bad += r.verdict == "FAIL" || r.verdict == "invalid" || r.verdict == "missing";
+      bad += r.verdict == "FAIL" || (r.verdict == "invalid" && !r.known_invalid) ||
+             r.verdict == "missing";
       passed += r.verdict == "pass";
+      invalid += r.verdict == "invalid";
     }
-    std::cerr << "bedload-check: " << passed << "/" << rows.size() << " pass, " << bad
-              << " fail, invalid or missing -> " << report << "\n";
+    std::cerr << "bedload-check: " << passed << "/" << rows.size() << " pass, " << invalid
+              << " invalid, " << bad << " count against --strict -> " << report << "\n";
     return strict && bad ? 1 : 0;
   } catch (const std::exception& e) {
     std::cerr << "bedload-check: error: " << e.what() << "\n";
