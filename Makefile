@@ -157,6 +157,7 @@ bench: deps-bench
 	python3 bench/roofline.py $(OUT)/bench/stages.json $(OUT)/bench
 	bench/run_bench.sh $(BENCH_BUILD) $(OUT)/bench $(BENCH_STEPS) $(BENCH_PASSES)
 	bench/run_scaling.sh $(BENCH_BUILD) $(OUT)/bench
+	bench/run_options.sh $(BENCH_BUILD) $(OUT)/bench 5000 $(or $(BENCH_PASSES),3)
 	@command -v gnuplot > /dev/null && gnuplot -e 'out="$(OUT)"' figures/bench_scaling.gp && echo "figure: $(OUT)/figures/bench_scaling.png" || true
 
 # the one key table (engine/setup/manifest.cpp) into doc/manifest.md and the fuzz
