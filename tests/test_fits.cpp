@@ -8,9 +8,9 @@
 
 #include "lib/analyze.hpp"
 #include "lib/check.hpp"
-#include "lib/fit_domain.hpp"
-#include "lib/fidelity_table.hpp"
 #include "lib/ensemble.hpp"
+#include "lib/fidelity_table.hpp"
+#include "lib/fit_domain.hpp"
 #include "lib/laws.hpp"
 #include "setup/scene.hpp"  // bedload::Rng, a portable generator
 
@@ -443,9 +443,9 @@ TEST(FitDomain, EachRuleFiresAloneAndAValidFitPasses) {
   };
   // a good threshold fit, its prefactor poorly known (a scale: not judged)
   EXPECT_TRUE(domain_problems(thr(0.040, 0.002, 1.5), 0.05).empty());
-  EXPECT_EQ(domain_problems(thr(-0.050, 0.002, 1.5), 0.05).size(), 1u);  // below still water
-  EXPECT_EQ(domain_problems(thr(0.060, 0.002, 1.5), 0.05).size(), 1u);   // above the onset
-  EXPECT_EQ(domain_problems(thr(0.040, 0.050, 1.5), 0.05).size(), 1u);   // error > value
+  EXPECT_EQ(domain_problems(thr(-0.050, 0.002, 1.5), 0.05).size(), 1u);       // below still water
+  EXPECT_EQ(domain_problems(thr(0.060, 0.002, 1.5), 0.05).size(), 1u);        // above the onset
+  EXPECT_EQ(domain_problems(thr(0.040, 0.050, 1.5), 0.05).size(), 1u);        // error > value
   EXPECT_EQ(domain_problems(thr(0.040, 0.002, 4.2 + 1.0), 0.05).size(), 1u);  // n outside
   EXPECT_EQ(domain_problems(thr(0.040, 0.002, 0.3), 0.05).size(), 1u);
   EXPECT_TRUE(domain_problems(thr(0.060, 0.002, 1.5)).empty());  // no onset known: no ceiling
@@ -460,9 +460,10 @@ TEST(FitDomain, EachRuleFiresAloneAndAValidFitPasses) {
                                       {{"Q_t", par(20, 1)}, {"sigma0", par(0.5, 0.9)}}))
                 .size(),
             1u);
-  EXPECT_EQ(domain_problems(converged("eq22_power_law", {{"ln_a", par(0, 3)}, {"n", par(0.1, 0.01)}}))
-                .size(),
-            1u);  // ln_a = 0 +- 3 says nothing; n = 0.1 is no transport law
+  EXPECT_EQ(
+      domain_problems(converged("eq22_power_law", {{"ln_a", par(0, 3)}, {"n", par(0.1, 0.01)}}))
+          .size(),
+      1u);  // ln_a = 0 +- 3 says nothing; n = 0.1 is no transport law
   EXPECT_TRUE(domain_problems({{"law", "eq22_power_law"}, {"ok", false}}).empty());
 }
 

@@ -341,7 +341,8 @@ class Chain {
     if (rs.size() < 4) return false;
     const std::string sub = tag + ",sigma=" + format_number("%g", s);
     std::vector<double> th, q, qe;
-    for (const Run& run : rs) th.push_back(run.theta), q.push_back(run.q_s), qe.push_back(run.q_s_err);
+    for (const Run& run : rs)
+      th.push_back(run.theta), q.push_back(run.q_s), qe.push_back(run.q_s_err);
     const double onset = onset_theta(th, q, qe);
     e["onset_theta"] = json_number(onset);
     auto r =
@@ -363,9 +364,9 @@ class Chain {
       json e = {{"sigma", s}, {"points", rs.size()}};
       double v, err;
       const bool fitted = threshold_at_sigma(tag, s, rs, e, v, err);
-      const double first =
-          e.contains("onset_theta") && e["onset_theta"].is_number() ? e["onset_theta"].get<double>()
-                                                                     : std::nan("");
+      const double first = e.contains("onset_theta") && e["onset_theta"].is_number()
+                               ? e["onset_theta"].get<double>()
+                               : std::nan("");
       // the family's ceiling: the Theta from which every sigma moves (per sigma the thresholds
       // differ, bedrock against cover, and the combination lies between them)
       if (std::isfinite(first) && !(first <= all_moving)) all_moving = first;

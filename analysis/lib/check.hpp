@@ -19,8 +19,9 @@
 namespace analysis {
 
 struct CheckRow {
-  std::string id, what, source, study, verdict;  // verdict: pass, FAIL, undetermined, invalid, missing
-  std::string figure;                            // the figure it belongs to (figNN), "" if none
+  std::string id, what, source, study,
+      verdict;         // verdict: pass, FAIL, undetermined, invalid, missing
+  std::string figure;  // the figure it belongs to (figNN), "" if none
   double paper = 0, value = 0, stderr_ = 0;
   std::string band_text, detail;
   bool known_invalid = false;  // the item says its fit was already invalid where it came from

@@ -93,7 +93,8 @@ FidelityRow fidelity_row(const std::string& reading, const Table& t) {
                          (ends_with(sub, "sigma=0.3") || ends_with(sub, "sigma=4")));
     std::string why;
     const bool invalid = wanted && marked_invalid(f, why);
-    if (invalid) row.problems += (row.problems.empty() ? "" : "; ") + law + " at " + sub + ": " + why;
+    if (invalid)
+      row.problems += (row.problems.empty() ? "" : "; ") + law + " at " + sub + ": " + why;
     if (law == "eq27_tool_cover" && ends_with(sub, "theta=0.083")) {
       row.p_invalid = invalid;
       row.p = par["p"]["value"], row.p_err = par["p"]["stderr"];
@@ -136,10 +137,10 @@ std::string fidelity_markdown(const std::vector<FidelityRow>& rows) {
       << flag(r.p_invalid) << " | " << with_error(r.sigma_m, r.sigma_m_err) << flag(r.p_invalid)
       << " | " << with_error(r.theta_c_bedrock, r.theta_c_bedrock_err)
       << flag(r.theta_c_bedrock_invalid) << " | "
-      << with_error(r.theta_c_cover, r.theta_c_cover_err) << flag(r.theta_c_cover_invalid)
-      << " | " << number(r.shields_total_min)
-      << "–" << number(r.shields_total_max) << " | " << number(r.budget_min) << "–"
-      << number(r.budget_max) << " | " << number(r.mpm_ratio) << " |\n";
+      << with_error(r.theta_c_cover, r.theta_c_cover_err) << flag(r.theta_c_cover_invalid) << " | "
+      << number(r.shields_total_min) << "–" << number(r.shields_total_max) << " | "
+      << number(r.budget_min) << "–" << number(r.budget_max) << " | " << number(r.mpm_ratio)
+      << " |\n";
   }
   o << "\nΘ_total: the stress the bed took (pebbles' drag plus the bedrock's share) "
        "in Shields units, its ratio to Θ over the scenes with flow; "

@@ -37,8 +37,7 @@ void require_positive(std::vector<std::string>& out, const json& pars, const std
 }  // namespace
 
 std::vector<std::string> threshold_problems(double theta_c, double err,
-                                            double smallest_moving_theta,
-                                            const std::string& name) {
+                                            double smallest_moving_theta, const std::string& name) {
   std::vector<std::string> out;
   if (!(theta_c > 0))
     out.push_back(name + " = " + number_text(theta_c) + " <= 0: a threshold below still water");
@@ -68,8 +67,7 @@ std::vector<std::string> domain_problems(const json& fit, double smallest_moving
     for (const auto& p : threshold_problems(tc, tce, smallest_moving_theta)) out.push_back(p);
     require_range(out, pars, "n", kExponentMin, kExponentMax, exponents);
     require_positive(out, pars, "a", "a flux that grows with Theta");
-  } else if (law == "eq22_power_law" || law == "eq25_power_law" ||
-             law == "fig8_qt_power_law") {
+  } else if (law == "eq22_power_law" || law == "eq25_power_law" || law == "fig8_qt_power_law") {
     require_range(out, pars, "n", kExponentMin, kExponentMax, exponents);
   } else if (law == "eq23_cover_saturation") {
     require_positive(out, pars, "Q_t", "a transport capacity");
