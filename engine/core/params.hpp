@@ -79,6 +79,7 @@ struct Params {
                                   // with z0 stands for them)
   bool fluctuations = false;      // momentum balance: each pebble feels a turbulent eddy (Maurin)
   double lift_coefficient = 0;  // C_L of the lift on the speed difference across a pebble (0: none)
+  double drag_scale = 1;        // factor on the drag coefficient C_D (1: the paper's sphere law)
   bool feedback_counts_fixed = false;  // roughness spheres count in phi
   double phi_b = 0;                    // solid-fraction threshold
   PhiShape phi_shape = PhiShape::ExactCaps;

@@ -37,7 +37,9 @@ Model make_model(const Params& p) {
   m.slices_per_diameter = std::fabs(span - std::round(span)) < 1e-9 && p.solid_fraction_moments
                               ? static_cast<int>(std::round(span))
                               : 0;
-  m.drag = {6 * kPi * p.viscosity * p.radius, 0.2 * p.density_fluid * kPi * p.radius * p.radius};
+  // a scale of 1 multiplies exactly: the paper's law bit for bit
+  m.drag = {p.drag_scale * (6 * kPi * p.viscosity * p.radius),
+            p.drag_scale * (0.2 * p.density_fluid * kPi * p.radius * p.radius)};
   m.rot_drag = 8 * kPi * p.viscosity * p.radius * p.radius * p.radius;
   m.inv_mass = 1.0 / m.d.mass;
   m.inv_inertia = 1.0 / m.d.inertia;

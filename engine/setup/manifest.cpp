@@ -137,6 +137,11 @@ const std::vector<KeySpec>& manifest_keys() {
        "relative to the pebble at its top and bottom (Wiberg & Smith 1985 use 0.2; 0: no lift, "
        "the paper's model)",
        nullptr, NUMBER(lift_coefficient)},
+      {"flow.drag_scale", KeyType::Number, "1", 0.1, 10, "-",
+       "a factor on the drag coefficient of Eqs. 14-15 (1: the paper's sphere law, C_D = "
+       "24/Re_p + 0.4); for sensitivity studies (angular natural pebbles take more drag than "
+       "spheres) and for the physics guard's deliberate change (doc/tests.md)",
+       nullptr, NUMBER(drag_scale)},
       {"flow.feedback_counts_fixed", KeyType::Boolean, "false", 0, 0, "-",
        "roughness spheres count in phi (doc/model.md: mobile only)", nullptr,
        FLAG(feedback_counts_fixed)},
