@@ -215,13 +215,20 @@ ensemble-check: build
 	  --alpha $(ENSEMBLE_ALPHA) --report $(ENSEMBLE_OUT)/REPORT.md > /dev/null
 	@echo "wrote $(ENSEMBLE_OUT)/REPORT.md"
 
-# regenerate the ensemble baseline: only on purpose (a physics change), and read the diff
+# regenerate the ensemble baseline and doc/tests.md's table of what it guards: only on
+# purpose (a physics change), and read the diff
 regen-ensemble: build
 	rm -rf $(ENSEMBLE_OUT)
 	+$(MAKE) --no-print-directory -f pipeline/run_study.mk STUDY=ci_ensemble OUT=$(ENSEMBLE_OUT) BUILD=$(BUILD) PROGRESS= runs
 	$(BUILD)/analysis/bedload-ensemble fit $(ENSEMBLE_OUT)/ci_ensemble/runs --out reference_data/baselines/ensemble.json
-	@echo "reference_data/baselines/ensemble.json regenerated: review with git diff"
-.PHONY: ensemble-check regen-ensemble
+	$(BUILD)/analysis/bedload-ensemble power reference_data/baselines/ensemble.json --alpha $(ENSEMBLE_ALPHA) --splice doc/tests.md
+	@echo "reference_data/baselines/ensemble.json and doc/tests.md's guard table regenerated: review with git diff, commit"
+# the guard against three deliberate physics changes (CI requires the first; the drag and
+# friction changes are reported): OUT/guard-demo/caught.md, the table of doc/tests.md
+guard-demo: build
+	bash tests/guard_catches_changes.sh $(CURDIR) $(abspath $(BUILD)) $(abspath $(OUT))/guard-demo $(JOBS) \
+	  contact.restitution=0.3 report:flow.drag_scale=1.1 report:contact.friction=0.5
+.PHONY: ensemble-check regen-ensemble guard-demo
 
 # regenerate the quick baselines: only on purpose, and read the diff
 regen-baselines: build

@@ -109,6 +109,21 @@ set_tests_properties(Pipeline.QuickStudyEndToEnd PROPERTIES LABELS pipeline TIME
 add_test(NAME Pipeline.SeedEnsembleGuard
          COMMAND sh -c "rm -rf ${CMAKE_BINARY_DIR}/ensemble-test && make -C ${CMAKE_SOURCE_DIR} --no-print-directory ensemble-check ENSEMBLE_OUT=${CMAKE_BINARY_DIR}/ensemble-test BUILD=${CMAKE_BINARY_DIR}")
 set_tests_properties(Pipeline.SeedEnsembleGuard PROPERTIES LABELS pipeline TIMEOUT 1200)
+# the guard has teeth: the restitution moved on purpose (0.1 -> 0.3, --set) must fail it;
+# writes which quantities caught it (tests/guard_catches_changes.sh; make guard-demo adds the
+# drag +10 % and the friction 0.6 -> 0.5, which these scenes do not see: doc/tests.md)
+add_test(NAME Pipeline.GuardCatchesPhysicsChanges
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/guard_catches_changes.sh ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/guard-changes 2 contact.restitution=0.3)
+set_tests_properties(Pipeline.GuardCatchesPhysicsChanges PROPERTIES LABELS pipeline TIMEOUT 1800)
+# one stamp: the guard's baseline was made by the engine's physics (make regen-ensemble otherwise)
+add_test(NAME Fits.EnsembleBaselineCarriesTheEnginesPhysics COMMAND sh -c
+  "stamp=$($<TARGET_FILE:bedload> --version | sed -E 's/.*physics ([0-9a-f]+).*/\\1/'); grep -q \"\\\"engine_physics\\\": \\\"$stamp\\\"\" ${CMAKE_SOURCE_DIR}/reference_data/baselines/ensemble.json && echo \"baseline of physics $stamp\" || { echo \"reference_data/baselines/ensemble.json is not of the engine's physics $stamp: make regen-ensemble\"; exit 1; }")
+set_tests_properties(Fits.EnsembleBaselineCarriesTheEnginesPhysics PROPERTIES LABELS unit)
+# doc/tests.md's counts of what the guard holds are generated from the baseline
+add_test(NAME Docs.GuardCountsFromTheBaseline COMMAND sh -c
+  "t=$(mktemp) && cp ${CMAKE_SOURCE_DIR}/doc/tests.md $t && $<TARGET_FILE:bedload-ensemble> power ${CMAKE_SOURCE_DIR}/reference_data/baselines/ensemble.json --splice $t && diff -u ${CMAKE_SOURCE_DIR}/doc/tests.md $t; rc=$?; rm -f $t; [ $rc = 0 ] || echo 'doc/tests.md differs from the baseline: make regen-ensemble writes it'; exit $rc")
+set_tests_properties(Docs.GuardCountsFromTheBaseline PROPERTIES LABELS unit)
 
 # Fuzzing the manifest reader and the study expander (tests/fuzz/README.md).
 # Any compiler: the corpus replayed through the fuzz target. With clang and

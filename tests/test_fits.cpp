@@ -583,3 +583,33 @@ TEST(Ensemble, ShiftedMeanFailsAndUnsteadyQuantitiesAreListedUnguarded) {
   moved["quantities"].erase("b");  // a guarded quantity the new ensemble could not fit
   EXPECT_EQ(analysis::compare_ensembles(base, moved, 0.01).failed, 2);
 }
+
+TEST(Ensemble, DetectableShiftIsWhereWelchReachesAlphaAndPowerRaisesIt) {
+  // equal spreads and sizes: the shift caught half the time puts Welch's p exactly at alpha / m
+  const double sd = 0.3, alpha = 0.01;
+  const int n = 5, m = 20;
+  const double d50 = analysis::detectable_shift(sd, n, m, alpha, 0.5);
+  EXPECT_NEAR(analysis::welch_p(1.0, sd, n, 1.0 + d50, sd, n), alpha / m, 1e-9);
+  // closed form: t_{1 - 0.05/2, 8} = 2.3060 at one quantity, alpha 0.05
+  EXPECT_NEAR(analysis::detectable_shift(1.0, 5, 1, 0.05, 0.5), 2.3060 * std::sqrt(0.4), 1e-3);
+  // 9 times in 10 needs more; more seeds need less
+  EXPECT_GT(analysis::detectable_shift(sd, n, m, alpha, 0.9), d50);
+  EXPECT_LT(analysis::detectable_shift(sd, 2 * n, m, alpha, 0.5), d50);
+}
+
+TEST(Ensemble, BaselinesOfAnotherPhysicsAreRefusedAndTheGuardTableCounts) {
+  using nlohmann::json;
+  json q = {{"values", {1.0, 1.1, 0.9}}, {"mean", 1.0}, {"sd", 0.1}, {"n", 3},
+            {"guarded", true},           {"why", ""}};
+  json base = {
+      {"engine_physics", "aaaaaaaaaaaa"}, {"seeds", {1, 2, 3}}, {"quantities", {{"x", q}}}};
+  json now = base;
+  EXPECT_NO_THROW(analysis::compare_ensembles(base, now, 0.01));
+  now["engine_physics"] = "bbbbbbbbbbbb";
+  EXPECT_THROW(analysis::compare_ensembles(base, now, 0.01), std::invalid_argument);
+  // the generated guard table counts what is guarded
+  const std::string md = analysis::guard_markdown(base, 0.01);
+  EXPECT_NE(md.find("holds 1 quantities and guards 1: 1 of its 1 fitted values"),
+            std::string::npos);
+  EXPECT_NE(md.find("| `x` | 1 ± 0.1 |"), std::string::npos);
+}

@@ -35,6 +35,17 @@ struct Comparison {
 Comparison compare_ensembles(const nlohmann::json& baseline, const nlohmann::json& now,
                              double alpha);
 
+// The smallest shift of a guarded quantity's mean that compare_ensembles catches with
+// probability `power`, for a new ensemble of as many seeds with the baseline's spread sd:
+// (t_{1 - a/2} + t_{power}) sd sqrt(2/n), a = alpha / n_guarded, t on 2 (n - 1) degrees of
+// freedom (Welch's test with equal spreads and sizes).
+double detectable_shift(double sd, int n, int n_guarded, double alpha, double power);
+
+// What the baseline guards, as Markdown (doc/tests.md holds it, generated): the counts of
+// fitted and run-mean quantities, guarded of each, and a row per guarded fitted quantity
+// with its mean, spread and the shifts caught half the time and 9 times in 10 at alpha.
+std::string guard_markdown(const nlohmann::json& baseline, double alpha);
+
 // Two-sided p-value of Welch's test for means m1, m2 with sample sd s1, s2 of n1, n2 values.
 double welch_p(double m1, double s1, int n1, double m2, double s2, int n2);
 

@@ -75,6 +75,10 @@ Run run_from_summary(const json& j, const std::string& file) {
   optional_mean("drag_budget", r.drag_budget, &r.drag_budget_err);
   optional_mean("bed_fluid_stress", r.bed_fluid_stress, nullptr);
   optional_mean("shields_total", r.shields_total, nullptr);
+  optional_mean("impact_rate", r.impact_rate, nullptr);
+  optional_mean("kinetic_energy", r.kinetic_energy, nullptr);
+  optional_mean("pair_dissipation_power", r.pair_dissipation, nullptr);
+  optional_mean("bed_friction_power", r.bed_friction, nullptr);
   return r;
 }
 

@@ -21,6 +21,10 @@ struct Run {
   // feedbacks)
   double drag_budget = NAN, drag_budget_err = NAN, bed_fluid_stress = NAN;
   double shields_total = NAN;  // the stress the bed took in Shields units (NaN: not recorded)
+  // the engine's direct outputs beside Q_s, Phi_E and C (NaN: not recorded): impacts on the
+  // bedrock per area and time, 1/(m^2 s); the pebbles' kinetic energy, J; the power dissipated
+  // in pebble-pebble contacts and by friction on the bedrock, W/m^2
+  double impact_rate = NAN, kinetic_energy = NAN, pair_dissipation = NAN, bed_friction = NAN;
   double g = 9.8, rho_s = 2500, rho_w = 1000, radius = 0.05;
   long long seed = 0;   // the run's random seed (ensembles group by it)
   std::string reading;  // the model reading the run used (derived.reading), "" for older engines

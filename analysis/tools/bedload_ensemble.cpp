@@ -16,6 +16,7 @@ const char* kUsage = R"(bedload-ensemble - seed ensembles as a regression guard 
 usage:
   bedload-ensemble fit SUMMARY_OR_DIR... --out ENSEMBLE.json
   bedload-ensemble compare BASELINE.json NOW.json [--alpha A] [--report REPORT.md]
+  bedload-ensemble power BASELINE.json [--alpha A] [--splice FILE.md]
 
 fit      groups the runs by seed, fits each seed's runs alone (as bedload-fit), and
          writes each fitted quantity's values, mean and spread over seeds; a
@@ -23,7 +24,12 @@ fit      groups the runs by seed, fits each seed's runs alone (as bedload-fit), 
          half its mean
 compare  Welch's t-test of each guarded quantity's mean, baseline against now, at
          A / m (m guarded quantities; Bonferroni, default A = 0.01): the
-         comparison raises a false alarm with probability at most A
+         comparison raises a false alarm with probability at most A; a baseline of
+         another physics stamp than the new ensemble's is refused (exit 2)
+power    what the baseline guards, as Markdown: the counts, and each guarded fitted
+         value's mean, spread and the shift of it caught half the time and 9 times
+         in 10; --splice writes it into FILE.md between the lines
+         <!-- guard:begin --> and <!-- guard:end --> (doc/tests.md)
 
 exit codes: 0 pass; 1 a guarded quantity differs (compare); 2 bad usage or input
 )";
@@ -87,7 +93,37 @@ int main(int argc, char** argv) {
                 << "\n";
       return c.failed ? 1 : 0;
     }
-    throw std::invalid_argument("unknown command '" + a[0] + "' (fit or compare)");
+    if (a[0] == "power") {
+      if (a.size() < 2) throw std::invalid_argument("power needs BASELINE.json");
+      double alpha = 0.01;
+      std::string splice;
+      for (size_t i = 2; i < a.size(); ++i) {
+        if (a[i] == "--alpha")
+          alpha = number_arg(a, i);
+        else if (a[i] == "--splice")
+          splice = value_arg(a, i);
+        else
+          throw std::invalid_argument("unknown option " + a[i]);
+      }
+      if (!(alpha > 0 && alpha < 1)) throw std::invalid_argument("--alpha must be in (0, 1)");
+      const std::string md = analysis::guard_markdown(read_json_file(a[1]), alpha);
+      if (splice.empty()) {
+        std::cout << md;
+        return 0;
+      }
+      std::ifstream in(splice);
+      if (!in) throw std::invalid_argument("cannot read " + splice);
+      std::stringstream ss;
+      ss << in.rdbuf();
+      const std::string text = ss.str(), begin = "<!-- guard:begin -->\n",
+                        end = "<!-- guard:end -->";
+      const size_t b = text.find(begin), e = text.find(end);
+      if (b == std::string::npos || e == std::string::npos || e < b)
+        throw std::invalid_argument(splice + " has no <!-- guard:begin --> ... <!-- guard:end -->");
+      bedload::write_file_atomic(splice, text.substr(0, b + begin.size()) + md + text.substr(e));
+      return 0;
+    }
+    throw std::invalid_argument("unknown command '" + a[0] + "' (fit, compare or power)");
   } catch (const std::exception& e) {
     std::cerr << "bedload-ensemble: error: " << e.what() << "\n";
     return 2;
