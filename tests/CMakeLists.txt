@@ -215,5 +215,8 @@ set_tests_properties(Engine.IncludesFollowTheFloors PROPERTIES LABELS unit)
 add_test(NAME Docs.FormatHolds COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(Docs.FormatHolds PROPERTIES LABELS unit)
 # the project speaks of itself, not of how it was made (tests/project_voice.sh)
+# one truth for times: README.md's and doc/tests.md's suite times are doc/speed.md's newest CI row
+add_test(NAME Docs.TimesAreTheMeasuredOnes COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/docs_times.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(Docs.TimesAreTheMeasuredOnes PROPERTIES LABELS unit)
 add_test(NAME Docs.SpeaksOfItself COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/project_voice.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(Docs.SpeaksOfItself PROPERTIES LABELS unit)
