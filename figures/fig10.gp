@@ -8,6 +8,8 @@ c = tables."/curves_eq27.dat"; n = blocks(f)
 set title "Fig. 10: energy flux to the bedrock against {/Symbol s} with Eq. 27 (dashed: p = 1)"
 set xlabel "{/Symbol s}"; set ylabel "{/Symbol F}_E (W m^{-2})"; set key top right
 idx = keep_blocks(f, PAPER_THETAS)
+# a study without the paper's Theta (the quick study) draws every Theta it has
+if (words(idx) == 0) { idx = ""; do for [i=0:n-1] { idx = idx.sprintf("%d ", i) } }
 w = 1400; h = 620; load "figures/output.gp"
 set multiplot layout 1,2 title "Fig. 10: energy flux to the bedrock against {/Symbol s} with Eq. 27"
 set title "ours, with our Eq. 27 fits (dashed: p = 1)"
