@@ -23,7 +23,7 @@ records="$out/options_passes.tsv"
 for pass in $(seq "$passes"); do
   for sigma in 0.3 1 2 4; do
     for r in $readings; do
-      sets=$(grep -v '^\s*#' "pipeline/readings/$r.sets" | sed 's/^/--set /' | tr '\n' ' ')
+      sets=$( (grep -v '^\s*#' "pipeline/readings/$r.sets" || true) | sed 's/^/--set /' | tr '\n' ' ')
       echo "+ [pass $pass] $bedload bench $manifest --set sediment.sigma=$sigma $sets--settle 0.5 --steps $steps" >&2
       # shellcheck disable=SC2086
       j=$($pin $bedload bench "$manifest" --set sediment.sigma=$sigma $sets --settle 0.5 --steps "$steps")
