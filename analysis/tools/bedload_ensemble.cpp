@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/atomic_file.hpp"
+#include "core/marked_block.hpp"
 #include "lib/ensemble.hpp"
 #include "tools/tool_args.hpp"
 
@@ -111,16 +112,10 @@ int main(int argc, char** argv) {
         std::cout << md;
         return 0;
       }
-      std::ifstream in(splice);
-      if (!in) throw std::invalid_argument("cannot read " + splice);
-      std::stringstream ss;
-      ss << in.rdbuf();
-      const std::string text = ss.str(), begin = "<!-- guard:begin -->\n",
-                        end = "<!-- guard:end -->";
-      const size_t b = text.find(begin), e = text.find(end);
-      if (b == std::string::npos || e == std::string::npos || e < b)
+      std::string text = bedload::read_whole_file(splice);
+      if (!bedload::splice_marked_block(text, "guard", md))
         throw std::invalid_argument(splice + " has no <!-- guard:begin --> ... <!-- guard:end -->");
-      bedload::write_file_atomic(splice, text.substr(0, b + begin.size()) + md + text.substr(e));
+      bedload::write_file_atomic(splice, text);
       return 0;
     }
     throw std::invalid_argument("unknown command '" + a[0] + "' (fit, compare or power)");

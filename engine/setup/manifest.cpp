@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/contact.hpp"
+#include "core/marked_block.hpp"
 #include "physics/fluid_models/fluid_model.hpp"
 
 namespace bedload {
@@ -534,13 +535,11 @@ std::string keys_text() {
 }
 
 std::string splice_key_table(const std::string& text, const std::string& origin) {
-  const std::string begin = "<!-- keys:begin -->\n", end = "<!-- keys:end -->";
-  const auto a = text.find(begin);
-  const auto b = a == std::string::npos ? a : text.find(end, a);
-  if (b == std::string::npos)
+  std::string out = text;
+  if (!splice_marked_block(out, "keys", keys_markdown()))
     throw ManifestError(
         origin + ": no '<!-- keys:begin -->' ... '<!-- keys:end -->' block for the key table");
-  return text.substr(0, a + begin.size()) + keys_markdown() + text.substr(b);
+  return out;
 }
 
 std::string keys_markdown() {
