@@ -223,11 +223,12 @@ regen-ensemble: build
 	$(BUILD)/analysis/bedload-ensemble fit $(ENSEMBLE_OUT)/ci_ensemble/runs --out reference_data/baselines/ensemble.json
 	$(BUILD)/analysis/bedload-ensemble power reference_data/baselines/ensemble.json --alpha $(ENSEMBLE_ALPHA) --splice doc/tests.md
 	@echo "reference_data/baselines/ensemble.json and doc/tests.md's guard table regenerated: review with git diff, commit"
-# the guard against three deliberate physics changes (CI requires the first; the drag and
+# the guard against four deliberate physics changes (CI requires the first two; the drag and
 # friction changes are reported): OUT/guard-demo/caught.md, the table of doc/tests.md
 guard-demo: build
 	bash tests/guard_catches_changes.sh $(CURDIR) $(abspath $(BUILD)) $(abspath $(OUT))/guard-demo $(JOBS) \
-	  contact.restitution=0.3 report:flow.drag_scale=1.1 report:contact.friction=0.5
+	  contact.restitution=0.3 flow.stress_scale=1.1 report:flow.drag_scale=1.1 \
+	  report:contact.friction=0.5
 .PHONY: ensemble-check regen-ensemble guard-demo
 
 # regenerate the quick baselines: only on purpose, and read the diff

@@ -109,12 +109,14 @@ set_tests_properties(Pipeline.QuickStudyEndToEnd PROPERTIES LABELS pipeline TIME
 add_test(NAME Pipeline.SeedEnsembleGuard
          COMMAND sh -c "rm -rf ${CMAKE_BINARY_DIR}/ensemble-test && make -C ${CMAKE_SOURCE_DIR} --no-print-directory ensemble-check ENSEMBLE_OUT=${CMAKE_BINARY_DIR}/ensemble-test BUILD=${CMAKE_BINARY_DIR}")
 set_tests_properties(Pipeline.SeedEnsembleGuard PROPERTIES LABELS pipeline TIMEOUT 1200)
-# the guard has teeth: the restitution moved on purpose (0.1 -> 0.3, --set) must fail it;
-# writes which quantities caught it (tests/guard_catches_changes.sh; make guard-demo adds the
-# drag +10 % and the friction 0.6 -> 0.5, which these scenes do not see: doc/tests.md)
+# the guard has teeth: the restitution (0.1 -> 0.3) and Theta (+10 %, flow.stress_scale) moved
+# on purpose through --set must each fail it; writes which quantities caught them
+# (tests/guard_catches_changes.sh; make guard-demo adds the drag +10 % and the friction
+# 0.6 -> 0.5, which these scenes do not see: doc/tests.md)
 add_test(NAME Pipeline.GuardCatchesPhysicsChanges
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/guard_catches_changes.sh ${CMAKE_SOURCE_DIR}
-                 ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/guard-changes 2 contact.restitution=0.3)
+                 ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/guard-changes 2 contact.restitution=0.3
+                 flow.stress_scale=1.1)
 set_tests_properties(Pipeline.GuardCatchesPhysicsChanges PROPERTIES LABELS pipeline TIMEOUT 1800)
 # one stamp: the guard's baseline was made by the engine's physics (make regen-ensemble otherwise)
 add_test(NAME Fits.EnsembleBaselineCarriesTheEnginesPhysics COMMAND sh -c

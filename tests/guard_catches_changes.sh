@@ -5,7 +5,8 @@
 # guarded quantities caught each. The unchanged engine passing is Pipeline.SeedEnsembleGuard.
 # A change written report:KEY=VALUE is run and reported but not required to be caught (the
 # drag +10 %, which the stress-forced column absorbs, and the friction 0.6 -> 0.5, which moves
-# no quantity of these scenes beyond about two seed spreads: doc/tests.md).
+# no quantity of these scenes beyond about two seed spreads, Eq. 10's viscous branch setting
+# nearly all the tangential force: doc/tests.md).
 #   tests/guard_catches_changes.sh SOURCE_DIR BUILD_DIR OUT_DIR JOBS KEY=VALUE|report:KEY=VALUE...
 set -uo pipefail
 src=$1 build=$2 out=$3 jobs=$4

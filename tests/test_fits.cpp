@@ -173,6 +173,12 @@ TEST(Fits, StandardErrorsMatchTheScatterOverSeeds) {
       {"threshold_power_law",
        {{"theta_c", 0.012}, {"n", 1.5}},
        [](Noise& nz) { return laws::fit_threshold(threshold_data(nz), "scatter"); }},
+      {"threshold_power_law_n_1.5",
+       {{"theta_c", 0.012}},
+       [](Noise& nz) {
+         const double n = 1.5;
+         return laws::fit_threshold(threshold_data(nz), "scatter", &n);
+       }},
   };
   for (const Case& c : cases)
     for (const auto& [name, truth] : c.truth) {
@@ -200,6 +206,30 @@ TEST(Fits, ThresholdFitRecoversThetaCWithZeroFluxPoints) {
   const fit::Result r = laws::fit_threshold(threshold_data(nz), "synthetic");
   EXPECT_WITHIN_3_SIGMA(r, "theta_c", 0.012);
   EXPECT_WITHIN_3_SIGMA(r, "n", 1.5);
+}
+
+// n held at 1.5: the law's name says so, n is no parameter, and on four points above onset
+// (no zero-flux point), where a free n trades off against the threshold, Theta_c is found
+// within its error and with an error smaller than the free fit's.
+TEST(Fits, ThresholdFitWithTheExponentHeldFindsThetaCFromPointsAboveOnset) {
+  Noise nz(2);
+  laws::Points above;
+  for (double th : {0.03, 0.04, 0.05, 0.065}) {
+    const double q = laws::power_law(th - 0.012, 2500, 1.5), err = 0.05 * q;
+    above.x.push_back(th);
+    above.y.push_back(q + err * nz.normal());
+    above.sigma.push_back(err);
+  }
+  const double n = 1.5;
+  const fit::Result held = laws::fit_threshold(above, "synthetic", &n);
+  EXPECT_EQ(held.law, "threshold_power_law_n_1.5");
+  EXPECT_EQ(held.names, (std::vector<std::string>{"a", "theta_c"}));
+  EXPECT_WITHIN_3_SIGMA(held, "theta_c", 0.012);
+  const fit::Result free = laws::fit_threshold(above, "synthetic");
+  double e_held, e_free;
+  value(held, "theta_c", &e_held);
+  value(free, "theta_c", &e_free);
+  EXPECT_LT(e_held, e_free / 2) << "held " << e_held << ", free " << e_free;
 }
 
 TEST(Fits, CoverSaturationRecoversQtAndSigma0) {

@@ -1,7 +1,8 @@
 // The flow's options beyond the mean drag, each against a closed form:
 // velocity forcing (flow.forcing), lift (flow.lift_coefficient), turbulent
 // fluctuations (flow.fluctuations), the roughness spheres' drag
-// (flow.roughness_drag) and a scattered partial layer (sediment.partial_layer).
+// (flow.roughness_drag), a scattered partial layer (sediment.partial_layer) and a stress known
+// to a factor (flow.stress_scale).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -81,6 +82,25 @@ TEST(VelocityForcing, ClearWaterIsTheLogLawAndTakesRhoUStarSquared) {
   EXPECT_LT(worst_log_law_error(m, s), 1e-12) << "after five solves";
   const double tau = 1000 * m.d.u_star * m.d.u_star;
   for (double t : s.column.stress) EXPECT_NEAR(t, tau, 1e-9 * tau);
+}
+
+// flow.stress_scale f: the flow acts at Theta f, the scene keeps its nominal Theta. The clear
+// water column takes rho U*^2 = f times the stress of the nominal Theta at every face, and the
+// log law's speeds grow by sqrt(f); the factor 1 is the unscaled model bit for bit.
+TEST(StressScale, TheFlowActsAtThetaTimesTheFactor) {
+  const Model nominal = model_of(column_params());
+  const Model scaled = model_of(column_params({{"flow.stress_scale", 1.21}}));
+  const Model unit = model_of(column_params({{"flow.stress_scale", 1.0}}));
+  EXPECT_EQ(unit.d.u_star, nominal.d.u_star);
+  EXPECT_DOUBLE_EQ(scaled.p.shields, nominal.p.shields);
+  EXPECT_NEAR(scaled.d.u_star, 1.1 * nominal.d.u_star, 1e-12 * nominal.d.u_star);
+  State s = custom_state(scaled, {});
+  for (int k = 0; k < 5; ++k) solve_fluid(scaled, s, 0.01, false);
+  const double tau = 1.21 * 1000 * nominal.d.u_star * nominal.d.u_star;
+  for (double t : s.column.stress) EXPECT_NEAR(t, tau, 1e-9 * tau);
+  State s0 = custom_state(nominal, {});
+  for (int k = 0; k < s.column.slices; ++k)
+    EXPECT_NEAR(s.column.u[k], 1.1 * s0.column.u[k], 1e-9 * s0.column.u[k]) << "slice " << k;
 }
 
 // Over a fixed packed bed the stress-forced column gives the bed's log law,

@@ -347,6 +347,11 @@ class Chain {
     e["onset_theta"] = json_number(onset);
     auto r =
         attempt([&] { return laws::fit_threshold(p, sub); }, "threshold_power_law", sub, onset);
+    // the same points with n = 1.5 (Eq. 21's and Fig. 8's exponent): reported beside, not
+    // combined; a threshold the points determine where a free n trades off against it
+    const double mpm_n = 1.5;
+    attempt([&] { return laws::fit_threshold(p, sub, &mpm_n); }, "threshold_power_law_n_1.5", sub,
+            onset);
     if (!r) return false;
     theta_c = par(*r, "theta_c", &err);
     e["theta_c"] = theta_c;

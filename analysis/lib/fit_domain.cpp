@@ -62,7 +62,7 @@ std::vector<std::string> domain_problems(const json& fit, double smallest_moving
                     number_text(v));
   }
   const std::string exponents = "the transport laws' exponents";
-  if (law == "threshold_power_law") {
+  if (law == "threshold_power_law" || law == "threshold_power_law_n_1.5") {
     const double tc = pars["theta_c"]["value"], tce = pars["theta_c"]["stderr"];
     for (const auto& p : threshold_problems(tc, tce, smallest_moving_theta)) out.push_back(p);
     require_range(out, pars, "n", kExponentMin, kExponentMax, exponents);

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/number_text.hpp"
+
 namespace laws {
 
 double mpm(double theta, double theta_ref, const Scene& s) {
@@ -72,10 +74,11 @@ std::string count_note(int n, const std::string& why) {
 
 }  // namespace
 
-fit::Result fit_threshold(const Points& pts, const std::string& subset) {
-  check_points(pts, "threshold_power_law", subset);
+fit::Result fit_threshold(const Points& pts, const std::string& subset, const double* n_fixed) {
   fit::Problem pb;
-  pb.law = "threshold_power_law";
+  pb.law = n_fixed ? "threshold_power_law_n_" + bedload::format_number("%g", *n_fixed)
+                   : "threshold_power_law";
+  check_points(pts, pb.law, subset);
   pb.subset = subset;
   pb.space = "linear";
   pb.names = {"a", "theta_c", "n"};
@@ -108,6 +111,20 @@ fit::Result fit_threshold(const Points& pts, const std::string& subset) {
       pos.y.push_back(std::log(pts.y[i]));
       pos.sigma.push_back(std::max(pts.sigma[i], 0.01 * ymax) / pts.y[i]);
     }
+  if (n_fixed) {
+    // a from the mean of ln y - n ln(x - xc0) over those points
+    const double n = *n_fixed;
+    double s = 0, w = 0;
+    for (size_t i = 0; i < pos.x.size(); ++i) {
+      const double wi = 1 / (pos.sigma[i] * pos.sigma[i]);
+      s += wi * (pos.y[i] - n * pos.x[i]);
+      w += wi;
+    }
+    pb.names = {"a", "theta_c"};
+    pb.start = {w > 0 ? std::exp(s / w) : ymax, xc0};
+    pb.curve = [n](double x, const std::vector<double>& p) { return power_law(x - p[1], p[0], n); };
+    return fit::solve(pb);
+  }
   double a0 = ymax, n0 = 1.5;
   if (pos.x.size() >= 2) {
     const auto ab = fit::linear_start(pos.x, pos.y, pos.sigma);

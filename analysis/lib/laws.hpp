@@ -57,8 +57,12 @@ struct Points {
 };
 
 // Q = a (x - xc)^n with xc free, in linear space over all points (zeros
-// included: they pin the threshold). Returns {a, xc, n}.
-fit::Result fit_threshold(const Points& pts, const std::string& subset);
+// included: they pin the threshold). Returns {a, xc, n}. n_fixed: n held at
+// that value (law threshold_power_law_n_FIXED), {a, xc} fitted: with few
+// points near onset a free n trades off against xc, and a fixed n (1.5, the
+// exponent of Eq. 21 and Fig. 8) determines the threshold.
+fit::Result fit_threshold(const Points& pts, const std::string& subset,
+                          const double* n_fixed = nullptr);
 
 // a x^n in log-log space (x = Theta - Theta_c > 0, y > 0; other points are
 // excluded and listed in notes). n_fixed: fit the prefactor alone.

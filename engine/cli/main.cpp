@@ -257,6 +257,9 @@ void print_info(const Loaded& l, bool as_json) {
   std::printf("immersed weight      %.6g N\n", v.weight);
   std::printf("Shields Theta        %.6g  ->  U* = %.6g m/s  (z0 = %.4g m, slice %.4g m)\n",
               p.shields, v.u_star, v.z0, v.slice);
+  if (p.stress_scale != 1)
+    std::printf("flow.stress_scale    %.6g  (the flow acts at Theta = %.6g)\n", p.stress_scale,
+                p.shields * p.stress_scale);
   std::printf("damping mode         %s   (k = %.4g N/m)\n", damping_mode_name(p.damping_mode),
               p.stiffness);
   std::printf("%-22s %10s %12s %10s %12s %10s\n", "contact type", "m* (kg)", "Gamma (kg/s)", "e",

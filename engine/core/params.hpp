@@ -80,6 +80,8 @@ struct Params {
   bool fluctuations = false;      // momentum balance: each pebble feels a turbulent eddy (Maurin)
   double lift_coefficient = 0;  // C_L of the lift on the speed difference across a pebble (0: none)
   double drag_scale = 1;        // factor on the drag coefficient C_D (1: the paper's sphere law)
+  double stress_scale =
+      1;  // factor on the flow's stress rho U*^2 at the scene's Theta (1: Eq. 13's)
   bool feedback_counts_fixed = false;  // roughness spheres count in phi
   double phi_b = 0;                    // solid-fraction threshold
   PhiShape phi_shape = PhiShape::ExactCaps;
@@ -168,6 +170,12 @@ const char* log_origin_name(LogOrigin o);
 inline double shields_at(const Params& p, double t) {
   if (!(p.start_shields > 0) || t >= p.start_ramp) return p.shields;
   return p.start_shields + (p.shields - p.start_shields) * (t / p.start_ramp);
+}
+
+// The Theta the flow applies at time t: the scene's, times flow.stress_scale (a stress known
+// only to a factor; 1 by default, and x * 1 is x, so the default changes no bit).
+inline double flow_shields_at(const Params& p, double t) {
+  return shields_at(p, t) * p.stress_scale;
 }
 
 // Eq. 18's static rule: slower than threshold x the largest speed, or than the floor.

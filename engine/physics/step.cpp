@@ -98,7 +98,7 @@ void prepare_state(const Model& m, State& s) {
 void apply_shields_now(const Model& m, State& s) {
   const Params& p = m.p;
   const double u_star =
-      u_star_of(shields_at(p, s.time), p.density_fluid, p.density_solid, p.gravity, p.radius);
+      u_star_of(flow_shields_at(p, s.time), p.density_fluid, p.density_solid, p.gravity, p.radius);
   if (u_star == s.flow.u_star) return;
   s.flow.u_star = u_star;
   p.fluid_model->shear_velocity_changed(m, s);

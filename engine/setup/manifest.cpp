@@ -143,6 +143,13 @@ const std::vector<KeySpec>& manifest_keys() {
        "24/Re_p + 0.4); for sensitivity studies (angular natural pebbles take more drag than "
        "spheres) and for the physics guard's deliberate change (doc/tests.md)",
        nullptr, NUMBER(drag_scale)},
+      {"flow.stress_scale", KeyType::Number, "1", 0.1, 10, "-",
+       "a factor on the shear stress rho_w U*^2 that the flow applies at the scene's Theta (1: "
+       "Eq. 13's; the flow then acts at Theta x factor while the scene, its outputs and its fits "
+       "keep the nominal Theta); for sensitivity to a stress known only to a factor (a flume's "
+       "bed stress is measured to about 10 %) and for the physics guard's deliberate change of "
+       "Theta (doc/tests.md)",
+       nullptr, NUMBER(stress_scale)},
       {"flow.feedback_counts_fixed", KeyType::Boolean, "false", 0, 0, "-",
        "roughness spheres count in phi (doc/model.md: mobile only)", nullptr,
        FLAG(feedback_counts_fixed)},
@@ -253,8 +260,7 @@ const std::vector<KeySpec>& manifest_keys() {
       {"seed", KeyType::Integer, "1", 0, 9.007199254740992e15, "-",
        "random seed (the roughness placement; a scattered partial layer, a rained start and the "
        "turbulent fluctuations draw from it too)",
-       nullptr,
-       [](Params& p, const json& v) { p.seed = v.get<std::uint64_t>(); }},
+       nullptr, [](Params& p, const json& v) { p.seed = v.get<std::uint64_t>(); }},
   };
   return keys;
 }
@@ -475,8 +481,9 @@ void check_consistency(const Params& p, const Derived& d, const std::string& ori
   if (!p.fluid_model->keeps_column() && p.roughness_drag)
     fail("flow.roughness_drag = true needs a fluid column: flow.feedback = momentum_balance");
   if (!p.fluid_model->keeps_column() && p.fluctuations)
-    fail("flow.fluctuations = true needs a fluid column (its Reynolds stress): flow.feedback = "
-         "momentum_balance");
+    fail(
+        "flow.fluctuations = true needs a fluid column (its Reynolds stress): flow.feedback = "
+        "momentum_balance");
   if (p.bedrock_height > 2 * p.radius)
     fail("bedrock.height must be at most 2 pebble.radius (roughness spheres sit on z = 0)");
   // neighbour grid needs 3 cells per periodic direction
