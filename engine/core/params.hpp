@@ -80,8 +80,7 @@ struct Params {
   bool fluctuations = false;      // momentum balance: each pebble feels a turbulent eddy (Maurin)
   double lift_coefficient = 0;  // C_L of the lift on the speed difference across a pebble (0: none)
   double drag_scale = 1;        // factor on the drag coefficient C_D (1: the paper's sphere law)
-  double stress_scale =
-      1;  // factor on the flow's stress rho U*^2 at the scene's Theta (1: Eq. 13's)
+  double stress_scale = 1;      // factor on the flow's stress rho U*^2 (1: Eq. 13's Theta)
   bool feedback_counts_fixed = false;  // roughness spheres count in phi
   double phi_b = 0;                    // solid-fraction threshold
   PhiShape phi_shape = PhiShape::ExactCaps;
