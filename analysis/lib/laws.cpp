@@ -72,6 +72,19 @@ std::string count_note(int n, const std::string& why) {
   return s.str();
 }
 
+// the intercept of a line of slope n through (x, y), weighted by 1/sigma^2: the weighted mean
+// of y - n x, or `none` without points (a start value for a fit with its exponent held)
+double intercept_at_slope(const std::vector<double>& x, const std::vector<double>& y,
+                          const std::vector<double>& sigma, double n, double none) {
+  double s = 0, w = 0;
+  for (size_t i = 0; i < x.size(); ++i) {
+    const double wi = 1 / (sigma[i] * sigma[i]);
+    s += wi * (y[i] - n * x[i]);
+    w += wi;
+  }
+  return w > 0 ? s / w : none;
+}
+
 }  // namespace
 
 fit::Result fit_threshold(const Points& pts, const std::string& subset, const double* n_fixed) {
@@ -114,14 +127,9 @@ fit::Result fit_threshold(const Points& pts, const std::string& subset, const do
   if (n_fixed) {
     // a from the mean of ln y - n ln(x - xc0) over those points
     const double n = *n_fixed;
-    double s = 0, w = 0;
-    for (size_t i = 0; i < pos.x.size(); ++i) {
-      const double wi = 1 / (pos.sigma[i] * pos.sigma[i]);
-      s += wi * (pos.y[i] - n * pos.x[i]);
-      w += wi;
-    }
     pb.names = {"a", "theta_c"};
-    pb.start = {w > 0 ? std::exp(s / w) : ymax, xc0};
+    const double ln_a = pos.x.empty() ? 0.0 : intercept_at_slope(pos.x, pos.y, pos.sigma, n, 0.0);
+    pb.start = {pos.x.empty() ? ymax : std::exp(ln_a), xc0};
     pb.curve = [n](double x, const std::vector<double>& p) { return power_law(x - p[1], p[0], n); };
     return fit::solve(pb);
   }
@@ -164,13 +172,7 @@ fit::Result fit_power_law(const Points& pts, const std::string& law, const std::
   if (n_fixed) {
     const double n = *n_fixed;
     pb.names = {"ln_a"};
-    double s = 0, w = 0;
-    for (size_t i = 0; i < pb.x.size(); ++i) {
-      const double wi = 1 / (pb.sigma[i] * pb.sigma[i]);
-      s += wi * (pb.y[i] - n * pb.x[i]);
-      w += wi;
-    }
-    pb.start = {w > 0 ? s / w : 0.0};
+    pb.start = {intercept_at_slope(pb.x, pb.y, pb.sigma, n, 0.0)};
     pb.curve = [n](double x, const std::vector<double>& p) { return p[0] + n * x; };
   } else {
     pb.names = {"ln_a", "n"};

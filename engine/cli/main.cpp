@@ -259,7 +259,7 @@ void print_info(const Loaded& l, bool as_json) {
               p.shields, v.u_star, v.z0, v.slice);
   if (p.stress_scale != 1)
     std::printf("flow.stress_scale    %.6g  (the flow acts at Theta = %.6g)\n", p.stress_scale,
-                p.shields * p.stress_scale);
+                flow_shields(p));
   std::printf("damping mode         %s   (k = %.4g N/m)\n", damping_mode_name(p.damping_mode),
               p.stiffness);
   std::printf("%-22s %10s %12s %10s %12s %10s\n", "contact type", "m* (kg)", "Gamma (kg/s)", "e",

@@ -85,8 +85,7 @@ Derived derive(const Params& p) {
   d.mass = volume * p.density_solid;
   d.inertia = 0.4 * d.mass * p.radius * p.radius;
   d.weight = (p.density_solid - p.density_fluid) * volume * p.gravity;
-  d.u_star =
-      u_star_of(p.shields * p.stress_scale, p.density_fluid, p.density_solid, p.gravity, p.radius);
+  d.u_star = u_star_of(flow_shields(p), p.density_fluid, p.density_solid, p.gravity, p.radius);
   d.z0 = p.z0_over_radius * p.radius;
   d.slice = p.slice_over_radius * p.radius;
   d.z_roughness = p.bedrock_height - p.radius;

@@ -171,8 +171,9 @@ inline double shields_at(const Params& p, double t) {
   return p.start_shields + (p.shields - p.start_shields) * (t / p.start_ramp);
 }
 
-// The Theta the flow applies at time t: the scene's, times flow.stress_scale (a stress known
+// The Theta the flow applies (at time t): the scene's, times flow.stress_scale (a stress known
 // only to a factor; 1 by default, and x * 1 is x, so the default changes no bit).
+inline double flow_shields(const Params& p) { return p.shields * p.stress_scale; }
 inline double flow_shields_at(const Params& p, double t) {
   return shields_at(p, t) * p.stress_scale;
 }

@@ -323,7 +323,7 @@ class RunLoop {
       // forcing in a steady state, more under velocity forcing when the bed drags
       std::vector<double> total(w.drag_budget);
       for (size_t i = 0; i < total.size(); ++i)
-        total[i] = p_.shields * p_.stress_scale *
+        total[i] = flow_shields(p_) *
                    (total[i] + (p_.fluid_model->keeps_column() ? w.bed_fluid_stress[i] : 0.0));
       sum["shields_total"] = mean_json(block_mean(total, first));
     }
