@@ -138,6 +138,8 @@ define write_report
 	  --title "Reproduction of Aubert, Langlois & Allemand (2016)" \
 	  --figures figures/captions.txt $(addprefix --runs $(1)/,$(addsuffix /runs,$(PAPER_STUDIES))) \
 	  --lead "$(2)" \
+	  --first-screen reference_data/first_screen.json --findings reference_data/calibration_findings.json \
+	  --findings-runs $(1)/sigma_sweep/runs,$(1)/theta_sweep/runs --first-screen-md $(1)/first_screen.md \
 	  --verdict reference_data/report_verdict.md --append $(1)/paper/findings.md --append $(1)/paper/budget.md \
 	  paper=$(1)/paper/fits.json roughness=$(1)/roughness/fits.json
 	$(BUILD)/analysis/bedload-html $(1)/REPORT.md $(1)/report.html "Reproduction of Aubert, Langlois & Allemand (2016)"
@@ -173,6 +175,14 @@ report-recorded: build
 	@echo "drew $(words $(FIGURES) $(SCENE_FIGURES) longterm) figures in $(RECORDED_OUT)/figures/"
 	$(call write_report,$(RECORDED_OUT),Drawn from the records in $(RECORD_DIR) (no simulation: the fits redone and the figures drawn from the recorded summaries and data files): $(shell cat $(RECORD_DIR)/RECORDED 2>/dev/null). Figures: $(RECORDED_OUT)/figures/.)
 .PHONY: report-recorded
+# README.md's verdict is the first screen the records give (Docs.ReadmeVerdictIsTheRecordsFirstScreen)
+readme-verdict: report-recorded
+	awk -v f=$(RECORDED_OUT)/first_screen.md 'BEGIN { while ((getline l < f) > 0) s = s l "\n" } \
+	  /<!-- first-screen:end -->/ { skip = 0 } !skip { print } \
+	  /<!-- first-screen:begin -->/ { printf "%s", s; skip = 1 }' README.md > README.md.tmp
+	mv README.md.tmp README.md
+	@git --no-pager diff --stat -- README.md 2> /dev/null || true
+.PHONY: readme-verdict
 # every fitted value and finding of the report against its band: exit 1 when one
 # fails or is missing (make all STRICT=1 ends with this)
 check: report

@@ -222,3 +222,32 @@ add_test(NAME Docs.TimesAreTheMeasuredOnes COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR
 set_tests_properties(Docs.TimesAreTheMeasuredOnes PROPERTIES LABELS unit)
 add_test(NAME Docs.SpeaksOfItself COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/project_voice.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(Docs.SpeaksOfItself PROPERTIES LABELS unit)
+
+# What a user reads, each layer against an independent computation (doc/tests.md, "Every layer"):
+# the HDF5 file and its XDMF of a run whose every state is known
+bedload_test(test_output_contents reliability test_output_contents.cpp)
+target_compile_definitions(test_output_contents PRIVATE BEDLOAD_EXE="$<TARGET_FILE:bedload>")
+add_dependencies(test_output_contents bedload)
+# the summaries' fields in scenes where each is known
+bedload_test(test_summary_fields physics test_summary_fields.cpp)
+# the points each fit takes, law by law, against a hand-made record
+add_executable(test_fit_inputs test_fit_inputs.cpp)
+target_link_libraries(test_fit_inputs PRIVATE bedload_analysis bedload_engine GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_fit_inputs PRIVATE BEDLOAD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(test_fit_inputs PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+# the bands' verdicts and the report's first screen, table-driven
+add_executable(test_verdict test_verdict.cpp)
+target_link_libraries(test_verdict PRIVATE bedload_analysis bedload_engine GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_verdict PRIVATE BEDLOAD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(test_verdict PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+# the report's first screen from the record: README.md's block is what bedload-check computes from
+# the recorded campaign, and a copy of the record with one summary changed gives another screen
+add_test(NAME Docs.ReadmeVerdictIsTheRecordsFirstScreen
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/first_screen.sh readme ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/recorded)
+set_tests_properties(Docs.ReadmeVerdictIsTheRecordsFirstScreen PROPERTIES LABELS pipeline
+                     FIXTURES_REQUIRED recorded_report)
+add_test(NAME Pipeline.FirstScreenFollowsTheRecord
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/first_screen.sh changed ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                 ${CMAKE_BINARY_DIR}/recorded)
+set_tests_properties(Pipeline.FirstScreenFollowsTheRecord PROPERTIES LABELS pipeline
+                     FIXTURES_REQUIRED recorded_report)

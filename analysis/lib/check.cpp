@@ -23,7 +23,7 @@ bool lookup(const json& item, const json& fits, double& v, double& e, std::strin
       if (fam.contains(key) && fam[key].contains("value")) {
         v = fam[key]["value"];
         e = fam[key].value("stderr", 0.0);
-        marked_invalid(fam[key], invalid);
+        if (marked_invalid(fam[key], invalid) && invalid.empty()) invalid = "marked invalid";
         return true;
       }
     }
@@ -44,7 +44,7 @@ bool lookup(const json& item, const json& fits, double& v, double& e, std::strin
       if (r.contains(block) && r[block].contains(par)) {
         v = r[block][par]["value"];
         e = r[block][par]["stderr"];
-        marked_invalid(r, invalid);
+        if (marked_invalid(r, invalid) && invalid.empty()) invalid = "marked invalid";
         return true;
       }
     }

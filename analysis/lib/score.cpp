@@ -63,6 +63,21 @@ double band_score(double value, double paper, double lo, double hi, bool log) {
   return paper > lo ? (value - paper) / (paper - lo) : -INFINITY;
 }
 
+double error_score(const ScoreRow& r) {
+  // the standard error over the band's half-width on the value's side of the paper (in decades
+  // for a log band); a side of zero width (the paper at the band's edge) borrows the other's
+  double below = r.paper - r.lo, above = r.hi - r.paper, err = r.err;
+  if (r.log) {
+    if (!(r.value > 0)) return INFINITY;
+    below = std::log10(r.paper / r.lo);
+    above = std::log10(r.hi / r.paper);
+    err = r.err / (r.value * std::log(10.0));
+  }
+  double side = r.value >= r.paper ? above : below;
+  if (!(side > 0)) side = r.value >= r.paper ? below : above;
+  return side > 0 ? err / side : INFINITY;
+}
+
 std::vector<ScoreRow> score_reading(const json& findings, const Table& runs) {
   const double theta_c = findings.value("theta_c", 0.012);
   std::vector<ScoreRow> rows;
@@ -162,12 +177,7 @@ std::vector<ScoreRow> score_reading(const json& findings, const Table& runs) {
       continue;
     }
     row.score = band_score(row.value, row.paper, row.lo, row.hi, row.log);
-    // the error in score units: the band's half-width on the value's side
-    const double up = band_score(row.value + row.err, row.paper, row.lo, row.hi, row.log);
-    const double down =
-        band_score(std::max(row.value - row.err, row.log ? row.value * 1e-3 : -INFINITY), row.paper,
-                   row.lo, row.hi, row.log);
-    row.err_score = 0.5 * std::fabs(up - down);
+    row.err_score = error_score(row);
     // undetermined: the error is wider than the band, and the value is not
     // more than two errors outside it
     if (row.err_score > 1 && std::fabs(row.score) - 1 <= 2 * row.err_score)

@@ -28,6 +28,8 @@ std::vector<ScoreRow> score_reading(const nlohmann::json& findings, const Table&
 
 // The score of one value against a band, in log10 where log is set.
 double band_score(double value, double paper, double lo, double hi, bool log);
+// A row's standard error in the same units: over the band's half-width on the value's side.
+double error_score(const ScoreRow& r);
 
 struct ReadingScore {
   std::string name;

@@ -6,6 +6,8 @@
 
 #include "core/atomic_file.hpp"
 #include "lib/check.hpp"
+#include "lib/first_screen.hpp"
+#include "lib/score.hpp"
 #include "lib/summaries.hpp"
 #include "tools/tool_args.hpp"
 
@@ -20,7 +22,15 @@ int main(int argc, char** argv) {
            "                     [--figures CAPTIONS.txt] [--runs DIR ...] [--append MD ...] "
            "[--verdict MD] "
            "[--lead TEXT] "
+           "[--first-screen SPEC.json --findings FINDINGS.json --findings-runs DIR[,DIR] "
+           "[--first-screen-md F.md]] "
            "STUDY=FITS.json ...\n"
+           "--first-screen: the paper's headline findings on top, each a few items of the bands "
+           "and\n"
+           "of the findings (scored on the summaries in --findings-runs), and the word each "
+           "takes:\n"
+           "'reproduces' only when every item is in band (lib/first_screen.hpp); --verdict's text\n"
+           "follows it; --first-screen-md writes the table alone too (README.md's block).\n"
            "--lead: one line on top, under the title (what the report is drawn from).\n"
            "--verdict: a Markdown file (its headings one level down) right after the title, before "
            "the\n"
@@ -47,7 +57,7 @@ int main(int argc, char** argv) {
     std::map<std::string, json> fits;
     std::string figures_path;
     std::vector<std::string> run_dirs, appendices;
-    std::string verdict_path, lead;
+    std::string verdict_path, lead, screen_path, findings_path, findings_runs, screen_md;
     for (size_t i = 0; i < a.size(); ++i) {
       if (a[i] == "--bands")
         bands_path = value_arg(a, i);
@@ -69,6 +79,14 @@ int main(int argc, char** argv) {
         verdict_path = value_arg(a, i);
       else if (a[i] == "--lead")
         lead = value_arg(a, i);
+      else if (a[i] == "--first-screen")
+        screen_path = value_arg(a, i);
+      else if (a[i] == "--findings")
+        findings_path = value_arg(a, i);
+      else if (a[i] == "--findings-runs")
+        findings_runs = value_arg(a, i);
+      else if (a[i] == "--first-screen-md")
+        screen_md = value_arg(a, i);
       else {
         const auto [study, path] = assignment_arg(a[i], "STUDY=FITS.json");
         if (!std::ifstream(path)) {
@@ -105,8 +123,22 @@ int main(int argc, char** argv) {
         out += (line.rfind("#", 0) == 0 ? "#" : "") + line + "\n";
       return out;
     };
-    // what the page is drawn from (one line, on top), then the verdict
-    const std::string verdict = (lead.empty() ? "" : "*" + lead + "*\n\n") +
+    // what the page is drawn from (one line, on top), then the first screen and the verdict
+    std::string screen;
+    if (!screen_path.empty()) {
+      if (findings_path.empty() || findings_runs.empty())
+        throw std::invalid_argument("--first-screen needs --findings and --findings-runs");
+      std::vector<std::string> dirs;
+      std::stringstream list(findings_runs);
+      for (std::string d; std::getline(list, d, ',');) dirs.push_back(d);
+      const auto scored =
+          analysis::score_reading(read_json_file(findings_path), analysis::read_summaries(dirs));
+      screen = analysis::first_screen_markdown(
+                   analysis::first_screen(read_json_file(screen_path), rows, scored)) +
+               "\n";
+      if (!screen_md.empty()) bedload::write_file_atomic(screen_md, screen);
+    }
+    const std::string verdict = (lead.empty() ? "" : "*" + lead + "*\n\n") + screen +
                                 (verdict_path.empty() ? "" : demoted(verdict_path, "--verdict"));
     std::string text = analysis::report_markdown(
         rows, title,

@@ -1,0 +1,109 @@
+// The report's first screen (see first_screen.hpp).
+#include "lib/first_screen.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/number_text.hpp"
+
+namespace analysis {
+
+using bedload::number_text;
+using nlohmann::json;
+
+ScreenItem screen_item(const CheckRow& r) {
+  ScreenItem s;
+  s.ref = "bands:" + r.id;
+  s.what = r.what;
+  s.paper = r.paper;
+  s.value = r.value;
+  s.err = r.stderr_;
+  s.detail = r.detail;
+  s.verdict = r.verdict == "pass"   ? "in band"
+              : r.verdict == "FAIL" ? "out"
+                                    : r.verdict;  // undetermined, invalid, missing
+  return s;
+}
+
+ScreenItem screen_item(const ScoreRow& r) {
+  ScreenItem s;
+  s.ref = "findings:" + r.id;
+  s.what = r.what;
+  s.paper = r.paper;
+  s.value = r.value;
+  s.err = r.err;
+  s.detail = r.detail;
+  s.verdict = r.verdict;  // in band, out, undetermined, missing
+  return s;
+}
+
+std::string finding_word(const std::vector<ScreenItem>& items) {
+  int in = 0, out = 0;
+  for (const auto& i : items) in += i.verdict == "in band", out += i.verdict == "out";
+  const int n = static_cast<int>(items.size());
+  if (n > 0 && in == n) return "reproduces";
+  if (in == 0 && out == 0) return "not decided (no item scored either way)";
+  if (in == 0) return "does not reproduce";
+  return "partly (" + std::to_string(in) + " of " + std::to_string(n) + " in band)";
+}
+
+std::string off_by(const ScreenItem& item) {
+  if (item.verdict != "out" || !std::isfinite(item.paper) || item.paper == 0) return "";
+  return number_text(item.value / item.paper, 2) + " × the paper's";
+}
+
+std::vector<ScreenRow> first_screen(const json& spec, const std::vector<CheckRow>& bands,
+                                    const std::vector<ScoreRow>& findings) {
+  std::vector<ScreenRow> rows;
+  for (const json& r : spec.at("rows")) {
+    ScreenRow row;
+    row.finding = r.at("finding").get<std::string>();
+    for (const json& ref_j : r.at("items")) {
+      const std::string ref = ref_j.get<std::string>();
+      const auto colon = ref.find(':');
+      const std::string table = ref.substr(0, colon), id = ref.substr(colon + 1);
+      if (colon == std::string::npos || (table != "bands" && table != "findings"))
+        throw std::invalid_argument("first screen item '" + ref +
+                                    "': must be bands:ID or findings:ID");
+      ScreenItem item;
+      item.ref = ref;
+      item.verdict = "missing";
+      item.detail = "no such item among the " + table;
+      item.paper = std::nan("");
+      if (table == "bands") {
+        for (const auto& c : bands)
+          if (c.id == id) item = screen_item(c);
+      } else {
+        for (const auto& f : findings)
+          if (f.id == id) item = screen_item(f);
+      }
+      row.items.push_back(item);
+    }
+    row.word = finding_word(row.items);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string first_screen_markdown(const std::vector<ScreenRow>& rows) {
+  std::ostringstream s;
+  s << "| finding | compared | paper | here | item |\n|---|---|---|---|---|\n";
+  for (const auto& row : rows) {
+    for (size_t k = 0; k < row.items.size(); ++k) {
+      const ScreenItem& i = row.items[k];
+      s << "| " << (k == 0 ? row.finding + ": **" + row.word + "**" : "") << " | "
+        << (i.what.empty() ? i.ref : i.what) << " | "
+        << (std::isfinite(i.paper) ? number_text(i.paper, 3) : "—") << " | ";
+      if (i.verdict == "missing")
+        s << "—";
+      else
+        s << number_text(i.value, 3) << " ± " << number_text(i.err, 2);
+      const std::string off = off_by(i);
+      s << " | " << i.verdict << (off.empty() ? "" : ", " + off) << " |\n";
+    }
+  }
+  return s.str();
+}
+
+}  // namespace analysis
