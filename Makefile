@@ -59,7 +59,7 @@ help:
 	@echo "make quick         the pipeline's quick study only (minutes)"
 	@echo "make calibration   score the readings of the model against the paper's findings"
 	@echo "make keys-table    regenerate the key tables of the docs from the engine's key table"
-	@echo "make planted-bugs  plant six bugs one at a time in a scratch copy: which tests catch each (20 min)"
+	@echo "make planted-bugs  plant bugs in every layer, one at a time in a scratch copy: which tests catch each"
 	@echo "goals given together run one after another; each uses every core unless -j is given"
 
 # Install what is missing: as root with apt-get, otherwise say what to run.
@@ -128,8 +128,8 @@ test-sanitize:
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	cd $(ASAN_BUILD) && $(CTEST) -j $(JOBS) -L 'unit|physics|fuzz'
 
-# does the suite have teeth: six planted bugs, one at a time, on a scratch copy (about 20 min;
-# not in CI); the table goes to out/planted_bugs.md (doc/tests.md shows it)
+# does the suite have teeth: planted bugs in every layer, one at a time, on a scratch copy (a build
+# and a suite run per bug; not in CI); the table goes to out/planted_bugs.md (doc/tests.md shows it)
 planted-bugs: deps
 	@mkdir -p $(OUT)
 	bash tests/planted_bugs.sh $(CURDIR) $(OUT)/planted_bugs.md

@@ -251,3 +251,8 @@ add_test(NAME Pipeline.FirstScreenFollowsTheRecord
                  ${CMAKE_BINARY_DIR}/recorded)
 set_tests_properties(Pipeline.FirstScreenFollowsTheRecord PROPERTIES LABELS pipeline
                      FIXTURES_REQUIRED recorded_report)
+# the figures' data tables against the summaries and fits they come from (tests/test_fit_inputs.cpp)
+add_test(NAME FigureTables.MatchTheirSources COMMAND test_fit_inputs --gtest_filter=FigureTables.*)
+set_tests_properties(FigureTables.MatchTheirSources PROPERTIES LABELS pipeline FIXTURES_REQUIRED recorded_report
+                     ENVIRONMENT "BEDLOAD_RECORDED=${CMAKE_BINARY_DIR}/recorded"
+                     FAIL_REGULAR_EXPRESSION "Running 0 tests")

@@ -133,10 +133,12 @@ int main(int argc, char** argv) {
       for (std::string d; std::getline(list, d, ',');) dirs.push_back(d);
       const auto scored =
           analysis::score_reading(read_json_file(findings_path), analysis::read_summaries(dirs));
-      screen = analysis::first_screen_markdown(
+      screen = "## What reproduces, what does not\n\n" +
+               analysis::first_screen_markdown(
                    analysis::first_screen(read_json_file(screen_path), rows, scored)) +
                "\n";
-      if (!screen_md.empty()) bedload::write_file_atomic(screen_md, screen);
+      if (!screen_md.empty())  // the table alone (README.md's block)
+        bedload::write_file_atomic(screen_md, screen.substr(screen.find('|')));
     }
     const std::string verdict = (lead.empty() ? "" : "*" + lead + "*\n\n") + screen +
                                 (verdict_path.empty() ? "" : demoted(verdict_path, "--verdict"));
