@@ -48,6 +48,7 @@ table="| layer | planted bug | file | tests that failed | caught |\n|---|---|---
 all_caught=1
 for b in "${bugs[@]}"; do
   IFS='|' read -r layer what file text bug <<< "$b"
+  sleep 1  # a file time of its own: the build must see the plant even within one second
   cp "$file" "$file.orig"
   python3 - "$file" "$text" "$bug" <<'PY'
 import sys
