@@ -256,3 +256,10 @@ add_test(NAME FigureTables.MatchTheirSources COMMAND test_fit_inputs --gtest_fil
 set_tests_properties(FigureTables.MatchTheirSources PROPERTIES LABELS pipeline FIXTURES_REQUIRED recorded_report
                      ENVIRONMENT "BEDLOAD_RECORDED=${CMAKE_BINARY_DIR}/recorded"
                      FAIL_REGULAR_EXPRESSION "Running 0 tests")
+# the law table: every law has a fit and a rule; a toy law is one entry the chain fits
+add_executable(test_law_table test_law_table.cpp)
+target_link_libraries(test_law_table PRIVATE bedload_analysis GTest::gtest GTest::gtest_main)
+gtest_discover_tests(test_law_table PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+# a law's name is written once, in the law table (tests/law_names_once.sh)
+add_test(NAME Fits.LawNamesAreWrittenOnce COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/law_names_once.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(Fits.LawNamesAreWrittenOnce PROPERTIES LABELS unit)

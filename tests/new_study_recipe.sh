@@ -49,7 +49,7 @@ echo "toy Toy: Q_s against sigma" > "$work/captions.txt"
 cat > "$work/bands.json" <<'JSON'
 {"source": "the recipe's test",
  "items": [{"id": "toy_qt", "what": "Eq. 23 Q_t at Theta 0.2", "study": "toy",
-            "fit": {"law": "eq23_cover_saturation", "subset_contains": "theta=0.2"},
+            "fit": {"law": "eq23_cover_saturation", "where": {"theta": 0.2}},
             "parameter": "Q_t", "band": [-1e9, 1e9], "figure": "toy"}]}
 JSON
 "$build/analysis/bedload-check" --bands "$work/bands.json" --report "$work/out/REPORT.md" \

@@ -156,7 +156,9 @@ TEST(Fits, StandardErrorsMatchTheScatterOverSeeds) {
        }},
       {"eq23_cover_saturation",
        {{"Q_t", 60.0}, {"sigma0", 0.9}},
-       [](Noise& nz) { return laws::fit_cover_saturation(saturation_data(nz), "scatter"); }},
+       [](Noise& nz) {
+         return laws::fit_cover_saturation(saturation_data(nz), "eq23_cover_saturation", "scatter");
+       }},
       {"eq24_sigma0_affine",
        {{"slope", 20.0}, {"intercept", 0.05}},
        [](Noise& nz) {
@@ -164,20 +166,25 @@ TEST(Fits, StandardErrorsMatchTheScatterOverSeeds) {
        }},
       {"eq27_tool_cover",
        {{"p", 2.7}, {"gamma", 0.19}, {"Psi", 5000.0}},
-       [](Noise& nz) { return laws::fit_tool_cover(tool_cover_data(nz), "scatter"); }},
+       [](Noise& nz) {
+         return laws::fit_tool_cover(tool_cover_data(nz), "eq27_tool_cover", "scatter");
+       }},
       {"eq33_cover_tail",
        {{"phi_prime", 4.65}, {"ln_A", std::log(0.8)}},
        [](Noise& nz) {
-         return laws::fit_cover_tail(cover_tail_data(nz), kTailSigma0, 1.0, "scatter");
+         return laws::fit_cover_tail(cover_tail_data(nz), "eq33_cover_tail", kTailSigma0, 1.0,
+                                     "scatter");
        }},
       {"threshold_power_law",
        {{"theta_c", 0.012}, {"n", 1.5}},
-       [](Noise& nz) { return laws::fit_threshold(threshold_data(nz), "scatter"); }},
+       [](Noise& nz) {
+         return laws::fit_threshold(threshold_data(nz), "threshold_power_law", "scatter");
+       }},
       {"threshold_power_law_n_1.5",
        {{"theta_c", 0.012}},
        [](Noise& nz) {
          const double n = 1.5;
-         return laws::fit_threshold(threshold_data(nz), "scatter", &n);
+         return laws::fit_threshold(threshold_data(nz), "threshold_power_law_n_1.5", "scatter", &n);
        }},
   };
   for (const Case& c : cases)
@@ -203,7 +210,7 @@ TEST(Fits, StandardErrorsMatchTheScatterOverSeeds) {
 
 TEST(Fits, ThresholdFitRecoversThetaCWithZeroFluxPoints) {
   Noise nz(2);
-  const fit::Result r = laws::fit_threshold(threshold_data(nz), "synthetic");
+  const fit::Result r = laws::fit_threshold(threshold_data(nz), "threshold_power_law", "synthetic");
   EXPECT_WITHIN_3_SIGMA(r, "theta_c", 0.012);
   EXPECT_WITHIN_3_SIGMA(r, "n", 1.5);
 }
@@ -221,11 +228,11 @@ TEST(Fits, ThresholdFitWithTheExponentHeldFindsThetaCFromPointsAboveOnset) {
     above.sigma.push_back(err);
   }
   const double n = 1.5;
-  const fit::Result held = laws::fit_threshold(above, "synthetic", &n);
+  const fit::Result held = laws::fit_threshold(above, "threshold_power_law_n_1.5", "synthetic", &n);
   EXPECT_EQ(held.law, "threshold_power_law_n_1.5");
   EXPECT_EQ(held.names, (std::vector<std::string>{"a", "theta_c"}));
   EXPECT_WITHIN_3_SIGMA(held, "theta_c", 0.012);
-  const fit::Result free = laws::fit_threshold(above, "synthetic");
+  const fit::Result free = laws::fit_threshold(above, "threshold_power_law", "synthetic");
   double e_held, e_free;
   value(held, "theta_c", &e_held);
   value(free, "theta_c", &e_free);
@@ -234,7 +241,8 @@ TEST(Fits, ThresholdFitWithTheExponentHeldFindsThetaCFromPointsAboveOnset) {
 
 TEST(Fits, CoverSaturationRecoversQtAndSigma0) {
   Noise nz(3);
-  const fit::Result r = laws::fit_cover_saturation(saturation_data(nz), "synthetic");
+  const fit::Result r =
+      laws::fit_cover_saturation(saturation_data(nz), "eq23_cover_saturation", "synthetic");
   EXPECT_WITHIN_3_SIGMA(r, "Q_t", 60.0);
   EXPECT_WITHIN_3_SIGMA(r, "sigma0", 0.9);
 }
@@ -249,18 +257,19 @@ TEST(Fits, AffineRecoversSlopeAndIntercept) {
 TEST(Fits, ToolCoverRecoversTable2LikeParametersAndBeatsForcedP1) {
   Noise nz(5);
   const Points p = tool_cover_data(nz);
-  const fit::Result r = laws::fit_tool_cover(p, "synthetic");
+  const fit::Result r = laws::fit_tool_cover(p, "eq27_tool_cover", "synthetic");
   EXPECT_WITHIN_3_SIGMA(r, "p", 2.7);
   EXPECT_WITHIN_3_SIGMA(r, "gamma", 0.19);
   EXPECT_WITHIN_3_SIGMA(r, "Psi", 5000.0);
   const double one = 1;
-  const fit::Result r1 = laws::fit_tool_cover(p, "synthetic", &one);
+  const fit::Result r1 = laws::fit_tool_cover(p, "eq27_tool_cover_p_fixed", "synthetic", &one);
   EXPECT_GT(r1.reduced_chi2(), 10 * r.reduced_chi2());
 }
 
 TEST(Fits, CoverTailRecoversPhiPrimeAboveSigmaOne) {
   Noise nz(6);
-  const fit::Result r = laws::fit_cover_tail(cover_tail_data(nz), kTailSigma0, 1.0, "synthetic");
+  const fit::Result r =
+      laws::fit_cover_tail(cover_tail_data(nz), "eq33_cover_tail", kTailSigma0, 1.0, "synthetic");
   EXPECT_WITHIN_3_SIGMA(r, "phi_prime", 4.65);
   EXPECT_WITHIN_3_SIGMA(r, "ln_A", std::log(0.8));
   EXPECT_LT(r.n_points, 20);  // points at sigma <= 1 were left out
@@ -312,12 +321,13 @@ TEST(FitsHard, AllZeroFluxIsReportedNotLogged) {
     EXPECT_NE(w.find("eq22_power_law [sigma=0.1]"), std::string::npos) << w;
     EXPECT_NE(w.find("only 0 points"), std::string::npos) << w;
   }
-  EXPECT_THROW(laws::fit_threshold({{0.0, 0.01}, {0, 0}, {0, 0}}, "s"), fit::FitError);
+  EXPECT_THROW(laws::fit_threshold({{0.0, 0.01}, {0, 0}, {0, 0}}, "threshold_power_law", "s"),
+               fit::FitError);
 }
 
 TEST(FitsHard, SingleSigmaPointCannotFitTwoParameters) {
   try {
-    laws::fit_cover_saturation({{0.5}, {10}, {1}}, "theta=0.083");
+    laws::fit_cover_saturation({{0.5}, {10}, {1}}, "eq23_cover_saturation", "theta=0.083");
     FAIL() << "no exception";
   } catch (const fit::FitError& e) {
     EXPECT_NE(std::string(e.what()).find("only 1 points for 2 parameters"), std::string::npos)
@@ -542,7 +552,7 @@ TEST(FitDomain, TheChainMarksEveryFitAndTheCheckSaysInvalid) {
       {"items",
        {{{"id", "p"},
          {"study", "s"},
-         {"fit", {{"law", "eq27_tool_cover"}, {"subset_contains", "theta=0.083"}}},
+         {"fit", {{"law", "eq27_tool_cover"}, {"where", {{"theta", 0.083}}}}},
          {"parameter", "p"},
          {"band", {-100, 100}}},  // a band that any number passes
         {{"id", "theta_c"}, {"study", "s"}, {"family", "theta_c"}, {"band", {0.0, 0.03}}}}}};

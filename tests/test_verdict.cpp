@@ -31,21 +31,15 @@ json fits_with(double value, double err, const std::string& domain = "valid") {
 }
 
 json band_item(const json& band) {
-  return {{"id", "k"},
-          {"study", "s"},
-          {"fit", {{"law", "law_a"}, {"subset_contains", "sigma=1"}}},
-          {"paper", 1.0},
-          {"parameter", "k"},
-          {"band", band}};
+  return {
+      {"id", "k"},    {"study", "s"},     {"fit", {{"law", "law_a"}, {"where", {{"sigma", 1}}}}},
+      {"paper", 1.0}, {"parameter", "k"}, {"band", band}};
 }
 
 json error_item(double paper_error) {
-  return {{"id", "k"},
-          {"study", "s"},
-          {"fit", {{"law", "law_a"}, {"subset_contains", "sigma=1"}}},
-          {"paper", 1.0},
-          {"parameter", "k"},
-          {"paper_error", paper_error}};
+  return {
+      {"id", "k"},    {"study", "s"},     {"fit", {{"law", "law_a"}, {"where", {{"sigma", 1}}}}},
+      {"paper", 1.0}, {"parameter", "k"}, {"paper_error", paper_error}};
 }
 
 std::string verdict_of(const json& item, const json& fits) {
@@ -132,7 +126,7 @@ TEST(Verdict, InvalidFitsAndMissingItemsNeverPass) {
   EXPECT_EQ(rows[0].verdict, "missing");
   EXPECT_NE(rows[0].detail.find("did not converge"), std::string::npos) << rows[0].detail;
   json other_subset = band_item({0, 2});
-  other_subset["fit"]["subset_contains"] = "sigma=2";
+  other_subset["fit"]["where"] = {{"sigma", 2}};
   EXPECT_EQ(verdict_of(other_subset, fits_with(1.0, 1e-3)), "missing");
 }
 
@@ -287,4 +281,32 @@ TEST(FirstScreen, RowsLookUpBothTablesAndATypoShowsAsMissing) {
                                       {band}, {finding}),
                std::invalid_argument)
       << "an item must name its table";
+}
+
+TEST(Verdict, ABandNamesItsFitByKeyAndValueExactly) {
+  // fits at sigma 1.25 and then 1: "sigma = 1" is the second, whatever their order
+  json fits = fits_with(2.0, 1e-3);
+  json first = fits["fits"][0];
+  first["subset"] = "chi=0.36,h_b=0.04,sigma=1.25";
+  first["parameters"]["k"]["value"] = 9.0;
+  json second = fits["fits"][0];
+  second["subset"] = "chi=0.36,h_b=0.04,sigma=1";
+  fits["fits"] = {first, second};
+  json item = band_item({1.5, 2.5});
+  const auto rows = analysis::check_bands({{"items", {item}}}, {{"s", fits}});
+  EXPECT_EQ(rows[0].verdict, "pass");
+  EXPECT_DOUBLE_EQ(rows[0].value, 2.0) << "sigma = 1 took the fit at sigma 1.25";
+  // a key the subsets do not have, or a value none has: missing; a name that fits two: an error
+  item["fit"]["where"] = {{"theta", 0.083}};
+  EXPECT_EQ(analysis::check_bands({{"items", {item}}}, {{"s", fits}})[0].verdict, "missing");
+  item["fit"]["where"] = {{"sigma", 1.5}};
+  EXPECT_EQ(analysis::check_bands({{"items", {item}}}, {{"s", fits}})[0].verdict, "missing");
+  item["fit"]["where"] = {{"chi", 0.36}};
+  EXPECT_THROW(analysis::check_bands({{"items", {item}}}, {{"s", fits}}), std::invalid_argument);
+  // the subset's keys: numbers where they read as one
+  const json keys = analysis::subset_keys("chi=0.36,h_b=0.04,theta=0.083,contact.damping_mode=lit");
+  EXPECT_DOUBLE_EQ(keys["theta"].get<double>(), 0.083);
+  EXPECT_EQ(keys["contact.damping_mode"], "lit");
+  EXPECT_TRUE(analysis::subset_matches("chi=0.36,theta=0.0830000000001", {{"theta", 0.083}}));
+  EXPECT_FALSE(analysis::subset_matches("chi=0.36,theta=0.0831", {{"theta", 0.083}}));
 }

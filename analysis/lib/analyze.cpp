@@ -11,6 +11,7 @@
 
 #include "core/number_text.hpp"
 #include "lib/fit_domain.hpp"
+#include "lib/law_registry.hpp"
 
 namespace analysis {
 
@@ -87,31 +88,6 @@ std::string family_extra(const Run& r, const std::vector<std::string>& keys) {
   }
   return s;
 }
-
-}  // namespace
-
-json result_json(const fit::Result& r) {
-  json p = json::object();
-  for (size_t i = 0; i < r.names.size(); ++i)
-    p[r.names[i]] = {{"value", r.value[i]}, {"stderr", r.stderr_[i]}};
-  return {{"law", r.law},
-          {"subset", r.subset},
-          {"space", r.space},
-          {"ok", true},
-          {"parameters", p},
-          {"covariance", r.covariance},
-          {"parameter_order", r.names},
-          {"chi2", r.chi2},
-          {"dof", r.dof},
-          {"reduced_chi2", r.dof > 0 ? json(r.reduced_chi2()) : json(nullptr)},
-          {"n_points", r.n_points},
-          {"iterations", r.iterations},
-          {"solver_status", r.status},
-          {"max_correlation", r.max_correlation},
-          {"notes", r.notes}};
-}
-
-namespace {
 
 // The tables the chain writes for the figures (one DatTable each).
 struct Tables {
@@ -235,24 +211,38 @@ class Chain {
   Output out_;
   json& doc() { return out_.fits; }
 
-  // try a fit; record it (ok or not) and return it if ok
-  // (moving_theta: the smallest Theta with sustained transport among the points, the ceiling
-  // of a threshold; the fit is marked valid or invalid against its law's domain)
-  std::optional<fit::Result> attempt(const std::function<fit::Result()>& f, const std::string& law,
-                                     const std::string& subset,
-                                     double moving_theta = std::nan("")) {
-    try {
-      fit::Result r = f();
-      json fj = result_json(r);
-      mark_domain(fj, domain_problems(fj, moving_theta));
-      doc()["fits"].push_back(fj);
-      return r;
-    } catch (const fit::FitError& e) {
-      doc()["fits"].push_back(
-          {{"law", law}, {"subset", subset}, {"ok", false}, {"problem", e.what()}});
-      ++out_.failures;
-      return std::nullopt;
+  // Fits every law of `stage` (the law table, in its order) that applies to this group and
+  // records each, converged or not; returns the built-in laws' converged results.
+  // moving_theta: the smallest Theta with sustained transport, the ceiling of a threshold
+  std::map<LawId, fit::Result> fit_stage(Stage stage, const std::map<Input, laws::Points>& points,
+                                         const std::string& subset, bool excess_known = true,
+                                         double moving_theta = std::nan("")) {
+    std::map<LawId, fit::Result> done;
+    LawInput in;
+    in.subset = subset;
+    in.tail_sigma_min = opt_.tail_sigma_min;
+    in.excess_known = excess_known;
+    in.earlier = [&done](LawId id) -> const fit::Result* {
+      const auto it = done.find(id);
+      return it == done.end() ? nullptr : &it->second;
+    };
+    for (const Law& l : law_table()) {
+      if (l.stage != stage) continue;
+      in.points = [&](Input i) -> const laws::Points& {
+        const auto it = points.find(i);
+        if (it == points.end())
+          throw std::logic_error(l.name + ": takes points its stage does not offer");
+        return it->second;
+      };
+      if (l.applies && !l.applies(in)) continue;
+      Attempt a = attempt_law(l, in, moving_theta);
+      doc()["fits"].push_back(a.json);
+      if (!a.result)
+        ++out_.failures;
+      else if (l.id != LawId::registered)
+        done.emplace(l.id, std::move(*a.result));
     }
+    return done;
   }
 
   void describe_inputs() {
@@ -308,11 +298,8 @@ class Chain {
       theta_c = theta_c_err = std::nan("");
     }
     run_tables(fam, g, theta_c);
-    if (have_threshold) {
-      const laws::Points m = laws_in_theta(tag, g, theta_c);
-      attempt([&] { return laws::fit_affine(m, "eq25_m_linear_in_sigma", tag); },
-              "eq25_m_linear_in_sigma", tag);
-    }
+    if (have_threshold)
+      fit_stage(Stage::across_sigma, {{Input::m_of_sigma, laws_in_theta(tag, g, theta_c)}}, tag);
     const AcrossTheta across = laws_in_sigma(fam, tag, g, theta_c);
     if (have_threshold) laws_across_theta(tag, across, theta_c, theta_c_err, fj);
     doc()["families"].push_back(fj);
@@ -345,15 +332,13 @@ class Chain {
       th.push_back(run.theta), q.push_back(run.q_s), qe.push_back(run.q_s_err);
     const double onset = onset_theta(th, q, qe);
     e["onset_theta"] = json_number(onset);
-    auto r =
-        attempt([&] { return laws::fit_threshold(p, sub); }, "threshold_power_law", sub, onset);
-    // the same points with n = 1.5 (Eq. 21's and Fig. 8's exponent): reported beside, not
-    // combined; a threshold the points determine where a free n trades off against it
-    const double mpm_n = 1.5;
-    attempt([&] { return laws::fit_threshold(p, sub, &mpm_n); }, "threshold_power_law_n_1.5", sub,
-            onset);
-    if (!r) return false;
-    theta_c = par(*r, "theta_c", &err);
+    // with n free and, beside it (never combined), n held at 1.5: a threshold the points
+    // determine where a free n trades off against it
+    const auto fits =
+        fit_stage(Stage::threshold_per_sigma, {{Input::onset_flux, p}}, sub, true, onset);
+    const auto r = fits.find(LawId::threshold);
+    if (r == fits.end()) return false;
+    theta_c = par(r->second, "theta_c", &err);
     e["theta_c"] = theta_c;
     e["theta_c_err"] = err;
     return true;
@@ -454,33 +439,28 @@ class Chain {
       for (double v : q.x) xmax = std::max(xmax, v);
       tables_.c22.block(tag + " sigma = " + format_number("%g", s));
       tables_.c25.block(tag + " sigma = " + format_number("%g", s));
-      transport_law(sub, q, s, xmax);
-      energy_law(sub, e, s, xmax, m_of_sigma);
+      const auto fits =
+          fit_stage(Stage::per_sigma, {{Input::excess_flux, q}, {Input::excess_energy, e}}, sub);
+      if (fits.count(LawId::eq22)) transport_law(fits.at(LawId::eq22), s, xmax);
+      if (fits.count(LawId::eq25)) energy_law(fits.at(LawId::eq25), s, xmax, m_of_sigma);
     }
     return m_of_sigma;
   }
 
-  // Eq. 22 at one sigma: Q_s = f (Theta - Theta_c)^n
-  void transport_law(const std::string& sub, const laws::Points& q, double s, double xmax) {
-    auto r = attempt([&] { return laws::fit_power_law(q, "eq22_power_law", sub); },
-                     "eq22_power_law", sub);
-    if (!r) return;
+  // Eq. 22 at one sigma, Q_s = f (Theta - Theta_c)^n: its tables
+  void transport_law(const fit::Result& r, double s, double xmax) {
     double la_e, n_e;
-    const double la = par(*r, "ln_a", &la_e), n = par(*r, "n", &n_e);
+    const double la = par(r, "ln_a", &la_e), n = par(r, "n", &n_e);
     tables_.n_of_sigma.row({s, std::exp(la), std::exp(la) * la_e, n, n_e});
     if (xmax > 0)
       for (double x : log_grid(1e-3, xmax, 40))
         tables_.c22.row({x, laws::power_law(x, std::exp(la), n)});
   }
 
-  // Eq. 25 at one sigma: Phi_E = Phi_1 (Theta - Theta_c)^m; m joins m(sigma)
-  void energy_law(const std::string& sub, const laws::Points& e, double s, double xmax,
-                  laws::Points& m_of_sigma) {
-    auto r = attempt([&] { return laws::fit_power_law(e, "eq25_power_law", sub); },
-                     "eq25_power_law", sub);
-    if (!r) return;
+  // Eq. 25 at one sigma, Phi_E = Phi_1 (Theta - Theta_c)^m: its tables; m joins m(sigma)
+  void energy_law(const fit::Result& r, double s, double xmax, laws::Points& m_of_sigma) {
     double la_e, m_e;
-    const double la = par(*r, "ln_a", &la_e), m = par(*r, "n", &m_e);
+    const double la = par(r, "ln_a", &la_e), m = par(r, "n", &m_e);
     tables_.m_of_sigma.row({s, std::exp(la), std::exp(la) * la_e, m, m_e});
     m_of_sigma.x.push_back(s);
     m_of_sigma.y.push_back(m);
@@ -539,22 +519,28 @@ class Chain {
         across.max_phi_e.sigma.push_back(best_err);
         tables_.max_phi.row({ex, best, best_err, best_sigma});
       }
-      const double sigma0 = cover_saturation(sub, q, ex, smax, across);
-      tool_cover(fam, sub, e, th, ex, smax);
-      if (excess_known && std::isfinite(sigma0)) cover_tail(tag, sub, f, th, ex, smax, sigma0);
+      const auto fits =
+          fit_stage(Stage::per_theta,
+                    {{Input::sigma_flux, q}, {Input::sigma_energy, e}, {Input::cover_function, f}},
+                    sub, excess_known);
+      const auto fitted = [&](LawId id) {
+        const auto it = fits.find(id);
+        return it == fits.end() ? nullptr : &it->second;
+      };
+      double sigma0 = std::nan("");
+      if (const auto* r = fitted(LawId::eq23)) sigma0 = cover_saturation(*r, ex, smax, across);
+      if (const auto* r = fitted(LawId::eq27))
+        tool_cover(fam, *r, fitted(LawId::eq27_p_held), th, ex, smax);
+      if (const auto* r = fitted(LawId::eq33)) cover_tail(tag, *r, th, ex, smax, sigma0);
     }
     return across;
   }
 
-  // Eq. 23 at one Theta; returns sigma0 (NaN when the fit failed)
-  double cover_saturation(const std::string& sub, const laws::Points& q, double ex, double smax,
-                          AcrossTheta& across) {
-    auto r =
-        attempt([&] { return laws::fit_cover_saturation(q, sub); }, "eq23_cover_saturation", sub);
-    if (!r) return std::nan("");
+  // Eq. 23 at one Theta: its tables and the values across Theta; returns sigma0
+  double cover_saturation(const fit::Result& r, double ex, double smax, AcrossTheta& across) {
     double s0e, qte;
-    const double sigma0 = par(*r, "sigma0", &s0e);
-    const double qt = par(*r, "Q_t", &qte);
+    const double sigma0 = par(r, "sigma0", &s0e);
+    const double qt = par(r, "Q_t", &qte);
     across.sigma0.x.push_back(ex);
     across.sigma0.y.push_back(sigma0);
     across.sigma0.sigma.push_back(s0e);
@@ -567,53 +553,33 @@ class Chain {
     return sigma0;
   }
 
-  // Eq. 27 at one Theta, free p and p = 1; Table 2
-  void tool_cover(const Family& fam, const std::string& sub, const laws::Points& e, double th,
+  // Eq. 27 at one Theta, free p and p = 1 (tool1, when it converged): Table 2 and the curves
+  void tool_cover(const Family& fam, const fit::Result& tool, const fit::Result* tool1, double th,
                   double ex, double smax) {
-    auto tool = attempt([&] { return laws::fit_tool_cover(e, sub); }, "eq27_tool_cover", sub);
-    const double one = 1.0;
-    auto tool1 =
-        attempt([&] { return laws::fit_tool_cover(e, sub, &one); }, "eq27_tool_cover_p_fixed", sub);
-    if (!tool) return;
     double pe, ge, psie;
-    const double p = par(*tool, "p", &pe), g = par(*tool, "gamma", &ge),
-                 psi = par(*tool, "Psi", &psie);
-    const size_t ip = 1, ig = 2;
-    const double var = g * g * pe * pe + p * p * ge * ge + 2 * p * g * tool->covariance[ip][ig];
-    // sigma_m = p gamma, recorded with the fit for the checks
-    for (auto& fj : doc()["fits"])
-      if (fj["law"] == "eq27_tool_cover" && fj["subset"] == sub) {
-        const double sm = p * g, sme = std::sqrt(std::max(0.0, var));
-        fj["derived"] = {{"sigma_m", {{"value", sm}, {"stderr", sme}}}};
-        std::vector<std::string> problems = fj.value("domain_problems", std::vector<std::string>{});
-        if (sme > std::fabs(sm))
-          problems.push_back("sigma_m's error " + number_text(sme) + " larger than its value " +
-                             number_text(sm));
-        mark_domain(fj, problems);
-      }
+    const double p = par(tool, "p", &pe), g = par(tool, "gamma", &ge),
+                 psi = par(tool, "Psi", &psie);
+    const ValueWithError sigma_m = law(LawId::eq27).derived.at(0).of(tool);
     for (int i = 1; i <= 80; ++i) {
       const double x = smax * i / 80.0;
       tables_.c27.row(
           {x, laws::tool_cover(x, psi, p, g),
            tool1 ? laws::tool_cover(x, tool1->value[0], 1.0, tool1->value[1]) : std::nan("")});
     }
-    tables_.table2.row({th, ex, psi, psie, p, pe, g, ge, p * g, std::sqrt(std::max(0.0, var)),
-                        tool->reduced_chi2(), tool1 ? tool1->reduced_chi2() : std::nan("")});
+    tables_.table2.row({th, ex, psi, psie, p, pe, g, ge, sigma_m.value, sigma_m.stderr_,
+                        tool.reduced_chi2(), tool1 ? tool1->reduced_chi2() : std::nan("")});
     if (!extra_keys_.empty()) {
       const json v = fam.runs[0].parameters.value(extra_keys_[0], json());
       tables_.eq27_by_family.row({v.is_number() ? v.get<double>() : std::nan(""), th, p, pe, g, ge,
-                                  p * g, std::sqrt(std::max(0.0, var))});
+                                  sigma_m.value, sigma_m.stderr_});
     }
   }
 
-  // Eq. 33 at one Theta (Table 3) and the cover models of Fig. 14
-  void cover_tail(const std::string& tag, const std::string& sub, const laws::Points& f, double th,
-                  double ex, double smax, double sigma0) {
-    auto r = attempt([&] { return laws::fit_cover_tail(f, sigma0, opt_.tail_sigma_min, sub); },
-                     "eq33_cover_tail", sub);
-    if (!r) return;
+  // Eq. 33 at one Theta: Table 3 and the cover models of Fig. 14
+  void cover_tail(const std::string& tag, const fit::Result& r, double th, double ex, double smax,
+                  double sigma0) {
     double lae, ppe;
-    const double la = par(*r, "ln_A", &lae), pp = par(*r, "phi_prime", &ppe);
+    const double la = par(r, "ln_A", &lae), pp = par(r, "phi_prime", &ppe);
     tables_.table3.row({th, ex, std::exp(la), std::exp(la) * lae, pp, ppe, sigma0});
     for (int i = 0; i <= 40; ++i) {
       const double x = opt_.tail_sigma_min + (smax - opt_.tail_sigma_min) * i / 40.0;
@@ -631,22 +597,19 @@ class Chain {
   // Eq. 24, Fig. 8 (free and beta = 1.5) and the Fig. 11 inset with its zero, Theta_i
   void laws_across_theta(const std::string& tag, const AcrossTheta& a, double theta_c,
                          double theta_c_err, json& fj) {
-    attempt([&] { return laws::fit_affine(a.sigma0, "eq24_sigma0_affine", tag); },
-            "eq24_sigma0_affine", tag);
-    attempt([&] { return laws::fit_power_law(a.q_t, "fig8_qt_power_law", tag); },
-            "fig8_qt_power_law", tag);
-    const double beta = 1.5;
-    attempt([&] { return laws::fit_power_law(a.q_t, "fig8_qt_power_law_beta_1.5", tag, &beta); },
-            "fig8_qt_power_law_beta_1.5", tag);
-    impact_threshold(tag, a.max_phi_e, theta_c, theta_c_err, fj);
+    const auto fits = fit_stage(Stage::across_theta,
+                                {{Input::sigma0_of_excess, a.sigma0},
+                                 {Input::q_t_of_excess, a.q_t},
+                                 {Input::max_energy_of_excess, a.max_phi_e}},
+                                tag);
+    if (fits.count(LawId::fig11))
+      impact_threshold(fits.at(LawId::fig11), a.max_phi_e, theta_c, theta_c_err, fj);
   }
 
   // the Fig. 11 inset: max over sigma of Phi_E, affine in Theta - Theta_c, and its zero Theta_i
-  void impact_threshold(const std::string& tag, const laws::Points& max_phi_e, double theta_c,
+  void impact_threshold(const fit::Result& fit11, const laws::Points& max_phi_e, double theta_c,
                         double theta_c_err, json& fj) {
-    auto r = attempt([&] { return laws::fit_affine(max_phi_e, "fig11_max_phi_e_affine", tag); },
-                     "fig11_max_phi_e_affine", tag);
-    if (!r) return;
+    const fit::Result* r = &fit11;
     // zero crossing: Theta_i = Theta_c - intercept / slope, error by propagation
     double be, ae;
     const double b = par(*r, "intercept", &be), s = par(*r, "slope", &ae);

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "lib/law_registry.hpp"
 #include "lib/laws.hpp"
 #include "lib/summaries.hpp"
 
@@ -26,8 +27,5 @@ struct Output {
 };
 
 Output analyze(const Table& t, const Options& opt);
-
-// Fit result as JSON (law, subset, space, parameters with errors, covariance, chi2/dof...).
-nlohmann::json result_json(const fit::Result& r);
 
 }  // namespace analysis

@@ -2,7 +2,9 @@
 #include "lib/check.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/number_text.hpp"
 #include "lib/fit_domain.hpp"
@@ -10,6 +12,38 @@
 namespace analysis {
 
 using nlohmann::json;
+
+json subset_keys(const std::string& subset) {
+  json keys = json::object();
+  std::stringstream in(subset);
+  for (std::string pair; std::getline(in, pair, ',');) {
+    const auto eq = pair.find('=');
+    if (eq == std::string::npos) continue;
+    const std::string key = pair.substr(0, eq), value = pair.substr(eq + 1);
+    char* end = nullptr;
+    const double x = std::strtod(value.c_str(), &end);
+    if (!value.empty() && end && *end == '\0')
+      keys[key] = x;
+    else
+      keys[key] = value;
+  }
+  return keys;
+}
+
+bool subset_matches(const std::string& subset, const json& where) {
+  const json keys = subset_keys(subset);
+  for (auto it = where.begin(); it != where.end(); ++it) {
+    if (!keys.contains(it.key())) return false;
+    const json& have = keys[it.key()];
+    if (it.value().is_number() && have.is_number()) {
+      const double a = it.value().get<double>(), b = have.get<double>();
+      if (std::fabs(a - b) > 1e-9 * std::max(std::fabs(a), std::fabs(b))) return false;
+    } else if (it.value() != have) {
+      return false;
+    }
+  }
+  return true;
+}
 
 namespace {
 // finds {value, stderr} for an item; returns false with a reason. `invalid` gets the reasons
@@ -31,27 +65,38 @@ bool lookup(const json& item, const json& fits, double& v, double& e, std::strin
     return false;
   }
   const json& f = item.at("fit");
-  const std::string law = f.at("law"), sub = f.value("subset_contains", "");
+  const std::string law = f.at("law");
+  const json where = f.value("where", json::object());
   const std::string par = item.at("parameter");
-  for (const auto& r : fits.at("fits")) {
-    if (r["law"] != law) continue;
-    if (!sub.empty() && r["subset"].get<std::string>().find(sub) == std::string::npos) continue;
-    if (!r["ok"].get<bool>()) {
-      why = "fit failed: " + r["problem"].get<std::string>();
-      return false;
+  const json* found = nullptr;
+  int matches = 0;
+  for (const auto& r : fits.at("fits"))
+    if (r["law"] == law && subset_matches(r["subset"].get<std::string>(), where)) {
+      found = &r;
+      ++matches;
     }
-    for (const char* block : {"parameters", "derived"}) {
-      if (r.contains(block) && r[block].contains(par)) {
-        v = r[block][par]["value"];
-        e = r[block][par]["stderr"];
-        if (marked_invalid(r, invalid) && invalid.empty()) invalid = "marked invalid";
-        return true;
-      }
-    }
-    why = "fit " + law + " has no parameter '" + par + "'";
+  if (matches > 1)
+    throw std::invalid_argument("band item '" + item.at("id").get<std::string>() +
+                                "': " + std::to_string(matches) + " fits of " + law + " match " +
+                                where.dump() + "; name the fit by more of its subset's keys");
+  if (!found) {
+    why = "no fit " + law + (where.empty() ? "" : " where " + where.dump());
     return false;
   }
-  why = "no fit " + law + (sub.empty() ? "" : " with subset containing '" + sub + "'");
+  const json& r = *found;
+  if (!r["ok"].get<bool>()) {
+    why = "fit failed: " + r["problem"].get<std::string>();
+    return false;
+  }
+  for (const char* block : {"parameters", "derived"}) {
+    if (r.contains(block) && r[block].contains(par)) {
+      v = r[block][par]["value"];
+      e = r[block][par]["stderr"];
+      if (marked_invalid(r, invalid) && invalid.empty()) invalid = "marked invalid";
+      return true;
+    }
+  }
+  why = "fit " + law + " has no parameter '" + par + "'";
   return false;
 }
 }  // namespace

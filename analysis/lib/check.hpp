@@ -4,7 +4,9 @@
 // A bands file: { "source": "...", "items": [ {
 //   "id": "theta_c", "what": "motion threshold",
 //   "study": "theta_sweep",                         // which fits.json (key of the fits map)
-//   "family": "theta_c"  |  "fit": {"law": "...", "subset_contains": "theta=0.083"},
+//   "family": "theta_c"  |  "fit": {"law": "...", "where": {"theta": 0.083}},
+//                                   // the one fit of the law whose subset has these keys and
+//                                   // values (numbers to 1e-9); none: missing; several: an error
 //   "parameter": "slope",                           // with "fit"; parameters or derived values
 //   "paper": 0.012, "source": "Sect. 3.1",
 //   "band": [0.006, 0.018]  |  "paper_error": 0.03 // pass if within 3 sqrt(e^2 + ours^2)
@@ -27,6 +29,12 @@ struct CheckRow {
   bool known_invalid = false;  // the item says its fit was already invalid where it came from
 };
 
+// A fit's subset ("chi=0.36,h_b=0.04,theta=0.083") as keys and values (numbers where they read as
+// one), and whether it has every key of `where` with its value.
+nlohmann::json subset_keys(const std::string& subset);
+bool subset_matches(const std::string& subset, const nlohmann::json& where);
+
+// Throws std::invalid_argument when an item names its fit ambiguously (several fits match).
 std::vector<CheckRow> check_bands(const nlohmann::json& bands,
                                   const std::map<std::string, nlohmann::json>& fits_by_study);
 

@@ -7,7 +7,9 @@
 #include <sstream>
 
 #include "lib/analyze.hpp"
+#include "lib/check.hpp"
 #include "lib/fit_domain.hpp"
+#include "lib/law_registry.hpp"
 #include "lib/laws.hpp"
 
 namespace analysis {
@@ -17,10 +19,6 @@ const Run* scene(const Table& t, double theta, double sigma) {
   for (const Run& r : t.runs)
     if (std::fabs(r.theta - theta) < 1e-9 && std::fabs(r.sigma_nominal - sigma) < 1e-9) return &r;
   return nullptr;
-}
-
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
 std::string number(double v, const char* format = "%.3g") {
@@ -77,25 +75,24 @@ FidelityRow fidelity_row(const std::string& reading, const Table& t) {
   }
   // the fits, by the chain every study uses
   const Output out = analyze(t, Options{});
+  const std::string &tool = law_name(LawId::eq27), &threshold = law_name(LawId::threshold);
   for (const auto& f : out.fits["fits"]) {
     const std::string law = f.value("law", ""), sub = f.value("subset", "");
+    const bool tool_here = law == tool && subset_matches(sub, {{"theta", 0.083}});
+    const bool bedrock = law == threshold && subset_matches(sub, {{"sigma", 0.3}});
+    const bool cover = law == threshold && subset_matches(sub, {{"sigma", 4}});
+    const bool wanted = tool_here || bedrock || cover;
     if (!f.value("ok", false)) {
-      const bool wanted = (law == "eq27_tool_cover" && ends_with(sub, "theta=0.083")) ||
-                          (law == "threshold_power_law" &&
-                           (ends_with(sub, "sigma=0.3") || ends_with(sub, "sigma=4")));
       if (wanted)
         row.problems += (row.problems.empty() ? "" : "; ") + f.value("problem", law + " failed");
       continue;
     }
     const auto& par = f["parameters"];
-    const bool wanted = (law == "eq27_tool_cover" && ends_with(sub, "theta=0.083")) ||
-                        (law == "threshold_power_law" &&
-                         (ends_with(sub, "sigma=0.3") || ends_with(sub, "sigma=4")));
     std::string why;
     const bool invalid = wanted && marked_invalid(f, why);
     if (invalid)
       row.problems += (row.problems.empty() ? "" : "; ") + law + " at " + sub + ": " + why;
-    if (law == "eq27_tool_cover" && ends_with(sub, "theta=0.083")) {
+    if (tool_here) {
       row.p_invalid = invalid;
       row.p = par["p"]["value"], row.p_err = par["p"]["stderr"];
       if (f.contains("derived") && f["derived"].contains("sigma_m")) {
@@ -103,12 +100,12 @@ FidelityRow fidelity_row(const std::string& reading, const Table& t) {
         row.sigma_m_err = f["derived"]["sigma_m"]["stderr"];
       }
     }
-    if (law == "threshold_power_law" && ends_with(sub, "sigma=0.3")) {
+    if (bedrock) {
       row.theta_c_bedrock = par["theta_c"]["value"];
       row.theta_c_bedrock_err = par["theta_c"]["stderr"];
       row.theta_c_bedrock_invalid = invalid;
     }
-    if (law == "threshold_power_law" && ends_with(sub, "sigma=4")) {
+    if (cover) {
       row.theta_c_cover = par["theta_c"]["value"];
       row.theta_c_cover_err = par["theta_c"]["stderr"];
       row.theta_c_cover_invalid = invalid;

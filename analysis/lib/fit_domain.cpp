@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/number_text.hpp"
+#include "lib/law_registry.hpp"
 
 namespace analysis {
 
@@ -18,6 +19,7 @@ bool is_scale(const std::string& name) {
   return name == "intercept" || name.rfind("ln_", 0) == 0 || name == "a" || name == "Psi" ||
          name == "Q_t";
 }
+}  // namespace
 
 void require_range(std::vector<std::string>& out, const json& pars, const std::string& name,
                    double lo, double hi, const std::string& what) {
@@ -34,7 +36,6 @@ void require_positive(std::vector<std::string>& out, const json& pars, const std
   const double v = pars[name]["value"];
   if (!(v > 0)) out.push_back(name + " = " + number_text(v) + " not > 0 (" + what + ")");
 }
-}  // namespace
 
 std::vector<std::string> threshold_problems(double theta_c, double err,
                                             double smallest_moving_theta, const std::string& name) {
@@ -52,32 +53,19 @@ std::vector<std::string> threshold_problems(double theta_c, double err,
 std::vector<std::string> domain_problems(const json& fit, double smallest_moving_theta) {
   std::vector<std::string> out;
   if (!fit.value("ok", false) || !fit.contains("parameters")) return out;
-  const std::string law = fit.value("law", "");
-  const json& pars = fit["parameters"];
-  for (auto it = pars.begin(); it != pars.end(); ++it) {
-    if (is_scale(it.key())) continue;
-    const double v = it.value()["value"], e = it.value()["stderr"];
-    if (it.key() != "theta_c" && std::fabs(e) > std::fabs(v))
-      out.push_back(it.key() + "'s error " + number_text(e) + " larger than its value " +
-                    number_text(v));
-  }
-  const std::string exponents = "the transport laws' exponents";
-  if (law == "threshold_power_law" || law == "threshold_power_law_n_1.5") {
-    const double tc = pars["theta_c"]["value"], tce = pars["theta_c"]["stderr"];
-    for (const auto& p : threshold_problems(tc, tce, smallest_moving_theta)) out.push_back(p);
-    require_range(out, pars, "n", kExponentMin, kExponentMax, exponents);
-    require_positive(out, pars, "a", "a flux that grows with Theta");
-  } else if (law == "eq22_power_law" || law == "eq25_power_law" || law == "fig8_qt_power_law") {
-    require_range(out, pars, "n", kExponentMin, kExponentMax, exponents);
-  } else if (law == "eq23_cover_saturation") {
-    require_positive(out, pars, "Q_t", "a transport capacity");
-    require_positive(out, pars, "sigma0", "a saturation supply");
-  } else if (law == "eq27_tool_cover" || law == "eq27_tool_cover_p_fixed") {
-    // p <= 0 or gamma <= 0: Phi_E has no interior peak, there is no tools effect to fit
-    require_positive(out, pars, "p", "a tools effect");
-    require_positive(out, pars, "gamma", "a cover effect");
-    require_positive(out, pars, "Psi", "an energy flux");
-  }
+  auto error_rule = [&](const json& values, bool skip_scales) {
+    for (auto it = values.begin(); it != values.end(); ++it) {
+      if (skip_scales && is_scale(it.key())) continue;
+      const double v = it.value()["value"], e = it.value()["stderr"];
+      if (it.key() != "theta_c" && std::fabs(e) > std::fabs(v))
+        out.push_back(it.key() + "'s error " + number_text(e) + " larger than its value " +
+                      number_text(v));
+    }
+  };
+  error_rule(fit["parameters"], true);
+  // the law's own rule, from the law table (a name the table does not hold has none)
+  if (const Law* law = find_law(fit.value("law", ""))) law->domain(fit, smallest_moving_theta, out);
+  if (fit.contains("derived")) error_rule(fit["derived"], false);
   return out;
 }
 

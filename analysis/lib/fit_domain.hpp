@@ -17,10 +17,19 @@ namespace analysis {
 // a fit has found a shape no law has
 inline constexpr double kExponentMin = 0.5, kExponentMax = 5.0;
 
-// Why a converged fit (result_json's shape) leaves its law's domain; empty when it does not.
+// Why a converged fit (result_json's shape) leaves its law's domain; empty when it does not:
+// no result (parameter or derived value) with an error larger than itself, then the law's own
+// rule from the law table (law_registry.hpp).
 // smallest_moving_theta: the ceiling of a threshold (NaN when not known), onset_theta below.
 std::vector<std::string> domain_problems(const nlohmann::json& fit,
                                          double smallest_moving_theta = std::nan(""));
+
+// The vocabulary of the law table's domain rules (law_registry.cpp): a parameter of `pars`
+// (absent: no problem) outside [lo, hi], or not above zero, adds a problem naming `what`.
+void require_range(std::vector<std::string>& out, const nlohmann::json& pars,
+                   const std::string& name, double lo, double hi, const std::string& what);
+void require_positive(std::vector<std::string>& out, const nlohmann::json& pars,
+                      const std::string& name, const std::string& what);
 
 // The same for a threshold given as a value and its error (a family's combined Theta_c).
 // name: how the problems call it ("Theta_c", "Theta_i").

@@ -87,10 +87,10 @@ double intercept_at_slope(const std::vector<double>& x, const std::vector<double
 
 }  // namespace
 
-fit::Result fit_threshold(const Points& pts, const std::string& subset, const double* n_fixed) {
+fit::Result fit_threshold(const Points& pts, const std::string& law, const std::string& subset,
+                          const double* n_fixed) {
   fit::Problem pb;
-  pb.law = n_fixed ? "threshold_power_law_n_" + bedload::format_number("%g", *n_fixed)
-                   : "threshold_power_law";
+  pb.law = law;
   check_points(pts, pb.law, subset);
   pb.subset = subset;
   pb.space = "linear";
@@ -185,10 +185,11 @@ fit::Result fit_power_law(const Points& pts, const std::string& law, const std::
   return r;
 }
 
-fit::Result fit_cover_saturation(const Points& pts, const std::string& subset) {
-  check_points(pts, "eq23_cover_saturation", subset);
+fit::Result fit_cover_saturation(const Points& pts, const std::string& law,
+                                 const std::string& subset) {
+  check_points(pts, law, subset);
   fit::Problem pb;
-  pb.law = "eq23_cover_saturation";
+  pb.law = law;
   pb.subset = subset;
   pb.space = "linear";
   pb.names = {"Q_t", "sigma0"};
@@ -223,10 +224,11 @@ fit::Result fit_affine(const Points& pts, const std::string& law, const std::str
   return fit::solve(pb);
 }
 
-fit::Result fit_tool_cover(const Points& pts, const std::string& subset, const double* p_fixed) {
-  check_points(pts, "eq27_tool_cover", subset);
+fit::Result fit_tool_cover(const Points& pts, const std::string& law, const std::string& subset,
+                           const double* p_fixed) {
+  check_points(pts, law, subset);
   fit::Problem pb;
-  pb.law = p_fixed ? "eq27_tool_cover_p_fixed" : "eq27_tool_cover";
+  pb.law = law;
   pb.subset = subset;
   pb.space = "linear";
   int nonpos = 0;
@@ -303,11 +305,11 @@ fit::Result fit_tool_cover(const Points& pts, const std::string& subset, const d
   return r;
 }
 
-fit::Result fit_cover_tail(const Points& pts, double sigma0, double sigma_min,
-                           const std::string& subset) {
-  check_points(pts, "eq33_cover_tail", subset);
+fit::Result fit_cover_tail(const Points& pts, const std::string& law, double sigma0,
+                           double sigma_min, const std::string& subset) {
+  check_points(pts, law, subset);
   fit::Problem pb;
-  pb.law = "eq33_cover_tail";
+  pb.law = law;
   pb.subset = subset;
   pb.space = "log-linear";
   pb.names = {"ln_A", "phi_prime"};

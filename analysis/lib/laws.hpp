@@ -57,11 +57,11 @@ struct Points {
 };
 
 // Q = a (x - xc)^n with xc free, in linear space over all points (zeros
-// included: they pin the threshold). Returns {a, xc, n}. n_fixed: n held at
-// that value (law threshold_power_law_n_FIXED), {a, xc} fitted: with few
+// included: they pin the threshold). Returns {a, xc, n}. law: the name the fit
+// carries (the law table's). n_fixed: n held at that value, {a, xc} fitted: with few
 // points near onset a free n trades off against xc, and a fixed n (1.5, the
 // exponent of Eq. 21 and Fig. 8) determines the threshold.
-fit::Result fit_threshold(const Points& pts, const std::string& subset,
+fit::Result fit_threshold(const Points& pts, const std::string& law, const std::string& subset,
                           const double* n_fixed = nullptr);
 
 // a x^n in log-log space (x = Theta - Theta_c > 0, y > 0; other points are
@@ -70,19 +70,20 @@ fit::Result fit_power_law(const Points& pts, const std::string& law, const std::
                           const double* n_fixed = nullptr);
 
 // Eq. 23 in linear space. Returns {Q_t, sigma0}.
-fit::Result fit_cover_saturation(const Points& pts, const std::string& subset);
+fit::Result fit_cover_saturation(const Points& pts, const std::string& law,
+                                 const std::string& subset);
 
 // y = a + b x, weighted (Eq. 24, m(sigma), Fig. 11 inset).
 fit::Result fit_affine(const Points& pts, const std::string& law, const std::string& subset);
 
 // Eq. 27 in linear space, starting from the log-linear least squares of
 // ln y = ln Psi + p ln sigma - sigma/gamma. p_fixed: the forced p fit.
-fit::Result fit_tool_cover(const Points& pts, const std::string& subset,
+fit::Result fit_tool_cover(const Points& pts, const std::string& law, const std::string& subset,
                            const double* p_fixed = nullptr);
 
 // Eq. 33 on points with x = sigma > sigma_min, in log-linear space:
 // ln F = ln A - phi' sigma / (3 sigma0). Returns {A, phi'}.
-fit::Result fit_cover_tail(const Points& pts, double sigma0, double sigma_min,
-                           const std::string& subset);
+fit::Result fit_cover_tail(const Points& pts, const std::string& law, double sigma0,
+                           double sigma_min, const std::string& subset);
 
 }  // namespace laws

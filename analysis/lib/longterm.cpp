@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "lib/law_registry.hpp"
+
 namespace analysis::longterm {
 
 using nlohmann::json;
@@ -202,7 +204,8 @@ Eq25Surface eq25_surface(const json& fits, double theta_max) {
                   fam.at("h_b").get<double>());
     for (const auto& f : fits.at("fits")) {
       const std::string sub = f.value("subset", "");
-      if (f.value("law", "") != "eq25_power_law" || !f.value("ok", false) || sub.rfind(tag, 0) != 0)
+      if (f.value("law", "") != law_name(LawId::eq25) || !f.value("ok", false) ||
+          sub.rfind(tag, 0) != 0)
         continue;
       PowerLawBranch b;
       b.sigma = std::stod(sub.substr(std::string(tag).size()));

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "lib/check.hpp"
 #include "tools/tool_args.hpp"
 
 using nlohmann::json;
@@ -52,7 +53,7 @@ int main(int argc, char** argv) {
       items.push_back({{"id", r["law"].get<std::string>() + ":" + it.key() + "@" + sub},
                        {"what", r["law"].get<std::string>() + " " + it.key()},
                        {"study", "quick"},
-                       {"fit", {{"law", r["law"]}, {"subset_contains", sub}}},
+                       {"fit", {{"law", r["law"]}, {"where", analysis::subset_keys(sub)}}},
                        {"parameter", it.key()},
                        {"paper", nullptr},
                        {"band", band(it.value()["value"], it.value()["stderr"])},
