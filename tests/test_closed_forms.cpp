@@ -48,7 +48,7 @@ TEST(ClosedForm, PebblesGlidingInVacuumGiveQsOfEq17Exactly) {
     record(m, s, rec);
   }
   const double expected = 12 * m.d.mass * u / (p.box_x * p.box_y);
-  for (double q : rec.series.q_s) EXPECT_NEAR(q, expected, 1e-12 * expected);
+  for (double q : rec.series[Series::q_s]) EXPECT_NEAR(q, expected, 1e-12 * expected);
 }
 
 TEST(ClosedForm, MomentumIsConservedAcrossManyPeriodicWraps) {

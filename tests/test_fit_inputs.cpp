@@ -241,7 +241,7 @@ Expected nonlinear_fit(const Pts& p, const fit::Curve& curve, const std::vector<
   pb.law = "by hand";
   pb.x = p.x;
   pb.y = p.y;
-  pb.sigma = p.s;
+  pb.err = p.s;
   pb.start = start;
   pb.names = names;
   pb.curve = curve;

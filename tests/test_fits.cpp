@@ -35,7 +35,7 @@ Points synth(const std::vector<double>& x, const std::function<double(double)>& 
     const double y = f(v);
     p.x.push_back(v);
     p.y.push_back(y * (1 + rel * nz.normal()));
-    p.sigma.push_back(rel * y);
+    p.err.push_back(rel * y);
   }
   return p;
 }
@@ -59,7 +59,7 @@ Points threshold_data(Noise& nz) {
     const double err = 0.03 * q + 0.05;
     p.x.push_back(th);
     p.y.push_back(std::max(0.0, q + err * nz.normal()));
-    p.sigma.push_back(err);
+    p.err.push_back(err);
   }
   return p;
 }
@@ -72,7 +72,7 @@ Points affine_data(Noise& nz, int n) {
   for (double x : range(0.015, 0.071, n)) {
     p.x.push_back(x);
     p.y.push_back(20 * x + 0.05 + 0.02 * nz.normal());
-    p.sigma.push_back(0.02);
+    p.err.push_back(0.02);
   }
   return p;
 }
@@ -225,7 +225,7 @@ TEST(Fits, ThresholdFitWithTheExponentHeldFindsThetaCFromPointsAboveOnset) {
     const double q = laws::power_law(th - 0.012, 2500, 1.5), err = 0.05 * q;
     above.x.push_back(th);
     above.y.push_back(q + err * nz.normal());
-    above.sigma.push_back(err);
+    above.err.push_back(err);
   }
   const double n = 1.5;
   const fit::Result held = laws::fit_threshold(above, "threshold_power_law_n_1.5", "synthetic", &n);
@@ -353,7 +353,7 @@ TEST(FitsHard, DuplicatedPointsGiveTheSameFit) {
   Points d = p;
   d.x.insert(d.x.end(), p.x.begin(), p.x.end());
   d.y.insert(d.y.end(), p.y.begin(), p.y.end());
-  d.sigma.insert(d.sigma.end(), p.sigma.begin(), p.sigma.end());
+  d.err.insert(d.err.end(), p.err.begin(), p.err.end());
   const fit::Result r2 = laws::fit_power_law(d, "eq22_power_law", "twice");
   EXPECT_NEAR(r2.value[1], r.value[1], 1e-8);
   EXPECT_LT(r2.stderr_[1], r.stderr_[1]);

@@ -81,7 +81,7 @@ void expect_bounded(const Params& p, const char* what) {
   ASSERT_EQ(r.status, "completed") << what;
   check_finite(r.state);
   double v_max = 0;
-  for (double v : r.recorder.series.max_speed) v_max = std::max(v_max, v);
+  for (double v : r.recorder.series[Series::max_speed]) v_max = std::max(v_max, v);
   const double m_eff = std::max(r.model.d.pebble_pebble.mass_eff, r.model.d.pebble_plane.mass_eff);
   const double bound =
       1.25 * 2 * v_max * std::sqrt(m_eff / p.stiffness) + 10 * r.model.d.weight / p.stiffness;

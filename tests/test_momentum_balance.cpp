@@ -223,7 +223,7 @@ TEST(MomentumBalance, TheBudgetIsTheMomentumTheDragGaveAPebble) {
       record(m, s, rec);
     }
     double budget = 0;
-    for (double b : rec.series.drag_budget) budget += b;
+    for (double b : rec.series[Series::drag_budget]) budget += b;
     const double tau = 1000 * m.d.u_star * m.d.u_star, area = p.box_x * p.box_y;
     const double from_budget = budget * tau * area * p.window;
     const double gained = m.d.mass * (s.peb.vx[0] - v0);
@@ -257,7 +257,7 @@ TEST(MomentumBalance, AThickMovingBedKeepsItsFluidBoundedAndItsStressBalanced) {
     }
     const auto& w = r.recorder.series;
     for (size_t i = 0; i < w.t_end.size(); ++i)
-      EXPECT_GT(w.bed_fluid_stress[i], -0.01) << "window " << i;
+      EXPECT_GT(w[Series::bed_fluid_stress][i], -0.01) << "window " << i;
     // the column is recorded at every window's end
     EXPECT_EQ(w.fluid_u.size(), w.t_end.size() * r.state.column.u.size());
     EXPECT_EQ(w.fluid_stress.size(), w.t_end.size() * (r.state.column.u.size() + 1));
@@ -267,13 +267,13 @@ TEST(MomentumBalance, AThickMovingBedKeepsItsFluidBoundedAndItsStressBalanced) {
       double sum = 0;
       int n = 0;
       for (size_t i = w.t_end.size() / 2; i < w.t_end.size(); ++i)
-        sum += w.drag_budget[i] + w.bed_fluid_stress[i], ++n;
+        sum += w[Series::drag_budget][i] + w[Series::bed_fluid_stress][i], ++n;
       // 1 in the mean, within three standard errors of the windows' mean (measured:
       // 0.987, standard error 0.0074 over 6 windows); the old bound, 5 %, let a
       // drag or a wall stress short by 4 % pass
       double sq = 0;
       for (size_t i = w.t_end.size() / 2; i < w.t_end.size(); ++i)
-        sq += std::pow(w.drag_budget[i] + w.bed_fluid_stress[i] - sum / n, 2);
+        sq += std::pow(w[Series::drag_budget][i] + w[Series::bed_fluid_stress][i] - sum / n, 2);
       const double se = std::sqrt(sq / (n - 1) / n);
       EXPECT_NEAR(sum / n, 1.0, 3 * se) << "standard error " << se;
     }

@@ -264,7 +264,7 @@ TEST(Observables, RunWritesFluxEnergyAndCoverWithErrors) {
                               {"output", {{"progress", false}}}});
   const RunResult r = run_simulation(p, {});
   ASSERT_EQ(r.status, "completed");
-  EXPECT_EQ(r.recorder.series.q_s.size(), 6u);
+  EXPECT_EQ(r.recorder.series[Series::q_s].size(), 6u);
   EXPECT_GT(r.summary["Q_s"]["mean"].get<double>(), 0.0);
   EXPECT_GT(r.summary["Phi_E"]["mean"].get<double>(), 0.0);
   EXPECT_TRUE(std::isfinite(r.summary["Q_s"]["stderr"].get<double>()));

@@ -132,19 +132,19 @@ TEST(SummaryFields, ImpactsOfKnownSpeedOnRoughnessSpheresGivePhiEAndTheImpactRat
   const WindowSeries& w = rec.series;
   // 1e-3: the damping work summed step by step differs from the energy the discrete contact
   // loses by O((dt / T_coll)^2), measured 1.3e-4 of it at dt = T_coll / 254
-  EXPECT_NEAR(w.phi_e[1], lost * per, 1e-3 * lost * per);
+  EXPECT_NEAR(w[Series::phi_e][1], lost * per, 1e-3 * lost * per);
   double kinetic_before = 0;
   for (double vi : v) kinetic_before += 0.5 * mass * vi * vi;
-  EXPECT_NEAR(w.phi_e[1] / per, kinetic_before - kinetic_after, 1e-3 * lost)
+  EXPECT_NEAR(w[Series::phi_e][1] / per, kinetic_before - kinetic_after, 1e-3 * lost)
       << "J: Phi_E is the energy the impacts took";
-  EXPECT_NEAR(w.impacts[1], 3 / (p.window * area), 1e-12 * per);
+  EXPECT_NEAR(w[Series::impacts][1], 3 / (p.window * area), 1e-12 * per);
   for (size_t i = 0; i < 4; ++i) {
     if (i != 1) {
-      EXPECT_EQ(w.phi_e[i], 0.0) << "window " << i;
-      EXPECT_EQ(w.impacts[i], 0.0) << "window " << i;
+      EXPECT_EQ(w[Series::phi_e][i], 0.0) << "window " << i;
+      EXPECT_EQ(w[Series::impacts][i], 0.0) << "window " << i;
     }
-    EXPECT_EQ(w.pair_dissipation[i], 0.0) << "window " << i;
-    EXPECT_LT(w.bed_friction[i], 1e-12 * lost * per) << "window " << i;  // rounding only
+    EXPECT_EQ(w[Series::pair_dissipation][i], 0.0) << "window " << i;
+    EXPECT_LT(w[Series::bed_friction][i], 1e-12 * lost * per) << "window " << i;  // rounding only
   }
 }
 
@@ -169,24 +169,26 @@ TEST(SummaryFields, AHeadOnPairCollisionInVacuumCountsOnlyInThePairTerm) {
   const double per = 1.0 / (p.window * p.box_x * p.box_y);
   const WindowSeries& w = rec.series;
   // 1e-3 as for the bedrock impacts (the same discrete contact)
-  EXPECT_NEAR(w.pair_dissipation[1], lost * per, 1e-3 * lost * per);
+  EXPECT_NEAR(w[Series::pair_dissipation][1], lost * per, 1e-3 * lost * per);
   for (size_t i = 0; i < 4; ++i) {
-    EXPECT_EQ(w.phi_e[i], 0.0) << "window " << i;
-    EXPECT_EQ(w.bed_friction[i], 0.0) << "window " << i;
-    EXPECT_EQ(w.impacts[i], 0.0) << "window " << i;
+    EXPECT_EQ(w[Series::phi_e][i], 0.0) << "window " << i;
+    EXPECT_EQ(w[Series::bed_friction][i], 0.0) << "window " << i;
+    EXPECT_EQ(w[Series::impacts][i], 0.0) << "window " << i;
     if (i != 1) {
-      EXPECT_EQ(w.pair_dissipation[i], 0.0) << "window " << i;
+      EXPECT_EQ(w[Series::pair_dissipation][i], 0.0) << "window " << i;
     }
   }
   const double spins = inertia * spin * spin;  // two pebbles at I w^2 / 2
-  EXPECT_NEAR(w.kinetic[0], mass * v * v / 4 + spins, 1e-12 * (mass * v * v + spins));
+  EXPECT_NEAR(w[Series::kinetic][0], mass * v * v / 4 + spins, 1e-12 * (mass * v * v + spins));
   // after: from the bodies' own velocities, and Eq. 9's e^2 of the closing energy (1e-3 of the
   // whole: e^2 is 1 % of it, and the discrete e within a few % of Eq. 9's)
   const double after = 0.5 * mass * (s.peb.vx[0] * s.peb.vx[0] + s.peb.vx[1] * s.peb.vx[1]) +
                        0.5 * inertia * (s.peb.wx[0] * s.peb.wx[0] + s.peb.wx[1] * s.peb.wx[1]);
-  EXPECT_NEAR(w.kinetic[3], after, 1e-12 * after);
-  EXPECT_NEAR(w.kinetic[3], e * e * mass * v * v / 4 + spins, 1e-3 * (mass * v * v / 4 + spins));
-  EXPECT_NEAR(w.pair_dissipation[1] / per, w.kinetic[0] - w.kinetic[3], 1e-3 * lost)
+  EXPECT_NEAR(w[Series::kinetic][3], after, 1e-12 * after);
+  EXPECT_NEAR(w[Series::kinetic][3], e * e * mass * v * v / 4 + spins,
+              1e-3 * (mass * v * v / 4 + spins));
+  EXPECT_NEAR(w[Series::pair_dissipation][1] / per, w[Series::kinetic][0] - w[Series::kinetic][3],
+              1e-3 * lost)
       << "J: the pair term is the energy the collision took";
 }
 
@@ -210,10 +212,10 @@ TEST(SummaryFields, APebbleSlidingIntoRollingLosesASeventhOfMvSquaredToBedFricti
   const double window_area = p.window * p.box_x * p.box_y;
   double friction = 0, bedrock = 0, pairs = 0, impacts = 0;
   for (size_t i = 0; i < 10; ++i) {
-    friction += rec.series.bed_friction[i] * window_area;
-    bedrock += rec.series.phi_e[i] * window_area;
-    pairs += rec.series.pair_dissipation[i] * window_area;
-    impacts += rec.series.impacts[i] * window_area;
+    friction += rec.series[Series::bed_friction][i] * window_area;
+    bedrock += rec.series[Series::phi_e][i] * window_area;
+    pairs += rec.series[Series::pair_dissipation][i] * window_area;
+    impacts += rec.series[Series::impacts][i] * window_area;
   }
   // 1e-3: the step-sampled friction power over a decay of 37 000 steps, and e^-13 of the
   // sliding left at the end (measured 2.7e-5)

@@ -318,7 +318,7 @@ class Chain {
       if (sustained >= kOnsetPoints) break;
       p.x.push_back(r.theta);
       p.y.push_back(r.q_s);
-      p.sigma.push_back(r.q_s_err);
+      p.err.push_back(r.q_s_err);
       if (r.q_s > 3 * r.q_s_err && r.q_s > 0) {
         if (std::isnan(first)) first = r.theta;
         ++sustained;
@@ -428,10 +428,10 @@ class Chain {
       for (const Run& r : rs) {
         q.x.push_back(r.theta - theta_c);
         q.y.push_back(r.q_s);
-        q.sigma.push_back(r.q_s_err);
+        q.err.push_back(r.q_s_err);
         e.x.push_back(r.theta - theta_c);
         e.y.push_back(r.phi_e);
-        e.sigma.push_back(r.phi_e_err);
+        e.err.push_back(r.phi_e_err);
         tables_.qs_theta.row({r.theta - theta_c, r.q_s, r.q_s_err, r.theta});
         tables_.phi_theta.row({r.theta - theta_c, r.phi_e, r.phi_e_err, r.theta});
       }
@@ -464,7 +464,7 @@ class Chain {
     tables_.m_of_sigma.row({s, std::exp(la), std::exp(la) * la_e, m, m_e});
     m_of_sigma.x.push_back(s);
     m_of_sigma.y.push_back(m);
-    m_of_sigma.sigma.push_back(m_e);
+    m_of_sigma.err.push_back(m_e);
     if (xmax > 0)
       for (double x : log_grid(1e-3, xmax, 40))
         tables_.c25.row({x, laws::power_law(x, std::exp(la), m)});
@@ -485,10 +485,10 @@ class Chain {
       for (const Run& r : rs) {
         q.x.push_back(r.sigma);
         q.y.push_back(r.q_s);
-        q.sigma.push_back(r.q_s_err);
+        q.err.push_back(r.q_s_err);
         e.x.push_back(r.sigma);
         e.y.push_back(r.phi_e);
-        e.sigma.push_back(r.phi_e_err);
+        e.err.push_back(r.phi_e_err);
         tables_.qs_sigma.row({r.sigma, r.q_s, r.q_s_err});
         tables_.phi_sigma.row({r.sigma, r.phi_e, r.phi_e_err});
         if (r.phi_e > best) {
@@ -502,7 +502,7 @@ class Chain {
               F * std::sqrt(std::pow(r.phi_e_err / r.phi_e, 2) + std::pow(r.q_s_err / r.q_s, 2));
           f.x.push_back(r.sigma);
           f.y.push_back(F);
-          f.sigma.push_back(Fe);
+          f.err.push_back(Fe);
           tables_.cover.row({r.sigma, F, Fe, r.cover, r.cover_err});
         }
       }
@@ -516,7 +516,7 @@ class Chain {
       if (excess_known && best > 0 && rs.size() >= 2) {
         across.max_phi_e.x.push_back(ex);
         across.max_phi_e.y.push_back(best);
-        across.max_phi_e.sigma.push_back(best_err);
+        across.max_phi_e.err.push_back(best_err);
         tables_.max_phi.row({ex, best, best_err, best_sigma});
       }
       const auto fits =
@@ -543,10 +543,10 @@ class Chain {
     const double qt = par(r, "Q_t", &qte);
     across.sigma0.x.push_back(ex);
     across.sigma0.y.push_back(sigma0);
-    across.sigma0.sigma.push_back(s0e);
+    across.sigma0.err.push_back(s0e);
     across.q_t.x.push_back(ex);
     across.q_t.y.push_back(qt);
-    across.q_t.sigma.push_back(qte);
+    across.q_t.err.push_back(qte);
     tables_.sigma0.row({ex, sigma0, s0e, qt, qte});
     for (int i = 0; i <= 80; ++i)
       tables_.c23.row({smax * i / 80.0, laws::cover_saturation(smax * i / 80.0, qt, sigma0)});

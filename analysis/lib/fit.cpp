@@ -26,7 +26,7 @@ int residuals(const gsl_vector* params, void* data, gsl_vector* f) {
   const Problem& pb = *d->pb;
   for (size_t k = 0; k < d->p.size(); ++k) d->p[k] = gsl_vector_get(params, k);
   for (size_t i = 0; i < pb.x.size(); ++i) {
-    const double r = (pb.y[i] - pb.curve(pb.x[i], d->p)) / pb.sigma[i];
+    const double r = (pb.y[i] - pb.curve(pb.x[i], d->p)) / pb.err[i];
     if (!std::isfinite(r)) return GSL_EDOM;  // the solver steps back from here
     gsl_vector_set(f, i, r);
   }
@@ -60,7 +60,7 @@ std::vector<double> linear_start(const std::vector<double>& x, const std::vector
 
 Result solve(const Problem& pb) {
   const size_t n = pb.x.size(), p = pb.start.size();
-  if (pb.y.size() != n || pb.sigma.size() != n) fail(pb, "x, y and sigma differ in length");
+  if (pb.y.size() != n || pb.err.size() != n) fail(pb, "x, y and sigma differ in length");
   if (pb.names.size() != p) fail(pb, "parameter names and starting values differ in number");
   if (n < p) {
     std::ostringstream s;
@@ -68,15 +68,15 @@ Result solve(const Problem& pb) {
     fail(pb, s.str());
   }
   for (size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(pb.x[i]) || !std::isfinite(pb.y[i]) || !std::isfinite(pb.sigma[i])) {
+    if (!std::isfinite(pb.x[i]) || !std::isfinite(pb.y[i]) || !std::isfinite(pb.err[i])) {
       std::ostringstream s;
       s << "point " << i << " is not finite (x = " << pb.x[i] << ", y = " << pb.y[i]
-        << ", sigma = " << pb.sigma[i] << ")";
+        << ", sigma = " << pb.err[i] << ")";
       fail(pb, s.str());
     }
-    if (!(pb.sigma[i] > 0)) {
+    if (!(pb.err[i] > 0)) {
       std::ostringstream s;
-      s << "point " << i << " has a standard error " << pb.sigma[i] << " (must be > 0)";
+      s << "point " << i << " has a standard error " << pb.err[i] << " (must be > 0)";
       fail(pb, s.str());
     }
   }

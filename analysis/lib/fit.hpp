@@ -25,7 +25,7 @@ struct Problem {
   std::string subset;  // e.g. "sigma=0.6"
   std::string space;   // how the data were transformed before fitting, e.g. "log-log"
   std::vector<std::string> names;
-  std::vector<double> x, y, sigma;  // sigma: standard error of each y (> 0)
+  std::vector<double> x, y, err;  // err: the standard error of each y (> 0)
   std::vector<double> start;
   Curve curve;
 };

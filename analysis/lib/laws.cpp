@@ -55,13 +55,13 @@ void check_points(const Points& p, const std::string& law, const std::string& su
   auto fail = [&](const std::string& why) {
     throw fit::FitError(law + " [" + subset + "]: " + why);
   };
-  if (p.x.size() != p.y.size() || p.x.size() != p.sigma.size())
+  if (p.x.size() != p.y.size() || p.x.size() != p.err.size())
     fail("x, y and sigma differ in length");
   for (size_t i = 0; i < p.x.size(); ++i)
-    if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(p.sigma[i])) {
+    if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(p.err[i])) {
       std::ostringstream s;
       s << "point " << i << " is not finite (x = " << p.x[i] << ", y = " << p.y[i]
-        << ", sigma = " << p.sigma[i] << ")";
+        << ", sigma = " << p.err[i] << ")";
       fail(s.str());
     }
 }
@@ -102,19 +102,19 @@ fit::Result fit_threshold(const Points& pts, const std::string& law, const std::
   if (!(ymax > 0)) throw fit::FitError(pb.law + " [" + subset + "]: no point with positive flux");
   pb.x = pts.x;
   pb.y = pts.y;
-  for (double s : pts.sigma) pb.sigma.push_back(std::max(s, 0.01 * ymax));
+  for (double s : pts.err) pb.err.push_back(std::max(s, 0.01 * ymax));
   // start: threshold halfway between the last zero and the first positive point
   std::vector<size_t> order(pts.x.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return pts.x[a] < pts.x[b]; });
   double last_zero = pts.x[order.front()] - 1e-3, first_pos = pts.x[order.back()];
   for (size_t i : order)
-    if (pts.y[i] > 3 * pts.sigma[i] && pts.y[i] > 0) {
+    if (pts.y[i] > 3 * pts.err[i] && pts.y[i] > 0) {
       first_pos = pts.x[i];
       break;
     }
   for (size_t i : order)
-    if (pts.x[i] < first_pos && !(pts.y[i] > 3 * pts.sigma[i])) last_zero = pts.x[i];
+    if (pts.x[i] < first_pos && !(pts.y[i] > 3 * pts.err[i])) last_zero = pts.x[i];
   const double xc0 = 0.5 * (last_zero + first_pos);
   // n and a from the log-log line through the positive points above xc0
   Points pos;
@@ -122,20 +122,20 @@ fit::Result fit_threshold(const Points& pts, const std::string& law, const std::
     if (pts.x[i] > xc0 && pts.y[i] > 0) {
       pos.x.push_back(std::log(pts.x[i] - xc0));
       pos.y.push_back(std::log(pts.y[i]));
-      pos.sigma.push_back(std::max(pts.sigma[i], 0.01 * ymax) / pts.y[i]);
+      pos.err.push_back(std::max(pts.err[i], 0.01 * ymax) / pts.y[i]);
     }
   if (n_fixed) {
     // a from the mean of ln y - n ln(x - xc0) over those points
     const double n = *n_fixed;
     pb.names = {"a", "theta_c"};
-    const double ln_a = pos.x.empty() ? 0.0 : intercept_at_slope(pos.x, pos.y, pos.sigma, n, 0.0);
+    const double ln_a = pos.x.empty() ? 0.0 : intercept_at_slope(pos.x, pos.y, pos.err, n, 0.0);
     pb.start = {pos.x.empty() ? ymax : std::exp(ln_a), xc0};
     pb.curve = [n](double x, const std::vector<double>& p) { return power_law(x - p[1], p[0], n); };
     return fit::solve(pb);
   }
   double a0 = ymax, n0 = 1.5;
   if (pos.x.size() >= 2) {
-    const auto ab = fit::linear_start(pos.x, pos.y, pos.sigma);
+    const auto ab = fit::linear_start(pos.x, pos.y, pos.err);
     a0 = std::exp(ab[0]);
     n0 = ab[1];
   }
@@ -163,7 +163,7 @@ fit::Result fit_power_law(const Points& pts, const std::string& law, const std::
     }
     pb.x.push_back(std::log(pts.x[i]));
     pb.y.push_back(std::log(pts.y[i]));
-    pb.sigma.push_back(pts.sigma[i] / pts.y[i]);  // error of ln y
+    pb.err.push_back(pts.err[i] / pts.y[i]);  // error of ln y
   }
   std::vector<std::string> notes;
   if (below)
@@ -172,12 +172,11 @@ fit::Result fit_power_law(const Points& pts, const std::string& law, const std::
   if (n_fixed) {
     const double n = *n_fixed;
     pb.names = {"ln_a"};
-    pb.start = {intercept_at_slope(pb.x, pb.y, pb.sigma, n, 0.0)};
+    pb.start = {intercept_at_slope(pb.x, pb.y, pb.err, n, 0.0)};
     pb.curve = [n](double x, const std::vector<double>& p) { return p[0] + n * x; };
   } else {
     pb.names = {"ln_a", "n"};
-    pb.start =
-        pb.x.size() >= 2 ? fit::linear_start(pb.x, pb.y, pb.sigma) : std::vector<double>{0, 1};
+    pb.start = pb.x.size() >= 2 ? fit::linear_start(pb.x, pb.y, pb.err) : std::vector<double>{0, 1};
     pb.curve = [](double x, const std::vector<double>& p) { return p[0] + p[1] * x; };
   }
   fit::Result r = fit::solve(pb);
@@ -195,7 +194,7 @@ fit::Result fit_cover_saturation(const Points& pts, const std::string& law,
   pb.names = {"Q_t", "sigma0"};
   pb.x = pts.x;
   pb.y = pts.y;
-  pb.sigma = pts.sigma;
+  pb.err = pts.err;
   // start: Q_t from the largest values, sigma0 from the initial slope Q_t / sigma0
   double ymax = 0, slope = 0;
   for (size_t i = 0; i < pts.x.size(); ++i) {
@@ -217,9 +216,9 @@ fit::Result fit_affine(const Points& pts, const std::string& law, const std::str
   pb.names = {"intercept", "slope"};
   pb.x = pts.x;
   pb.y = pts.y;
-  pb.sigma = pts.sigma;
+  pb.err = pts.err;
   pb.start =
-      pts.x.size() >= 2 ? fit::linear_start(pts.x, pts.y, pts.sigma) : std::vector<double>{0, 0};
+      pts.x.size() >= 2 ? fit::linear_start(pts.x, pts.y, pts.err) : std::vector<double>{0, 0};
   pb.curve = [](double x, const std::vector<double>& p) { return p[0] + p[1] * x; };
   return fit::solve(pb);
 }
@@ -240,7 +239,7 @@ fit::Result fit_tool_cover(const Points& pts, const std::string& law, const std:
     }
     pb.x.push_back(pts.x[i]);
     pb.y.push_back(pts.y[i]);
-    pb.sigma.push_back(pts.sigma[i]);
+    pb.err.push_back(pts.err[i]);
   }
   // start: ln y = c0 + p ln s - s / gamma by weighted linear least squares,
   // solved as a 3x3 normal system (2x2 when p is fixed)
@@ -249,7 +248,7 @@ fit::Result fit_tool_cover(const Points& pts, const std::string& law, const std:
   if (n >= 3) {
     double A[3][3] = {{0}}, b[3] = {0};
     for (size_t i = 0; i < n; ++i) {
-      const double w = std::pow(pb.y[i] / pb.sigma[i], 2);
+      const double w = std::pow(pb.y[i] / pb.err[i], 2);
       const double row[3] = {1, std::log(pb.x[i]), -pb.x[i]};
       const double t = std::log(pb.y[i]) - (p_fixed ? *p_fixed * row[1] : 0);
       for (int a = 0; a < 3; ++a) {
@@ -325,11 +324,11 @@ fit::Result fit_cover_tail(const Points& pts, const std::string& law, double sig
     }
     pb.x.push_back(pts.x[i]);
     pb.y.push_back(std::log(pts.y[i]));
-    pb.sigma.push_back(pts.sigma[i] / pts.y[i]);
+    pb.err.push_back(pts.err[i] / pts.y[i]);
   }
   const double c = 1 / (3 * sigma0);
   if (pb.x.size() >= 2) {
-    const auto ab = fit::linear_start(pb.x, pb.y, pb.sigma);
+    const auto ab = fit::linear_start(pb.x, pb.y, pb.err);
     pb.start = {ab[0], -ab[1] / c};
   } else {
     pb.start = {0, 1};

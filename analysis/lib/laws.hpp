@@ -53,7 +53,7 @@ double mill_sigma(double mass, double rho_s, double grain_d, double mill_d);
 // ---- fits -------------------------------------------------------------------
 
 struct Points {
-  std::vector<double> x, y, sigma;  // sigma: standard error of y
+  std::vector<double> x, y, err;  // err: the standard error of y
 };
 
 // Q = a (x - xc)^n with xc free, in linear space over all points (zeros

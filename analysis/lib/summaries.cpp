@@ -38,6 +38,33 @@ void mean_of(const json& j, const char* key, const std::string& file, double& me
   mean = m.at("mean").is_number() ? m.at("mean").get<double>() : std::nan("");
   err = m.at("stderr").is_number() ? m.at("stderr").get<double>() : std::nan("");
 }
+// NaN where the summary has none (older engines, other feedbacks)
+void optional_mean(const json& j, const char* key, double& mean, double* err) {
+  if (!j.contains(key) || !j.at(key).is_object()) return;
+  const json& m = j.at(key);
+  if (!m.contains("mean") || !m.at("mean").is_number()) return;
+  mean = m.at("mean").get<double>();
+  if (err && m.contains("stderr") && m.at("stderr").is_number())
+    *err = m.at("stderr").get<double>();
+}
+// the series no fit can do without
+bool required(bedload::Series s) {
+  using bedload::Series;
+  return s == Series::q_s || s == Series::phi_e || s == Series::cover;
+}
+// every window series' time mean (engine/core/window_series.hpp), by the table's summary keys
+void read_series_means(const json& j, const std::string& file, Run& r) {
+  const std::vector<bedload::SeriesEntry>& all = bedload::window_series();
+  r.series_mean.assign(all.size(), NAN);
+  r.series_err.assign(all.size(), NAN);
+  for (size_t k = 0; k < all.size(); ++k) {
+    if (!bedload::has_time_mean(all[k])) continue;
+    if (k < bedload::index_of(bedload::Series::count) && required(bedload::Series(k)))
+      mean_of(j, all[k].summary_key, file, r.series_mean[k], r.series_err[k]);
+    else
+      optional_mean(j, all[k].summary_key, r.series_mean[k], &r.series_err[k]);
+  }
+}
 }  // namespace
 
 Run run_from_summary(const json& j, const std::string& file) {
@@ -64,21 +91,19 @@ Run run_from_summary(const json& j, const std::string& file) {
                pv.value("git_describe", std::string("?")) + ", physics " +
                (r.physics.empty() ? std::string("not recorded") : r.physics) + ")";
   }
-  mean_of(j, "Q_s", file, r.q_s, r.q_s_err);
-  mean_of(j, "Phi_E", file, r.phi_e, r.phi_e_err);
-  mean_of(j, "cover", file, r.cover, r.cover_err);
-  auto optional_mean = [&](const char* key, double& v, double* e) {
-    if (!j.contains(key) || !j[key].is_object() || !j[key]["mean"].is_number()) return;
-    v = j[key]["mean"].get<double>();
-    if (e && j[key]["stderr"].is_number()) *e = j[key]["stderr"].get<double>();
-  };
-  optional_mean("drag_budget", r.drag_budget, &r.drag_budget_err);
-  optional_mean("bed_fluid_stress", r.bed_fluid_stress, nullptr);
-  optional_mean("shields_total", r.shields_total, nullptr);
-  optional_mean("impact_rate", r.impact_rate, nullptr);
-  optional_mean("kinetic_energy", r.kinetic_energy, nullptr);
-  optional_mean("pair_dissipation_power", r.pair_dissipation, nullptr);
-  optional_mean("bed_friction_power", r.bed_friction, nullptr);
+  read_series_means(j, file, r);
+  using bedload::Series;
+  r.q_s = r.mean(Series::q_s), r.q_s_err = r.err(Series::q_s);
+  r.phi_e = r.mean(Series::phi_e), r.phi_e_err = r.err(Series::phi_e);
+  r.cover = r.mean(Series::cover), r.cover_err = r.err(Series::cover);
+  r.drag_budget = r.mean(Series::drag_budget), r.drag_budget_err = r.err(Series::drag_budget);
+  r.bed_fluid_stress = r.mean(Series::bed_fluid_stress);
+  r.impact_rate = r.mean(Series::impacts);
+  r.kinetic_energy = r.mean(Series::kinetic);
+  r.pair_dissipation = r.mean(Series::pair_dissipation);
+  r.bed_friction = r.mean(Series::bed_friction);
+  // Theta_total is no window series: the engine's summary derives it from two of them
+  optional_mean(j, "shields_total", r.shields_total, nullptr);
   return r;
 }
 

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/window_series.hpp"
+
 namespace analysis {
 
 struct Run {
@@ -32,6 +34,11 @@ struct Run {
   std::string
       physics;  // the engine's physics version (hash of its physics sources), "" if not recorded
   nlohmann::json parameters;  // the run's resolved manifest (families: analyze.cpp)
+  // every window series' time mean and its error, indexed as bedload::window_series()
+  // (engine/core/window_series.hpp); NaN where the summary gives none
+  std::vector<double> series_mean, series_err;
+  double mean(bedload::Series s) const { return series_mean[bedload::index_of(s)]; }
+  double err(bedload::Series s) const { return series_err[bedload::index_of(s)]; }
 };
 
 struct Table {

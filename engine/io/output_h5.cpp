@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/window_series.hpp"
 #include "io/h5_file.hpp"
 
 namespace bedload {
@@ -131,17 +132,9 @@ void write_contents(hid_t file, const RunResult& r, const OutputMeta& meta) {
   {
     Handle obs = group(file, "observables");
     const WindowSeries& w = r.recorder.series;
-    series(obs, "q_s", w.t_end, w.q_s, "kg/(m s)");
-    series(obs, "phi_e", w.t_end, w.phi_e, "W/m^2");
-    series(obs, "bed_friction_power", w.t_end, w.bed_friction, "W/m^2");
-    series(obs, "pair_dissipation_power", w.t_end, w.pair_dissipation, "W/m^2");
-    series(obs, "impact_rate", w.t_end, w.impacts, "1/(m^2 s)");
-    series(obs, "cover", w.t_end, w.cover, "-");
-    series(obs, "kinetic_energy", w.t_end, w.kinetic, "J");
-    series(obs, "max_overlap", w.t_end, w.max_overlap, "m");
-    series(obs, "max_speed", w.t_end, w.max_speed, "m/s");
-    series(obs, "drag_budget", w.t_end, w.drag_budget, "-");
-    series(obs, "bed_fluid_stress", w.t_end, w.bed_fluid_stress, "-");
+    const std::vector<SeriesEntry>& all = window_series();
+    for (size_t k = 0; k < all.size(); ++k)
+      series(obs, all[k].h5_name, w.t_end, w.values[k], all[k].unit);
     if (!w.fluid_u.empty() &&
         !w.t_end.empty()) {  // the momentum balance's column at each window's end
       Handle col = group(obs, "fluid_column");

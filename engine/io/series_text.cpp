@@ -11,6 +11,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/number_text.hpp"
+#include "core/window_series.hpp"
 
 namespace bedload {
 
@@ -23,19 +24,15 @@ void write_atomic(const std::string& path, const std::string& text) {
 void write_series_text(const std::string& prefix, const RunResult& r,
                        const std::string& provenance) {
   const WindowSeries& w = r.recorder.series;
-  std::string s = "# " + provenance +
-                  "\n# t_end_s q_s_kg_per_m_s phi_e_W_per_m2 bed_friction_W_per_m2 "
-                  "pair_dissipation_W_per_m2 impact_rate_per_m2_s cover kinetic_J max_overlap_m "
-                  "max_speed_m_per_s "
-                  "drag_budget bed_fluid_stress\n";
-  for (size_t i = 0; i < w.t_end.size(); ++i)
-    s += exact_number_text(w.t_end[i]) + " " + exact_number_text(w.q_s[i]) + " " +
-         exact_number_text(w.phi_e[i]) + " " + exact_number_text(w.bed_friction[i]) + " " +
-         exact_number_text(w.pair_dissipation[i]) + " " + exact_number_text(w.impacts[i]) + " " +
-         exact_number_text(w.cover[i]) + " " + exact_number_text(w.kinetic[i]) + " " +
-         exact_number_text(w.max_overlap[i]) + " " + exact_number_text(w.max_speed[i]) + " " +
-         exact_number_text(w.drag_budget[i]) + " " + exact_number_text(w.bed_fluid_stress[i]) +
-         "\n";
+  const std::vector<SeriesEntry>& all = window_series();
+  std::string s = "# " + provenance + "\n# t_end_s";
+  for (const SeriesEntry& e : all) s.append(" ").append(e.column);
+  s += "\n";
+  for (size_t i = 0; i < w.t_end.size(); ++i) {
+    s += exact_number_text(w.t_end[i]);
+    for (size_t k = 0; k < all.size(); ++k) s.append(" ").append(exact_number_text(w.values[k][i]));
+    s += "\n";
+  }
   write_atomic(prefix + ".series.dat", s);
 
   const Profiles& p = r.recorder.profiles;

@@ -71,8 +71,7 @@ static_assert(sizeof(NeighborGrid) == 4 * 8 + 2 * 4 + 2 * 8 + 5 * 24,
               "NeighborGrid changed: update the checkpoint fields");
 static_assert(sizeof(FlowProfile) == 8 + 8 + 2 * 24 + 6 * 8,
               "FlowProfile changed: update the checkpoint fields");
-static_assert(sizeof(WindowSeries) == 14 * 24,
-              "WindowSeries changed: update the checkpoint fields");
+static_assert(sizeof(WindowSeries) == 4 * 24, "WindowSeries changed: update the checkpoint fields");
 static_assert(sizeof(Profiles) == 10 * 24 + 8, "Profiles changed: update the checkpoint fields");
 static_assert(sizeof(Recorder) ==
                   sizeof(WindowSeries) + sizeof(Profiles) + 4 * 8 + 8 + 4 * 8 + 2 * 4 + 24,
@@ -115,8 +114,7 @@ void fields(A& a, State& s) {
   a(col.slices), a(col.deposit_steps), a(col.solve_deposits), a(col.steps_since_deposit),
       a(col.deposits);
   a(col.u), a(col.impulse), a(col.volume), a(col.response), a(col.roughness_impulse),
-      a(col.phi_max_sum),
-      a(col.phi_max_count);
+      a(col.phi_max_sum), a(col.phi_max_count);
   a(col.stress), a(col.drag), a(col.phi), a(col.reynolds), a(col.mixing), a(col.phi_m),
       a(col.displacement), a(col.roughness_stress), a(col.wall_u_star), a(col.solves),
       a(col.newton_iterations);
@@ -127,10 +125,10 @@ void fields(A& a, State& s) {
 template <class A>
 void fields(A& a, Recorder& r) {
   WindowSeries& w = r.series;
-  for (auto* v : {&w.t_end, &w.q_s, &w.phi_e, &w.bed_friction, &w.pair_dissipation, &w.impacts,
-                  &w.cover, &w.kinetic, &w.max_overlap, &w.max_speed, &w.drag_budget,
-                  &w.bed_fluid_stress, &w.fluid_u, &w.fluid_stress})
-    a(*v);
+  a(w.t_end);
+  w.values.resize(window_series().size());  // the table's series, in its order
+  for (std::vector<double>& v : w.values) a(v);
+  a(w.fluid_u), a(w.fluid_stress);
   Profiles& p = r.profiles;
   for (auto* v : {&p.z, &p.phi_mobile, &p.phi_fixed, &p.v_fluid, &p.v_pebble, &p.volume_sum,
                   &p.vx_volume_sum, &p.fluid_u, &p.fluid_stress, &p.fluid_drag})

@@ -142,24 +142,26 @@ void record(const Model& m, State& s, Recorder& r) {
     }
     const double tau_top = m.p.density_fluid * m.d.u_star * m.d.u_star;
     WindowSeries& w = r.series;
-    w.t_end.push_back(s.time);
-    w.q_s.push_back(a.momentum_x_dt * per);
-    w.phi_e.push_back(a.bed_damping_work * per);
-    w.bed_friction.push_back(a.bed_friction_work * per);
-    w.pair_dissipation.push_back((a.pair_damping_work + a.pair_friction_work) * per);
-    w.impacts.push_back(static_cast<double>(a.bed_impacts) * per);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
     const double ns = std::max(1L, r.samples_in_window);
-    w.cover.push_back(r.samples_in_window ? r.cover_sum / ns
-                                          : std::numeric_limits<double>::quiet_NaN());
-    w.kinetic.push_back(r.samples_in_window ? r.kinetic_sum / ns : kinetic_energy(m, s));
-    w.max_overlap.push_back(a.max_overlap);
-    w.max_speed.push_back(r.max_speed);
-    w.drag_budget.push_back(tau_top > 0 ? a.drag_impulse * per / tau_top
-                                        : std::numeric_limits<double>::quiet_NaN());
-    w.bed_fluid_stress.push_back(m.p.fluid_model->keeps_column() && r.samples_in_window &&
-                                         tau_top > 0
-                                     ? r.bed_stress_sum / ns / tau_top
-                                     : std::numeric_limits<double>::quiet_NaN());
+    w.t_end.push_back(s.time);
+    w[Series::q_s].push_back(a.momentum_x_dt * per);
+    w[Series::phi_e].push_back(a.bed_damping_work * per);
+    w[Series::bed_friction].push_back(a.bed_friction_work * per);
+    w[Series::pair_dissipation].push_back((a.pair_damping_work + a.pair_friction_work) * per);
+    w[Series::impacts].push_back(static_cast<double>(a.bed_impacts) * per);
+    w[Series::cover].push_back(r.samples_in_window ? r.cover_sum / ns : nan);
+    w[Series::kinetic].push_back(r.samples_in_window ? r.kinetic_sum / ns : kinetic_energy(m, s));
+    w[Series::max_overlap].push_back(a.max_overlap);
+    w[Series::max_speed].push_back(r.max_speed);
+    w[Series::drag_budget].push_back(tau_top > 0 ? a.drag_impulse * per / tau_top : nan);
+    const bool column_sampled = m.p.fluid_model->keeps_column() && r.samples_in_window;
+    w[Series::bed_fluid_stress].push_back(
+        column_sampled && tau_top > 0 ? r.bed_stress_sum / ns / tau_top : nan);
+    // the series added at run time, before the window's sums are cleared
+    const std::vector<SeriesEntry>& all = window_series();
+    for (size_t k = index_of(Series::count); k < all.size(); ++k)
+      w.values[k].push_back(all[k].at_window_end(m, s));
     if (m.p.fluid_model->keeps_column()) {
       w.fluid_u.insert(w.fluid_u.end(), s.column.u.begin(), s.column.u.end());
       std::vector<double> tau = s.column.stress;
@@ -249,10 +251,9 @@ size_t mser_truncation(const std::vector<double>& x, size_t d_min) {
 
 void drop_last_window(WindowSeries& w) {
   const size_t windows = w.t_end.size();
-  for (auto* v :
-       {&w.t_end, &w.q_s, &w.phi_e, &w.bed_friction, &w.pair_dissipation, &w.impacts, &w.cover,
-        &w.kinetic, &w.max_overlap, &w.max_speed, &w.drag_budget, &w.bed_fluid_stress})
-    if (!v->empty()) v->pop_back();
+  if (!w.t_end.empty()) w.t_end.pop_back();
+  for (std::vector<double>& v : w.values)
+    if (!v.empty()) v.pop_back();
   // the fluid column's rows of the last window
   for (auto* v : {&w.fluid_u, &w.fluid_stress})
     if (windows > 0 && !v->empty()) v->resize(v->size() - v->size() / windows);

@@ -1,10 +1,8 @@
 // Observables (Eqs. 17-20, Fig. 5) and their time means with block-averaged
 // standard errors.
 //
-// Every time series is per window of output.window (delta t of Eq. 17):
-// the flux, the bedrock energy flux and the friction and pair dissipation are
-// window integrals divided by W L delta t; the cover and the kinetic energy
-// are means over the samples taken inside the window.
+// Every time series is per window of output.window (delta t of Eq. 17); the list of
+// them, with how each window aggregates its value, is core/window_series.hpp.
 #pragma once
 
 #include <string>
@@ -12,29 +10,23 @@
 
 #include "core/model.hpp"
 #include "core/state.hpp"
+#include "core/window_series.hpp"
 
 namespace bedload {
 
 struct WindowSeries {
-  std::vector<double> t_end;             // s, end of window
-  std::vector<double> q_s;               // kg/(m s), Eq. 17
-  std::vector<double> phi_e;             // W/m^2, Eqs. 19-20 (normal damping on the bedrock)
-  std::vector<double> bed_friction;      // W/m^2, tangential work on the bedrock (reported apart)
-  std::vector<double> pair_dissipation;  // W/m^2, pebble-pebble normal + tangential
-  std::vector<double> impacts;           // bedrock contacts begun in the window, 1/(m^2 s)
-  std::vector<double> cover;             // -, Eq. 18, mean over the window's samples
-  std::vector<double> kinetic;           // J, translational + rotational, window mean
-  std::vector<double> max_overlap;       // m, largest overlap in the window
-  std::vector<double> max_speed;         // m/s, largest pebble speed in the window's samples
-  // the momentum budget: the x drag the pebbles received over rho U*^2 W L (any feedback)
-  std::vector<double> drag_budget;  // -
-  // momentum_balance: the fluid stress on the bedrock (z = 0) over rho U*^2, window mean of the
-  // samples (else NaN)
-  std::vector<double> bed_fluid_stress;  // -
+  std::vector<double> t_end;  // s, end of window
+  // one series per entry of window_series() (core/window_series.hpp: name, unit, aggregation),
+  // in its order
+  std::vector<std::vector<double>> values =
+      std::vector<std::vector<double>>(window_series().size());
   // momentum_balance: the fluid column at each window's end, (windows x slices) and
   // (windows x (slices + 1)), flattened; empty under other feedbacks
   std::vector<double> fluid_u;       // m/s at slice centres
   std::vector<double> fluid_stress;  // Pa at the faces
+
+  std::vector<double>& operator[](Series s) { return values[index_of(s)]; }
+  const std::vector<double>& operator[](Series s) const { return values[index_of(s)]; }
 };
 
 struct Profiles {

@@ -199,10 +199,11 @@ class RunLoop {
   // NumericalError on a non-finite state or an overlap beyond 0.25 R
   void check_health() const {
     check_finite(s_);
-    if (!rec_.series.max_overlap.empty() && rec_.series.max_overlap.back() > 0.25 * p_.radius) {
+    const std::vector<double>& overlap = rec_.series[Series::max_overlap];
+    if (!overlap.empty() && overlap.back() > 0.25 * p_.radius) {
       std::ostringstream msg;
       msg << "numerical blow-up at step " << s_.step << " (t = " << s_.time
-          << " s): a contact overlap reached " << rec_.series.max_overlap.back() / p_.radius
+          << " s): a contact overlap reached " << overlap.back() / p_.radius
           << " R (limit 0.25 R); lower time.dt or raise contact.stiffness";
       throw NumericalError(msg.str());
     }
@@ -212,9 +213,10 @@ class RunLoop {
   bool target_error_reached() {
     if (!p_.adaptive || rec_.series.t_end.size() % 10 != 0) return false;
     const size_t d_min = first_window_after(rec_.series, p_.window, p_.transient);
-    const size_t d = mser_truncation(rec_.series.q_s, d_min);
+    const size_t d = mser_truncation(rec_.series[Series::q_s], d_min);
     if (d >= rec_.series.t_end.size() || rec_.series.t_end.size() - d < 20) return false;
-    const Mean q = block_mean(rec_.series.q_s, d), e = block_mean(rec_.series.phi_e, d);
+    const Mean q = block_mean(rec_.series[Series::q_s], d);
+    const Mean e = block_mean(rec_.series[Series::phi_e], d);
     const bool zero_flux = !(std::fabs(q.value) > 0);
     if ((zero_flux || q.stderr_ <= p_.target_rel_error * std::fabs(q.value)) &&
         e.stderr_ <= p_.target_rel_error * std::fabs(e.value) && q.plateau && e.plateau) {
@@ -287,6 +289,25 @@ class RunLoop {
         s_.step > 0 && s_.peb.n > 0 ? 1e9 * res_.wall_seconds / (double(s_.step) * s_.peb.n) : 0;
   }
 
+  // what the summary gives of each window series (core/window_series.hpp), with its units
+  void summarize_series(size_t first) {
+    const WindowSeries& w = rec_.series;
+    const std::vector<SeriesEntry>& all = window_series();
+    json& sum = res_.summary;
+    for (size_t k = 0; k < all.size(); ++k) {
+      const SeriesEntry& e = all[k];
+      if (has_time_mean(e)) sum["units"][e.summary_key] = summary_unit_of(e);
+      if (e.summary == SummaryReading::time_mean ||
+          (e.summary == SummaryReading::time_mean_with_column && p_.fluid_model->keeps_column()))
+        sum[e.summary_key] = mean_json(block_mean(w.values[k], first));
+      if (e.summary == SummaryReading::run_max) {
+        double largest = 0;
+        for (double v : w.values[k]) largest = std::max(largest, v);
+        sum[e.summary_key] = largest;
+      }
+    }
+  }
+
   // time means over the permanent regime
   void summarize() {
     const WindowSeries& w = rec_.series;
@@ -294,7 +315,7 @@ class RunLoop {
     bool detected = false;
     if (p_.adaptive) {  // at the end too, if the target was never met
       if (adaptive_first_ == static_cast<size_t>(-1))
-        adaptive_first_ = mser_truncation(w.q_s, first);
+        adaptive_first_ = mser_truncation(w[Series::q_s], first);
       if (adaptive_first_ < w.t_end.size()) {
         first = adaptive_first_;
         detected = true;
@@ -307,29 +328,21 @@ class RunLoop {
     sum["stop_reason"] = stop_reason_;
     if (p_.adaptive) sum["target_rel_error"] = p_.target_rel_error;
     sum["windows_total"] = w.t_end.size();
-    sum["Q_s"] = mean_json(block_mean(w.q_s, first));
-    sum["Phi_E"] = mean_json(block_mean(w.phi_e, first));
-    sum["cover"] = mean_json(block_mean(w.cover, first));
-    sum["bed_friction_power"] = mean_json(block_mean(w.bed_friction, first));
-    sum["pair_dissipation_power"] = mean_json(block_mean(w.pair_dissipation, first));
-    sum["impact_rate"] = mean_json(block_mean(w.impacts, first));
-    sum["kinetic_energy"] = mean_json(block_mean(w.kinetic, first));
-    // the momentum budget (every feedback) and, for the momentum balance, the fluid's share at the
-    // bed
-    sum["drag_budget"] = mean_json(block_mean(w.drag_budget, first));
+    summarize_series(first);
     {
       // Theta_total: the stress the bed took (the pebbles' drag, plus the wall
       // where there is a column) in Shields units; Theta itself under stress
       // forcing in a steady state, more under velocity forcing when the bed drags
-      std::vector<double> total(w.drag_budget);
+      std::vector<double> total(w[Series::drag_budget]);
+      const bool column = p_.fluid_model->keeps_column();
       for (size_t i = 0; i < total.size(); ++i)
-        total[i] = flow_shields(p_) *
-                   (total[i] + (p_.fluid_model->keeps_column() ? w.bed_fluid_stress[i] : 0.0));
+        total[i] = flow_shields(p_) * (total[i] + (column ? w[Series::bed_fluid_stress][i] : 0.0));
       sum["shields_total"] = mean_json(block_mean(total, first));
+      sum["units"]["shields_total"] =
+          "the stress the bed took (pebbles' drag + wall) / ((rho_s - rho_w) g 2R)";
     }
     if (p_.fluid_model->keeps_column()) {
       const FluidColumn& c = s_.column;
-      sum["bed_fluid_stress"] = mean_json(block_mean(w.bed_fluid_stress, first));
       sum["fluid"] = {
           {"phi_m", c.phi_m},
           {"solves", c.solves},
@@ -339,27 +352,11 @@ class RunLoop {
           {"forcing", p_.velocity_forcing ? "velocity" : "stress"},
           {"displacement_m", c.displacement}};
     }
-    double max_overlap = 0;
-    for (double v : w.max_overlap) max_overlap = std::max(max_overlap, v);
-    sum["max_overlap_m"] = max_overlap;
     sum["steps"] = s_.step;
     sum["simulated_s"] = s_.time;
     sum["neighbor_builds"] = s_.nl.builds;
     sum["wall_s"] = res_.wall_seconds;
     sum["ns_per_particle_step"] = res_.ns_per_particle_step;
-    sum["units"] = {{"Q_s", "kg/(m s)"},
-                    {"Phi_E", "W/m^2"},
-                    {"cover", "-"},
-                    {"bed_friction_power", "W/m^2"},
-                    {"pair_dissipation_power", "W/m^2"},
-                    {"impact_rate", "1/(m^2 s)"},
-                    {"kinetic_energy", "J"},
-                    {"drag_budget", "x drag on the pebbles / (rho_w U*^2 W L)"},
-                    {"bed_fluid_stress",
-                     "the bedrock's share: fluid shear stress at z = 0, plus the roughness "
-                     "spheres' drag per area under flow.roughness_drag, / (rho_w U*^2)"},
-                    {"shields_total",
-                     "the stress the bed took (pebbles' drag + wall) / ((rho_s - rho_w) g 2R)"}};
   }
 };
 
