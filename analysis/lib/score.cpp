@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/number_text.hpp"
+#include "lib/laws.hpp"
 
 namespace analysis {
 
@@ -44,10 +45,7 @@ std::string scene_text(const json& at) {
 
 // Eq. 21 with (Theta - 0.047) replaced by (Theta - Theta_c) (Sect. 4.1)
 double mpm_rescaled(const Run& r, double theta_c) {
-  const double d = 2 * r.radius;
-  const double x = std::max(r.theta - theta_c, 0.0);
-  return 8 * r.rho_s * std::sqrt((r.rho_s - r.rho_w) / r.rho_w * r.g * d * d * d) *
-         std::pow(x, 1.5);
+  return laws::mpm(r.theta, theta_c, laws::Scene{r.rho_s, r.rho_w, r.g, r.radius});
 }
 
 }  // namespace

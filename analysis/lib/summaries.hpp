@@ -31,8 +31,9 @@ struct Run {
   long long seed = 0;   // the run's random seed (ensembles group by it)
   std::string reading;  // the model reading the run used (derived.reading), "" for older engines
   std::string engine;   // the engine's version and git describe
-  std::string
-      physics;  // the engine's physics version (hash of its physics sources), "" if not recorded
+  // the engine's physics stamp (the hash of its reference scenes' fingerprints and its keys'
+  // defaults, engine/setup/physics_stamp.hpp), "" if not recorded
+  std::string physics;
   nlohmann::json parameters;  // the run's resolved manifest (families: analyze.cpp)
   // every window series' time mean and its error, indexed as bedload::window_series()
   // (engine/core/window_series.hpp); NaN where the summary gives none

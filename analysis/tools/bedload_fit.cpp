@@ -89,6 +89,79 @@ struct RockArgs {
   }
 };
 
+// incision-table: I(Theta, sigma) on a grid by the law route, to CSV and HDF5
+void write_incision_table(const analysis::longterm::IncisionTable& t,
+                          const analysis::longterm::Options& opt, const std::string& fits_path,
+                          const std::string& readings, const std::string& engines,
+                          const std::string& csv_path, const std::string& h5_path) {
+  const std::string method =
+      "law route of bedload-fit longterm: Eq. 25 fits, linear in sigma between the fitted "
+      "sigma; I = Phi_E / eps_v (Eq. 34); error: the fits' covariance sampled (" +
+      std::to_string(opt.draws) + " draws); NaN outside the runs' range";
+  if (!csv_path.empty()) {
+    std::ostringstream c;
+    c << "# I(Theta, sigma) from " << fits_path << "; reading: " << readings
+      << "; engine: " << engines << "\n"
+      << "# " << method << "; eps_v = " << laws::eps_v(opt.rock) << " J/m^3\n"
+      << "theta,sigma,phi_e_W_per_m2,incision_m_per_yr,incision_stderr_m_per_yr\n";
+    for (size_t i = 0; i < t.theta.size(); ++i)
+      for (size_t j = 0; j < t.sigma.size(); ++j) {
+        const size_t at = i * t.sigma.size() + j;
+        char row[160];
+        std::snprintf(row, sizeof row, "%.6g,%.6g,%.6g,%.6g,%.6g\n", t.theta[i], t.sigma[j],
+                      t.phi_e[at], t.incision[at], t.incision_err[at]);
+        c << row;
+      }
+    write_atomic(csv_path, c.str());
+  }
+  if (!h5_path.empty()) {
+    const unsigned long long nt = t.theta.size(), ns = t.sigma.size();
+    bedload::write_arrays_h5(h5_path,
+                             {{"theta", {nt}, t.theta, "- (Shields number, Eq. 13)"},
+                              {"sigma", {ns}, t.sigma, "- (sediment supply, Eq. 5)"},
+                              {"phi_e", {nt, ns}, t.phi_e, "W/m^2"},
+                              {"incision", {nt, ns}, t.incision, "m/yr"},
+                              {"incision_stderr", {nt, ns}, t.incision_err, "m/yr"}},
+                             {{"source", fits_path},
+                              {"reading", readings},
+                              {"engine", engines},
+                              {"method", method},
+                              {"layout", "incision[i][j] at theta[i], sigma[j]"},
+                              {"eps_v_J_per_m3", std::to_string(laws::eps_v(opt.rock))},
+                              {"program", std::string("bedload-fit ") + BEDLOAD_VERSION + " (" +
+                                              BEDLOAD_GIT_DESCRIBE + ")"}});
+  }
+  std::cerr << "bedload-fit incision-table: " << t.theta.size() << " x " << t.sigma.size()
+            << " grid" << (csv_path.empty() ? "" : " -> " + csv_path)
+            << (h5_path.empty() ? "" : " -> " + h5_path) << "\n";
+}
+
+// longterm's answer in one line, on stderr
+void print_longterm_line(const json& j) {
+  // the answer in one line
+  auto mm = [](const json& route) { return route.value("mean_mm_per_yr", std::nan("")); };
+  // the 68 % interval of the draws (a heavy tail of the law's draws makes their standard
+  // deviation a poor summary; it is in the JSON)
+  auto bound_mm = [](const json& route, int end) {
+    return route.contains("interval_68_m_per_yr")
+               ? 1e3 * route["interval_68_m_per_yr"][end].get<double>()
+               : std::nan("");
+  };
+  char line[512];
+  std::snprintf(
+      line, sizeof line,
+      "bedload-fit longterm: mean incision %.3g mm/yr (Eq. 25 law; 68 %% of draws in %.3g-%.3g), "
+      "%.3g mm/yr (run grid; %.3g-%.3g); linear cover %.3g, exponential cover %.3g mm/yr; "
+      "%.0f %% of the time below the threshold\n",
+      mm(j["law"]), bound_mm(j["law"], 0), bound_mm(j["law"], 1), mm(j["grid"]),
+      bound_mm(j["grid"], 0), bound_mm(j["grid"], 1),
+      j["cover_models"].contains("linear") ? mm(j["cover_models"]["linear"]) : std::nan(""),
+      j["cover_models"].contains("exponential") ? mm(j["cover_models"]["exponential"])
+                                                : std::nan(""),
+      100 * j["time_below_threshold_fraction"].get<double>());
+  std::cerr << line;
+}
+
 int longterm_command(const Args& a) {
   RockArgs rock;
   namespace lt = analysis::longterm;
@@ -163,47 +236,8 @@ int longterm_command(const Args& a) {
   for (auto it = engine_counts.begin(); it != engine_counts.end(); ++it)
     engines += (engines.empty() ? "" : "; ") + it.key();
   if (a[0] == "incision-table") {
-    const lt::IncisionTable t = lt::incision_table(law, theta_grid, sigma_grid, opt);
-    const std::string method =
-        "law route of bedload-fit longterm: Eq. 25 fits, linear in sigma between the fitted "
-        "sigma; I = Phi_E / eps_v (Eq. 34); error: the fits' covariance sampled (" +
-        std::to_string(opt.draws) + " draws); NaN outside the runs' range";
-    if (!csv_path.empty()) {
-      std::ostringstream c;
-      c << "# I(Theta, sigma) from " << inputs[0] << "; reading: " << readings
-        << "; engine: " << engines << "\n"
-        << "# " << method << "; eps_v = " << laws::eps_v(opt.rock) << " J/m^3\n"
-        << "theta,sigma,phi_e_W_per_m2,incision_m_per_yr,incision_stderr_m_per_yr\n";
-      for (size_t i = 0; i < t.theta.size(); ++i)
-        for (size_t j = 0; j < t.sigma.size(); ++j) {
-          const size_t at = i * t.sigma.size() + j;
-          char row[160];
-          std::snprintf(row, sizeof row, "%.6g,%.6g,%.6g,%.6g,%.6g\n", t.theta[i], t.sigma[j],
-                        t.phi_e[at], t.incision[at], t.incision_err[at]);
-          c << row;
-        }
-      write_atomic(csv_path, c.str());
-    }
-    if (!h5_path.empty()) {
-      const unsigned long long nt = t.theta.size(), ns = t.sigma.size();
-      bedload::write_arrays_h5(h5_path,
-                               {{"theta", {nt}, t.theta, "- (Shields number, Eq. 13)"},
-                                {"sigma", {ns}, t.sigma, "- (sediment supply, Eq. 5)"},
-                                {"phi_e", {nt, ns}, t.phi_e, "W/m^2"},
-                                {"incision", {nt, ns}, t.incision, "m/yr"},
-                                {"incision_stderr", {nt, ns}, t.incision_err, "m/yr"}},
-                               {{"source", inputs[0]},
-                                {"reading", readings},
-                                {"engine", engines},
-                                {"method", method},
-                                {"layout", "incision[i][j] at theta[i], sigma[j]"},
-                                {"eps_v_J_per_m3", std::to_string(laws::eps_v(opt.rock))},
-                                {"program", std::string("bedload-fit ") + BEDLOAD_VERSION + " (" +
-                                                BEDLOAD_GIT_DESCRIBE + ")"}});
-    }
-    std::cerr << "bedload-fit incision-table: " << t.theta.size() << " x " << t.sigma.size()
-              << " grid" << (csv_path.empty() ? "" : " -> " + csv_path)
-              << (h5_path.empty() ? "" : " -> " + h5_path) << "\n";
+    write_incision_table(lt::incision_table(law, theta_grid, sigma_grid, opt), opt, inputs[0],
+                         readings, engines, csv_path, h5_path);
     return 0;
   }
   if (conditions_path.empty() == !parametric)
@@ -226,28 +260,7 @@ int longterm_command(const Args& a) {
   for (const auto& w : j["warnings"])
     std::cerr << "bedload-fit longterm: warning: " << w.get<std::string>() << "\n";
   std::cout << j.dump(2) << "\n";
-  // the answer in one line
-  auto mm = [](const json& route) { return route.value("mean_mm_per_yr", std::nan("")); };
-  // the 68 % interval of the draws (a heavy tail of the law's draws makes their standard
-  // deviation a poor summary; it is in the JSON)
-  auto bound_mm = [](const json& route, int end) {
-    return route.contains("interval_68_m_per_yr")
-               ? 1e3 * route["interval_68_m_per_yr"][end].get<double>()
-               : std::nan("");
-  };
-  char line[512];
-  std::snprintf(
-      line, sizeof line,
-      "bedload-fit longterm: mean incision %.3g mm/yr (Eq. 25 law; 68 %% of draws in %.3g-%.3g), "
-      "%.3g mm/yr (run grid; %.3g-%.3g); linear cover %.3g, exponential cover %.3g mm/yr; "
-      "%.0f %% of the time below the threshold\n",
-      mm(j["law"]), bound_mm(j["law"], 0), bound_mm(j["law"], 1), mm(j["grid"]),
-      bound_mm(j["grid"], 0), bound_mm(j["grid"], 1),
-      j["cover_models"].contains("linear") ? mm(j["cover_models"]["linear"]) : std::nan(""),
-      j["cover_models"].contains("exponential") ? mm(j["cover_models"]["exponential"])
-                                                : std::nan(""),
-      100 * j["time_below_threshold_fraction"].get<double>());
-  std::cerr << line;
+  print_longterm_line(j);
   return 0;
 }
 
