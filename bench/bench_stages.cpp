@@ -6,7 +6,7 @@
 #include <map>
 #include <memory>
 
-#include "bench_scene.hpp"
+#include "run/bench_scene.hpp"
 #include "physics/body_forces.hpp"
 #include "physics/contacts.hpp"
 #include "physics/fluid_models/fluid_model.hpp"

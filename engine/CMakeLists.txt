@@ -18,7 +18,7 @@ set(BEDLOAD_ENGINE_SOURCES
   core/params.cpp core/fluid.cpp
   ${BEDLOAD_STEP_SOURCES}
   setup/manifest.cpp setup/scene.cpp setup/study.cpp setup/physics_stamp.cpp
-  run/run.cpp run/observables.cpp run/checkpoint.cpp run/reference_scenes.cpp
+  run/run.cpp run/observables.cpp run/checkpoint.cpp run/reference_scenes.cpp run/bench_scene.cpp
   io/output_h5.cpp io/output_xdmf.cpp io/input_h5.cpp io/series_text.cpp)
 add_library(bedload_engine STATIC ${BEDLOAD_ENGINE_SOURCES})
 target_include_directories(bedload_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
@@ -29,7 +29,7 @@ target_compile_definitions(bedload_engine PUBLIC ${HDF5_DEFINITIONS})
 add_dependencies(bedload_engine bedload_version)
 
 add_executable(bedload cli/main.cpp cli/kernel_dispatch.cpp)
-target_link_libraries(bedload PRIVATE bedload_bench_scene bedload_engine)
+target_link_libraries(bedload PRIVATE bedload_engine)
 add_dependencies(bedload bedload_version)
 
 # The time step for each instruction set (objects, PIC): linked into the kernels
@@ -56,7 +56,7 @@ if(BEDLOAD_KERNELS)
     add_library(bedload_kernel_${kernel} MODULE $<TARGET_OBJECTS:bedload_step_${kernel}> cli/main.cpp)
     target_compile_definitions(bedload_kernel_${kernel} PRIVATE BEDLOAD_KERNEL_LIBRARY)
     target_compile_options(bedload_kernel_${kernel} PRIVATE -march=${arch})
-    target_link_libraries(bedload_kernel_${kernel} PRIVATE bedload_bench_scene bedload_engine)
+    target_link_libraries(bedload_kernel_${kernel} PRIVATE bedload_engine)
     add_dependencies(bedload bedload_kernel_${kernel})
   endforeach()
   target_compile_definitions(bedload PRIVATE BEDLOAD_KERNELS)

@@ -42,11 +42,6 @@ bedload_physics_test(test_flow_physics test_flow_physics.cpp)
 bedload_physics_test(test_friction_periodic test_friction_periodic.cpp)
 bedload_physics_test(test_scene_run test_scene_run.cpp)
 bedload_physics_test(test_neighbors test_neighbors.cpp)
-target_link_libraries(test_neighbors_objects PUBLIC bedload_bench_scene)  # pair_counts
-target_link_libraries(test_neighbors PRIVATE bedload_bench_scene)
-if(TARGET test_neighbors_avx512)
-  target_link_libraries(test_neighbors_avx512 PRIVATE bedload_bench_scene)
-endif()
 bedload_test(test_simd unit test_simd.cpp)
 # the same for the AVX-512 kernel's helpers (the portable build above skips them), where this CPU has
 # AVX-512 (the sanitizer build too)

@@ -4,7 +4,7 @@
 
 #include <cstring>
 
-#include "bench_scene.hpp"
+#include "run/bench_scene.hpp"
 #include "scene_builder.hpp"
 #include "setup/scene.hpp"
 

@@ -221,11 +221,15 @@ TEST(FirstScreen, EachFindingTakesTheWordItsItemsGive) {
       {{"in band", "in band", "in band"}, "reproduces"},
       {{"in band", "out"}, "partly (1 of 2 in band)"},
       {{"in band", "undetermined"}, "partly (1 of 2 in band)"},
-      {{"in band", "invalid", "missing"}, "partly (1 of 3 in band)"},
+      {{"in band", "invalid", "missing"},
+       "partly (1 of 3 in band; 1 fit outside the law's domain)"},
+      {{"in band", "invalid", "invalid"},
+       "partly (1 of 3 in band; 2 fits outside the law's domain)"},
       {{"out"}, "does not reproduce"},
-      {{"out", "undetermined", "invalid"}, "does not reproduce"},
+      {{"out", "undetermined", "invalid"}, "does not reproduce (1 fit outside the law's domain)"},
       {{"undetermined"}, "not decided (no item scored either way)"},
-      {{"invalid", "missing"}, "not decided (no item scored either way)"},
+      {{"invalid", "missing"},
+       "not decided (no item scored either way; 1 fit outside the law's domain)"},
       {{}, "not decided (no item scored either way)"},
   };
   for (const auto& c : cases) {
@@ -296,9 +300,10 @@ TEST(Verdict, ABandNamesItsFitByKeyAndValueExactly) {
   const auto rows = analysis::check_bands({{"items", {item}}}, {{"s", fits}});
   EXPECT_EQ(rows[0].verdict, "pass");
   EXPECT_DOUBLE_EQ(rows[0].value, 2.0) << "sigma = 1 took the fit at sigma 1.25";
-  // a key the subsets do not have, or a value none has: missing; a name that fits two: an error
+  // a value no fit has: missing (not fitted there); a key none has, or a name two fit: an error
   item["fit"]["where"] = {{"theta", 0.083}};
-  EXPECT_EQ(analysis::check_bands({{"items", {item}}}, {{"s", fits}})[0].verdict, "missing");
+  EXPECT_THROW(analysis::check_bands({{"items", {item}}}, {{"s", fits}}), std::invalid_argument)
+      << "a key no fit of the law has is a band that names its fit wrongly";
   item["fit"]["where"] = {{"sigma", 1.5}};
   EXPECT_EQ(analysis::check_bands({{"items", {item}}}, {{"s", fits}})[0].verdict, "missing");
   item["fit"]["where"] = {{"chi", 0.36}};

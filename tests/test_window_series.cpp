@@ -2,7 +2,10 @@
 // new summary observable takes at most four files: its Series value and entry in
 // core/window_series.hpp (its names in the HDF5 file, the series text and the summary, its unit,
 // its aggregation, its time mean), its value in run/observables.cpp, its test, and that test's
-// line in tests/CMakeLists.txt where the test is a new file. Nothing else names it: the
+// line in tests/CMakeLists.txt where the test is a new file, for a value read off what the window
+// already holds (its accumulators, its samples, the state at its end); a value summed over the
+// window in a new accumulator also needs that field (core/state.hpp or the Recorder) and the
+// checkpoint's list of fields. Nothing else names it: the
 // checkpoints, the HDF5 writer, the series text, the run summary and the summaries reader go
 // through the table.
 //

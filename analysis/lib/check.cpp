@@ -80,6 +80,20 @@ bool lookup(const json& item, const json& fits, double& v, double& e, std::strin
                                 "': " + std::to_string(matches) + " fits of " + law + " match " +
                                 where.dump() + "; name the fit by more of its subset's keys");
   if (!found) {
+    // a law fitted with these keys but never at these values: missing (not attempted there);
+    // keys no fit of the law has: a band that names its fit wrongly, an error
+    bool keys_known = false, law_known = false;
+    for (const auto& r : fits.at("fits")) {
+      if (r["law"] != law) continue;
+      law_known = true;
+      const json keys = subset_keys(r["subset"].get<std::string>());
+      bool all = true;
+      for (auto it = where.begin(); it != where.end(); ++it) all = all && keys.contains(it.key());
+      keys_known = keys_known || all;
+    }
+    if (law_known && !keys_known)
+      throw std::invalid_argument("band item '" + item.at("id").get<std::string>() +
+                                  "': no fit of " + law + " has the keys of " + where.dump());
     why = "no fit " + law + (where.empty() ? "" : " where " + where.dump());
     return false;
   }

@@ -39,13 +39,20 @@ ScreenItem screen_item(const ScoreRow& r) {
 }
 
 std::string finding_word(const std::vector<ScreenItem>& items) {
-  int in = 0, out = 0;
-  for (const auto& i : items) in += i.verdict == "in band", out += i.verdict == "out";
+  int in = 0, out = 0, invalid = 0;
+  for (const auto& i : items)
+    in += i.verdict == "in band", out += i.verdict == "out", invalid += i.verdict == "invalid";
   const int n = static_cast<int>(items.size());
+  // fits outside their law's domain (the law's shape is not in these runs, or its result is
+  // not determined) are named: they are neither a pass nor a fail
+  const std::string outside = invalid ? "; " + std::to_string(invalid) + " fit" +
+                                            (invalid > 1 ? "s" : "") + " outside the law's domain"
+                                      : "";
   if (n > 0 && in == n) return "reproduces";
-  if (in == 0 && out == 0) return "not decided (no item scored either way)";
-  if (in == 0) return "does not reproduce";
-  return "partly (" + std::to_string(in) + " of " + std::to_string(n) + " in band)";
+  if (in == 0 && out == 0) return "not decided (no item scored either way" + outside + ")";
+  if (in == 0)
+    return "does not reproduce" + (outside.empty() ? "" : " (" + outside.substr(2) + ")");
+  return "partly (" + std::to_string(in) + " of " + std::to_string(n) + " in band" + outside + ")";
 }
 
 std::string off_by(const ScreenItem& item) {

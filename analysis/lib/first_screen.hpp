@@ -34,7 +34,8 @@ ScreenItem screen_item(const ScoreRow& r);
 
 // "reproduces" only when every item is in band; "does not reproduce" when none is and at least
 // one is out; "partly (k of n in band)" otherwise when any is in band or out; "not decided"
-// when no item could be scored either way.
+// when no item could be scored either way. Fits outside their law's domain are counted in the
+// word ("; 6 fits outside the law's domain").
 std::string finding_word(const std::vector<ScreenItem>& items);
 
 // How far an item is off: ours over the paper's value ("" for an item in band or without a

@@ -109,9 +109,6 @@ const Law* find_law(const std::string& name);
 // Adds a law to the table (a study's own law, or a toy law in the tests); its name must be new.
 void register_law(Law law);
 
-// The problems of a converged fit's JSON: the shared error rule, then its law's own rule.
-std::vector<std::string> law_domain_problems(const nlohmann::json& fit, double moving_theta);
-
 // The fit of `law` on the input, recorded as the fits document records it: its JSON (with its
 // derived values and its domain marked) and, when it converged, the result.
 struct Attempt {

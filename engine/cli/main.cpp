@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "bench_scene.hpp"
+#include "run/bench_scene.hpp"
 #include "cli/kernel_dispatch.hpp"
 #include "core/atomic_file.hpp"
 #include "core/isa.hpp"

@@ -1,5 +1,5 @@
 // make bench: settle a scene, time it, export it (see bench_scene.hpp).
-#include "bench_scene.hpp"
+#include "run/bench_scene.hpp"
 
 #include <algorithm>
 #include <chrono>
