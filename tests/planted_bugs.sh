@@ -9,6 +9,8 @@
 set -euo pipefail
 src=$(cd "${1:?usage: planted_bugs.sh SOURCE_DIR [OUT.md]}" && pwd)
 out=${2:-}
+# the table's path as given from where the script was started (it works in a scratch copy)
+[ -z "$out" ] || out=$(cd "$(dirname "$out")" && pwd)/$(basename "$out")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 git -C "$src" ls-files -z | (cd "$src" && xargs -0 cp --parents -t "$work")
