@@ -59,11 +59,13 @@ def long_functions(path, limit):
                                                  before)
             name = ''
             if is_fn:
-                m = re.findall(r'([A-Za-z_][\w:~<>]*)\s*\(', before)
+                # the signature: what follows the last statement or block before the brace
+                sig = re.split(r'[;{}]', before)[-1]
+                m = re.findall(r'([A-Za-z_][\w:~]*)\s*\(', sig)
                 name = m[-1] if m else '?'
                 # a constructor's initialiser list: the name is the one before the ':'
-                head = before[:before.rfind(')')]
-                m2 = re.search(r'([A-Za-z_][\w:~]*)\s*\([^()]*\)\s*:[^:]', before)
+                head = sig[:sig.rfind(')')]
+                m2 = re.search(r'([A-Za-z_][\w:~]*)\s*\([^()]*\)\s*:[^:]', sig)
                 if m2 and ':' in head:
                     name = m2.group(1)
             stack.append(('fn' if is_fn else 'block', line, name))

@@ -99,53 +99,60 @@ double eq23_sigma0(const LawInput& in) {
   return r ? value_of(*r, "sigma0", nullptr, nullptr) : std::nan("");
 }
 
-std::vector<Law> built_in_laws() {
-  std::vector<Law> t;
-  auto add = [&](LawId id, const char* name, Stage stage, Input input, const char* curve) -> Law& {
-    Law l;
-    l.id = id;
-    l.name = name;
-    l.stage = stage;
-    l.input = input;
-    l.curve = curve;
-    t.push_back(l);
-    return t.back();
-  };
+// a law's entry with its identity, appended to the table
+Law& add(std::vector<Law>& t, LawId id, const char* name, Stage stage, Input input,
+         const char* curve) {
+  Law l;
+  l.id = id;
+  l.name = name;
+  l.stage = stage;
+  l.input = input;
+  l.curve = curve;
+  t.push_back(l);
+  return t.back();
+}
+
+// the threshold, then the laws in Theta - Theta_c per sigma and m across sigma
+void add_laws_in_theta(std::vector<Law>& t) {
   {
-    Law& l = add(LawId::threshold, "threshold_power_law", Stage::threshold_per_sigma,
+    Law& l = add(t, LawId::threshold, "threshold_power_law", Stage::threshold_per_sigma,
                  Input::onset_flux, "Q_s = a (Theta - Theta_c)^n");
     l.fit = threshold_fit;
     l.domain = threshold_rule;
   }
   {
-    Law& l = add(LawId::threshold_n_held, "threshold_power_law_n_1.5", Stage::threshold_per_sigma,
-                 Input::onset_flux, "Q_s = a (Theta - Theta_c)^1.5");
+    Law& l = add(t, LawId::threshold_n_held, "threshold_power_law_n_1.5",
+                 Stage::threshold_per_sigma, Input::onset_flux, "Q_s = a (Theta - Theta_c)^1.5");
     l.held = {{"n", 1.5}};  // Eq. 21's and Fig. 8's exponent
     l.fit = threshold_fit;
     l.domain = threshold_rule;
   }
   {
-    Law& l = add(LawId::eq22, "eq22_power_law", Stage::per_sigma, Input::excess_flux,
+    Law& l = add(t, LawId::eq22, "eq22_power_law", Stage::per_sigma, Input::excess_flux,
                  "Q_s = f (Theta - Theta_c)^n");
     l.fit = power_law_fit;
     l.domain = exponent_rule;
     l.feeds = {"eq22_n_of_sigma", "curves_eq22"};
   }
   {
-    Law& l = add(LawId::eq25, "eq25_power_law", Stage::per_sigma, Input::excess_energy,
+    Law& l = add(t, LawId::eq25, "eq25_power_law", Stage::per_sigma, Input::excess_energy,
                  "Phi_E = Phi_1 (Theta - Theta_c)^m");
     l.fit = power_law_fit;
     l.domain = exponent_rule;
     l.feeds = {"eq25_m_of_sigma", "curves_eq25"};
   }
   {
-    Law& l = add(LawId::eq25_m, "eq25_m_linear_in_sigma", Stage::across_sigma, Input::m_of_sigma,
+    Law& l = add(t, LawId::eq25_m, "eq25_m_linear_in_sigma", Stage::across_sigma, Input::m_of_sigma,
                  "m = intercept + slope sigma");
     l.fit = affine_fit;
     l.domain = no_rule_beyond_the_errors;
   }
+}
+
+// the laws in sigma per Theta
+void add_laws_in_sigma(std::vector<Law>& t) {
   {
-    Law& l = add(LawId::eq23, "eq23_cover_saturation", Stage::per_theta, Input::sigma_flux,
+    Law& l = add(t, LawId::eq23, "eq23_cover_saturation", Stage::per_theta, Input::sigma_flux,
                  "Q_s = Q_t (1 - exp(-sigma / sigma0))");
     l.fit = [](const Law& l, const laws::Points& p, const LawInput& in) {
       return laws::fit_cover_saturation(p, l.name, in.subset);
@@ -154,7 +161,7 @@ std::vector<Law> built_in_laws() {
     l.feeds = {"eq24_sigma0", "curves_eq23"};
   }
   {
-    Law& l = add(LawId::eq27, "eq27_tool_cover", Stage::per_theta, Input::sigma_energy,
+    Law& l = add(t, LawId::eq27, "eq27_tool_cover", Stage::per_theta, Input::sigma_energy,
                  "Phi_E = Psi sigma^p exp(-sigma / gamma)");
     l.fit = tool_cover_fit;
     l.domain = tool_cover_rule;
@@ -162,7 +169,7 @@ std::vector<Law> built_in_laws() {
     l.feeds = {"table2", "curves_eq27", "eq27_by_family"};
   }
   {
-    Law& l = add(LawId::eq27_p_held, "eq27_tool_cover_p_fixed", Stage::per_theta,
+    Law& l = add(t, LawId::eq27_p_held, "eq27_tool_cover_p_fixed", Stage::per_theta,
                  Input::sigma_energy, "Phi_E = Psi sigma exp(-sigma / gamma)");
     l.held = {{"p", 1.0}};
     l.fit = tool_cover_fit;
@@ -170,7 +177,7 @@ std::vector<Law> built_in_laws() {
     l.feeds = {"table2", "curves_eq27"};
   }
   {
-    Law& l = add(LawId::eq33, "eq33_cover_tail", Stage::per_theta, Input::cover_function,
+    Law& l = add(t, LawId::eq33, "eq33_cover_tail", Stage::per_theta, Input::cover_function,
                  "F = A exp(-phi' sigma / (3 sigma0)), sigma above the tail's bound");
     l.applies = [](const LawInput& in) {
       return in.excess_known && std::isfinite(eq23_sigma0(in));
@@ -181,32 +188,43 @@ std::vector<Law> built_in_laws() {
     l.domain = no_rule_beyond_the_errors;
     l.feeds = {"table3", "curves_eq33", "fig14_cover_models"};
   }
+}
+
+// the laws across Theta, of what the laws in sigma found
+void add_laws_across_theta(std::vector<Law>& t) {
   {
-    Law& l = add(LawId::eq24, "eq24_sigma0_affine", Stage::across_theta, Input::sigma0_of_excess,
+    Law& l = add(t, LawId::eq24, "eq24_sigma0_affine", Stage::across_theta, Input::sigma0_of_excess,
                  "sigma0 = intercept + slope (Theta - Theta_c)");
     l.fit = affine_fit;
     l.domain = no_rule_beyond_the_errors;
   }
   {
-    Law& l = add(LawId::fig8, "fig8_qt_power_law", Stage::across_theta, Input::q_t_of_excess,
+    Law& l = add(t, LawId::fig8, "fig8_qt_power_law", Stage::across_theta, Input::q_t_of_excess,
                  "Q_t = a (Theta - Theta_c)^n");
     l.fit = power_law_fit;
     l.domain = exponent_rule;
   }
   {
-    Law& l = add(LawId::fig8_beta_held, "fig8_qt_power_law_beta_1.5", Stage::across_theta,
+    Law& l = add(t, LawId::fig8_beta_held, "fig8_qt_power_law_beta_1.5", Stage::across_theta,
                  Input::q_t_of_excess, "Q_t = a (Theta - Theta_c)^1.5");
     l.held = {{"n", 1.5}};
     l.fit = power_law_fit;
     l.domain = no_rule_beyond_the_errors;  // the exponent is held
   }
   {
-    Law& l = add(LawId::fig11, "fig11_max_phi_e_affine", Stage::across_theta,
+    Law& l = add(t, LawId::fig11, "fig11_max_phi_e_affine", Stage::across_theta,
                  Input::max_energy_of_excess, "max Phi_E = intercept + slope (Theta - Theta_c)");
     l.fit = affine_fit;
     l.domain = no_rule_beyond_the_errors;
     l.feeds = {"fig11_max_phie", "curves_fig11"};
   }
+}
+
+std::vector<Law> built_in_laws() {
+  std::vector<Law> t;
+  add_laws_in_theta(t);
+  add_laws_in_sigma(t);
+  add_laws_across_theta(t);
   return t;
 }
 
