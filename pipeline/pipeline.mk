@@ -258,6 +258,9 @@ clean-out:
 # as recorded (guards the analysis code and the fits, apart from the engine).
 RECORD_DIR := reference_data/summaries
 RECORD_STUDIES := theta_sweep sigma_sweep roughness_chi roughness_hb
+# studies recorded apart (not by make all): a re-record keeps them as they are, and the physics
+# test (Fits.RecordedSummariesCarryTheEnginesPhysics) says when they are of another engine
+RECORD_KEPT := matched_stage mask_test
 # (no prerequisites: it records what the last make all left in OUT, and must
 # not re-expand the studies at another fidelity)
 record-summaries:
@@ -271,6 +274,7 @@ record-summaries:
 	done; \
 	cp $(OUT)/paper/fits.json $$new/paper_fits.json; cp $(OUT)/roughness/fits.json $$new/roughness_fits.json; \
 	$(call record_report_inputs,$(OUT),$$new); \
+	for s in $(RECORD_KEPT); do [ ! -d $(RECORD_DIR)/$$s ] || cp -r $(RECORD_DIR)/$$s $$new/; done; \
 	rm -rf $(RECORD_DIR).old; [ ! -d $(RECORD_DIR) ] || mv $(RECORD_DIR) $(RECORD_DIR).old; \
 	mv $$new $(RECORD_DIR); rm -rf $(RECORD_DIR).old
 	+$(MAKE) --no-print-directory record-fit-outputs
