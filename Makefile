@@ -31,7 +31,7 @@ BASELINE := $(BUILD)/analysis/bedload-baseline
 
 # Debian 12 packages the build, the tests and the pipeline need
 PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev hdf5-tools nlohmann-json3-dev \
-            libgsl-dev gnuplot-nox libgtest-dev
+            libgsl-dev gnuplot-nox libgtest-dev python3
 BENCH_PACKAGES := libbenchmark-dev
 # the sanitizer and fuzzing build of make test: clang with its ASan/UBSan and libFuzzer runtimes
 SANITIZE_PACKAGES := clang libclang-rt-14-dev
