@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "cli_scratch.hpp"
 #include "core/isa.hpp"
 
 namespace fs = std::filesystem;
@@ -28,50 +29,18 @@ namespace {
 
 const std::string kExe = BEDLOAD_EXE;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using bedload::test::exit_code;
+using bedload::test::slurp;
 
-struct Scratch {
-  fs::path dir;
-  explicit Scratch(const std::string& name) {
-    dir = fs::temp_directory_path() /
-          ("bedload-reliability-" + name + "-" + std::to_string(getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Scratch() { fs::remove_all(dir); }
-  std::string operator/(const std::string& f) const { return (dir / f).string(); }
+// a scratch directory of this file's tests
+struct Scratch : bedload::test::Scratch {
+  explicit Scratch(const std::string& name) : bedload::test::Scratch("reliability", name) {}
 };
 
-// Runs bedload with args; kill_after_ms >= 0 sends sig after that long.
-// Returns the wait status.
+// Runs bedload with args; kill_after_ms >= 0 sends sig after that long. Returns the wait status.
 int run_cli(const std::vector<std::string>& args, int kill_after_ms = -1, int sig = SIGKILL,
             const std::vector<std::string>& env = {}) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    for (const auto& e : env) putenv(const_cast<char*>(e.c_str()));
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(kExe.c_str()));
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(kExe.c_str(), argv.data());
-    _exit(127);
-  }
-  if (kill_after_ms >= 0) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(kill_after_ms));
-    kill(pid, sig);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return status;
-}
-
-int exit_code(int status) {
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return bedload::test::run_program(kExe, args, kill_after_ms, sig, env);
 }
 
 // The file's bytes with the wall-clock datasets (/provenance/timing/*) zeroed.
