@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "cli_scratch.hpp"
+#include "h5_read.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -76,6 +77,8 @@ json manifest() {
               {"seed", kSeed}};
 }
 
+using bedload::test::dims_of;
+using bedload::test::exists;
 using bedload::test::exit_code;
 using bedload::test::slurp;
 
@@ -111,28 +114,6 @@ struct H5File {
   }
   operator hid_t() const { return id; }
 };
-
-bool exists(hid_t f, const std::string& path) {
-  // every parent must exist before H5Lexists may look at a child
-  for (size_t at = path.find('/', 1);; at = path.find('/', at + 1)) {
-    const std::string part = path.substr(0, at);
-    if (H5Lexists(f, part.c_str(), H5P_DEFAULT) <= 0) return false;
-    if (at == std::string::npos) return true;
-  }
-}
-
-std::vector<hsize_t> dims_of(hid_t f, const std::string& path) {
-  std::vector<hsize_t> d;
-  if (!exists(f, path)) return d;
-  const hid_t set = H5Dopen2(f, path.c_str(), H5P_DEFAULT);
-  if (set < 0) return d;
-  const hid_t sp = H5Dget_space(set);
-  d.resize(H5Sget_simple_extent_ndims(sp));
-  H5Sget_simple_extent_dims(sp, d.data(), nullptr);
-  H5Sclose(sp);
-  H5Dclose(set);
-  return d;
-}
 
 size_t count_of(const std::vector<hsize_t>& d) {
   size_t n = 1;

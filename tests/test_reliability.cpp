@@ -21,6 +21,7 @@
 
 #include "cli_scratch.hpp"
 #include "core/isa.hpp"
+#include "h5_read.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -348,19 +349,6 @@ TEST(BadEnvironment, TruncatedAndForeignFilesAreNamedNotRead) {
 }
 
 namespace {
-std::vector<hsize_t> h5_dims(hid_t f, const std::string& path) {
-  std::vector<hsize_t> d;
-  if (H5Lexists(f, path.c_str(), H5P_DEFAULT) <= 0)
-    return d;  // (parents checked by the caller's path)
-  const hid_t set = H5Dopen2(f, path.c_str(), H5P_DEFAULT);
-  if (set < 0) return d;
-  const hid_t sp = H5Dget_space(set);
-  d.resize(H5Sget_simple_extent_ndims(sp));
-  H5Sget_simple_extent_dims(sp, d.data(), nullptr);
-  H5Sclose(sp);
-  H5Dclose(set);
-  return d;
-}
 std::vector<hsize_t> numbers(const std::string& s) {
   std::vector<hsize_t> v;
   std::istringstream in(s);
@@ -389,7 +377,7 @@ TEST(Output, XdmfPointsOnlyAtDatasetsThatExistWithTheShapesItStates) {
        ++it, ++items) {
     const std::string file = (*it)[2], path = (*it)[3];
     EXPECT_EQ(file, "a.h5") << "points at another file";
-    EXPECT_EQ(h5_dims(f, path), numbers((*it)[1]))
+    EXPECT_EQ(bedload::test::dims_of(f, path), numbers((*it)[1]))
         << path << ": missing, or not of the stated shape";
   }
   // every hyperslab selects inside its dataset: start + count <= dims
@@ -405,7 +393,7 @@ TEST(Output, XdmfPointsOnlyAtDatasetsThatExistWithTheShapesItStates) {
       EXPECT_LE(sel[d] + sel[3 + d] * (sel[6 + d] - 1), dims[d] - 1) << "dimension " << d;
   }
   // one grid per snapshot, at the snapshot's time
-  std::vector<hsize_t> frames = h5_dims(f, "/particles/pebbles/position/time");
+  std::vector<hsize_t> frames = bedload::test::dims_of(f, "/particles/pebbles/position/time");
   ASSERT_EQ(frames.size(), 1u);
   std::vector<double> t(frames[0]);
   const hid_t ts = H5Dopen2(f, "/particles/pebbles/position/time", H5P_DEFAULT);

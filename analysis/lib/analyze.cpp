@@ -40,16 +40,6 @@ struct DatTable {
   }
 };
 
-// Value of a parameter by name.
-double par(const fit::Result& r, const std::string& name, double* err = nullptr) {
-  for (size_t i = 0; i < r.names.size(); ++i)
-    if (r.names[i] == name) {
-      if (err) *err = r.stderr_[i];
-      return r.value[i];
-    }
-  throw std::logic_error("no parameter " + name);
-}
-
 // A family: the runs that share every parameter but Theta, sigma and the seed.
 // The roughness (chi, h_b) always names it; any other parameter that differs
 // among the runs (e.g. contact.restitution in a restitution study) joins its
@@ -338,7 +328,7 @@ class Chain {
         fit_stage(Stage::threshold_per_sigma, {{Input::onset_flux, p}}, sub, true, onset);
     const auto r = fits.find(LawId::threshold);
     if (r == fits.end()) return false;
-    theta_c = par(r->second, "theta_c", &err);
+    theta_c = parameter(r->second, "theta_c", &err);
     e["theta_c"] = theta_c;
     e["theta_c_err"] = err;
     return true;
@@ -450,7 +440,7 @@ class Chain {
   // Eq. 22 at one sigma, Q_s = f (Theta - Theta_c)^n: its tables
   void transport_law(const fit::Result& r, double s, double xmax) {
     double la_e, n_e;
-    const double la = par(r, "ln_a", &la_e), n = par(r, "n", &n_e);
+    const double la = parameter(r, "ln_a", &la_e), n = parameter(r, "n", &n_e);
     tables_.n_of_sigma.row({s, std::exp(la), std::exp(la) * la_e, n, n_e});
     if (xmax > 0)
       for (double x : log_grid(1e-3, xmax, 40))
@@ -460,7 +450,7 @@ class Chain {
   // Eq. 25 at one sigma, Phi_E = Phi_1 (Theta - Theta_c)^m: its tables; m joins m(sigma)
   void energy_law(const fit::Result& r, double s, double xmax, laws::Points& m_of_sigma) {
     double la_e, m_e;
-    const double la = par(r, "ln_a", &la_e), m = par(r, "n", &m_e);
+    const double la = parameter(r, "ln_a", &la_e), m = parameter(r, "n", &m_e);
     tables_.m_of_sigma.row({s, std::exp(la), std::exp(la) * la_e, m, m_e});
     m_of_sigma.x.push_back(s);
     m_of_sigma.y.push_back(m);
@@ -539,8 +529,8 @@ class Chain {
   // Eq. 23 at one Theta: its tables and the values across Theta; returns sigma0
   double cover_saturation(const fit::Result& r, double ex, double smax, AcrossTheta& across) {
     double s0e, qte;
-    const double sigma0 = par(r, "sigma0", &s0e);
-    const double qt = par(r, "Q_t", &qte);
+    const double sigma0 = parameter(r, "sigma0", &s0e);
+    const double qt = parameter(r, "Q_t", &qte);
     across.sigma0.x.push_back(ex);
     across.sigma0.y.push_back(sigma0);
     across.sigma0.err.push_back(s0e);
@@ -557,8 +547,8 @@ class Chain {
   void tool_cover(const Family& fam, const fit::Result& tool, const fit::Result* tool1, double th,
                   double ex, double smax) {
     double pe, ge, psie;
-    const double p = par(tool, "p", &pe), g = par(tool, "gamma", &ge),
-                 psi = par(tool, "Psi", &psie);
+    const double p = parameter(tool, "p", &pe), g = parameter(tool, "gamma", &ge),
+                 psi = parameter(tool, "Psi", &psie);
     const ValueWithError sigma_m = law(LawId::eq27).derived.at(0).of(tool);
     for (int i = 1; i <= 80; ++i) {
       const double x = smax * i / 80.0;
@@ -579,7 +569,7 @@ class Chain {
   void cover_tail(const std::string& tag, const fit::Result& r, double th, double ex, double smax,
                   double sigma0) {
     double lae, ppe;
-    const double la = par(r, "ln_A", &lae), pp = par(r, "phi_prime", &ppe);
+    const double la = parameter(r, "ln_A", &lae), pp = parameter(r, "phi_prime", &ppe);
     tables_.table3.row({th, ex, std::exp(la), std::exp(la) * lae, pp, ppe, sigma0});
     for (int i = 0; i <= 40; ++i) {
       const double x = opt_.tail_sigma_min + (smax - opt_.tail_sigma_min) * i / 40.0;
@@ -612,7 +602,7 @@ class Chain {
     const fit::Result* r = &fit11;
     // zero crossing: Theta_i = Theta_c - intercept / slope, error by propagation
     double be, ae;
-    const double b = par(*r, "intercept", &be), s = par(*r, "slope", &ae);
+    const double b = parameter(*r, "intercept", &be), s = parameter(*r, "slope", &ae);
     const double x0 = -b / s;
     const double var = (be * be) / (s * s) + (b * b) * (ae * ae) / std::pow(s, 4) -
                        2 * b / std::pow(s, 3) * r->covariance[0][1];

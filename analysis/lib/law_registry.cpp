@@ -14,17 +14,6 @@ using nlohmann::json;
 
 namespace {
 
-// the parameter `name` of a fit's result, with its error and its index
-double value_of(const fit::Result& r, const std::string& name, double* err, size_t* index) {
-  for (size_t i = 0; i < r.names.size(); ++i)
-    if (r.names[i] == name) {
-      if (err) *err = r.stderr_[i];
-      if (index) *index = i;
-      return r.value[i];
-    }
-  throw std::logic_error(r.law + ": no parameter " + name);
-}
-
 // the rule shared by the transport laws in Theta: an exponent within kExponentMin..Max
 void exponent_rule(const json& fit, double, std::vector<std::string>& out) {
   require_range(out, fit["parameters"], "n", kExponentMin, kExponentMax,
@@ -59,7 +48,7 @@ void tool_cover_rule(const json& fit, double, std::vector<std::string>& out) {
 ValueWithError peak_supply(const fit::Result& r) {
   double pe, ge;
   size_t ip, ig;
-  const double p = value_of(r, "p", &pe, &ip), g = value_of(r, "gamma", &ge, &ig);
+  const double p = parameter(r, "p", &pe, &ip), g = parameter(r, "gamma", &ge, &ig);
   const double var = g * g * pe * pe + p * p * ge * ge + 2 * p * g * r.covariance[ip][ig];
   return {p * g, std::sqrt(std::max(0.0, var))};
 }
@@ -96,7 +85,7 @@ fit::Result tool_cover_fit(const Law& l, const laws::Points& p, const LawInput& 
 // Eq. 33 takes its Theta's sigma0 from Eq. 23 (Sect. 3.4)
 double eq23_sigma0(const LawInput& in) {
   const fit::Result* r = in.earlier(LawId::eq23);
-  return r ? value_of(*r, "sigma0", nullptr, nullptr) : std::nan("");
+  return r ? parameter(*r, "sigma0", nullptr, nullptr) : std::nan("");
 }
 
 // a law's entry with its identity, appended to the table
@@ -236,6 +225,16 @@ std::vector<Law>& table() {
 }  // namespace
 
 const std::vector<Law>& law_table() { return table(); }
+
+double parameter(const fit::Result& r, const std::string& name, double* err, size_t* index) {
+  for (size_t i = 0; i < r.names.size(); ++i)
+    if (r.names[i] == name) {
+      if (err) *err = r.stderr_[i];
+      if (index) *index = i;
+      return r.value[i];
+    }
+  throw std::logic_error(r.law + ": no parameter " + name);
+}
 
 const Law& law(LawId id) {
   for (const Law& l : table())

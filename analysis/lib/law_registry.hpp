@@ -100,6 +100,11 @@ struct Law {
   std::vector<std::string> feeds;  // the figure tables (tables/NAME.dat) its results go to
 };
 
+// The parameter `name` of a fit's result, with its error and its index (either may be null);
+// throws std::logic_error when the fit has no such parameter.
+double parameter(const fit::Result& r, const std::string& name, double* err = nullptr,
+                 size_t* index = nullptr);
+
 // Every law, built-in first, in the order the chain fits them within a stage.
 const std::vector<Law>& law_table();
 const Law& law(LawId id);
