@@ -18,6 +18,7 @@ set(BEDLOAD_ENGINE_SOURCES
   core/params.cpp core/fluid.cpp
   ${BEDLOAD_STEP_SOURCES}
   setup/manifest.cpp setup/scene.cpp setup/study.cpp setup/physics_stamp.cpp
+  setup/error_budget.cpp
   run/run.cpp run/observables.cpp run/checkpoint.cpp run/reference_scenes.cpp run/bench_scene.cpp
   io/output_h5.cpp io/output_xdmf.cpp io/input_h5.cpp io/series_text.cpp)
 add_library(bedload_engine STATIC ${BEDLOAD_ENGINE_SOURCES})

@@ -1,19 +1,24 @@
-# Speed against error: wall time of a 12 s run against the relative deviation
-# of Phi_E (the most sensitive observable) from the reference, per knob; error
-# bars are one combined statistical standard error (the band to beat).
+# Speed against error: the time step's bias under the default model (make speed-error), on
+# paired seeds against dt = 1e-6 s, in four panels (Q_s, Phi_E, the impact rate and the energy
+# per impact); error bars are the pairs' standard error. The right-most point of each line is
+# k/10 with e held at dt = 3.16e-5 s.
 load "figures/common.gp"
+w = 1100; h = 820
 name = "speed_error"; load "figures/output.gp"
-set title "Speed against error (Θ = 0.083): |ΔΦ_E| / Φ_E against wall time of one run\nerror bars: statistical standard error from 2 seeds"
-set logscale xy; set xlabel "wall time of one run (s, one core; 12 s runs except the run-length knob)"; set ylabel "|relative deviation| of Φ_E"
-set key below maxrows 5; set yrange [1e-4:1]; set size ratio 0.55
-dt = out."/speed/dt_scan.dat"; k1 = out."/speed/k_scan.dat"; k2 = out."/speed/k_scan_dense.dat"
-rl = out."/speed/run_length.dat"; tr = out."/speed/transient_scan.dat"; bx = out."/speed/box_scan.dat"
-plot dt index 0 u 2:(abs($6) > 1e-6 ? abs($6) : 1e-4):7 w yerrorlines ls 1 t "time step, σ = 0.6", \
-     dt index 1 u 2:(abs($6) > 1e-6 ? abs($6) : 1e-4):7 w yerrorlines ls 2 t "time step, σ = 2", \
-     k1 index 0 u 2:(abs($6) > 1e-6 ? abs($6) : 1e-4):7 w yerrorlines ls 3 t "stiffness (e held), σ = 0.6", \
-     k2 index 0 u 2:(abs($6) > 1e-6 ? abs($6) : 1e-4):7 w yerrorlines ls 4 t "stiffness (e held), σ = 2", \
-     rl index 0 u 2:(abs($6) > 1e-6 ? abs($6) : 1e-4):7 w yerrorlines ls 5 t "run length (dt 5e-6), σ = 0.6", \
-     rl index 1 u 2:(abs($6) > 1e-6 ? abs($6) : 1e-4):7 w yerrorlines ls 6 t "run length (dt 5e-6), σ = 2", \
-     tr index 1 u 2:(abs($6) > 1e-6 ? abs($6) : 1e-4):7 w yerrorlines ls 1 dt 2 t "transient at 12 s (dt 5e-6), σ = 2", \
-     bx index 0 u 2:(abs($6) > 1e-6 ? abs($6) : 1e-4):7 w yerrorlines ls 3 dt 2 t "box size (dt 5e-6), σ = 0.6", \
-     bx index 1 u 2:(abs($6) > 1e-6 ? abs($6) : 1e-4):7 w yerrorlines ls 4 dt 2 t "box size (dt 5e-6), σ = 2"
+f = out."/speed/time_step_bias.dat"
+n = system(sprintf("grep -c '^# scene' %s", f)) + 0
+scene(i) = system(sprintf("awk '/^# scene/{if (n++ == %d) {sub(/^# scene /, \"\"); print}}' %s", i, f))
+set multiplot layout 2, 2 title "The time step's bias under the default (paired seeds against dt = 10^{-6} s; last point: k/10 at 3.16×10^{-5} s)"
+set logscale x; set xrange [7e-7:5e-5]; set xlabel "dt (s)"; set key top left font ",9"
+set format x "10^{%L}"
+set ytics format "%+.0f"
+cols = "5 10 20 25"
+names = "Q_s|Φ_E|the impact rate|the energy per impact"
+name_of(k) = system(sprintf("echo '%s' | cut -d'|' -f%d", names, k))
+do for [k=1:4] {
+  col = int(word(cols, k))
+  set ylabel sprintf("bias of %s (%%)", name_of(k))
+  plot for [i=0:n-1] f index i u 1:(100*column(col)):(100*column(col+1)) w yerrorlines t scene(i), \
+       0 w l lc rgb "#999999" notitle
+}
+unset multiplot

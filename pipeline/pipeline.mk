@@ -29,7 +29,9 @@ FIGURES := fig03 fig04 fig05 fig06 fig07 fig08 fig09 fig10 fig11 fig13 fig14 fig
 # drawn from the engine's HDF5 output (snapshots and roughness spheres)
 SCENE_FIGURES := fig01 fig12
 
-SPEED_STUDIES := dt_scan k_scan k_scan_dense run_length transient_scan box_scan
+# the time step's bias under the default, paired seeds, five scenes (doc/speed.md)
+BIAS_STUDIES := bias_bedrock bias_cover bias_stage_bedrock bias_stage_cover bias_threshold
+SPEED_STUDIES := $(BIAS_STUDIES) run_length transient_scan box_scan
 # the standard preset against the paper preset, all its knobs at once (make preset-check)
 PRESET_STUDIES := preset_check preset_check_paper
 # every study file (pipeline/studies/NAME.json) is a target study-NAME
@@ -260,7 +262,7 @@ RECORD_DIR := reference_data/summaries
 RECORD_STUDIES := theta_sweep sigma_sweep roughness_chi roughness_hb
 # studies recorded apart (not by make all): a re-record keeps them as they are, and the physics
 # test (Fits.RecordedSummariesCarryTheEnginesPhysics) says when they are of another engine
-RECORD_KEPT := matched_stage mask_test
+RECORD_KEPT := matched_stage mask_test time_step_bias
 # (no prerequisites: it records what the last make all left in OUT, and must
 # not re-expand the studies at another fidelity)
 record-summaries:
@@ -339,15 +341,35 @@ record-fit-outputs: build
 # speed against error: runs differing in one knob, compared with the reference
 speed-error: $(addprefix study-,$(SPEED_STUDIES))
 	@mkdir -p $(OUT)/speed $(OUT)/figures
-	$(FIT) convergence $(OUT)/dt_scan/runs --knob time.dt --reference 1e-6 --out $(OUT)/speed/dt_scan.json --table $(OUT)/speed/dt_scan.dat
-	$(FIT) convergence $(OUT)/k_scan/runs --knob contact.stiffness --reference 2e8 --tied time.dt --out $(OUT)/speed/k_scan.json --table $(OUT)/speed/k_scan.dat
-	$(FIT) convergence $(OUT)/k_scan_dense/runs --knob contact.stiffness --reference 2e8 --tied time.dt --out $(OUT)/speed/k_scan_dense.json --table $(OUT)/speed/k_scan_dense.dat
+	$(FIT) bias $(foreach s,$(BIAS_STUDIES),$(OUT)/$(s)/runs) --knob time.dt --reference 1e-6 \
+	  --tied contact.stiffness --out $(OUT)/speed/time_step_bias.json \
+	  --table $(OUT)/speed/time_step_bias.dat --markdown $(OUT)/speed/time_step_bias.md > /dev/null
 	$(FIT) convergence $(OUT)/run_length/runs --knob time.duration --reference 22 --out $(OUT)/speed/run_length.json --table $(OUT)/speed/run_length.dat
 	$(FIT) convergence $(OUT)/transient_scan/runs --knob time.transient --reference 4 --out $(OUT)/speed/transient_scan.json --table $(OUT)/speed/transient_scan.dat
 	$(FIT) convergence $(OUT)/box_scan/runs --knob box.length_x --reference 2 --tied box.width_y --out $(OUT)/speed/box_scan.json --table $(OUT)/speed/box_scan.dat
 	$(GNUPLOT) -e "out='$(OUT)'" figures/speed_error.gp
-	@echo "wrote $(OUT)/speed/ and $(OUT)/figures/speed_error.png"
-.PHONY: speed-error
+	@cat $(OUT)/speed/time_step_bias.md
+	@echo "wrote $(OUT)/speed/ (time_step_bias.md: the bias table) and $(OUT)/figures/speed_error.png"
+# the bias table of doc/speed.md, from the recorded summaries of the bias studies
+BIAS_RECORD := reference_data/summaries/time_step_bias
+# record what make speed-error left in OUT (every run of each bias study, or nothing)
+record-bias:
+	@set -e; for s in $(BIAS_STUDIES); do \
+	  n=$$(ls $(OUT)/$$s/runs/p[0-9][0-9][0-9][0-9].summary.json 2> /dev/null | wc -l); \
+	  want=$$(ls $(OUT)/$$s/runs/p[0-9][0-9][0-9][0-9].json 2> /dev/null | wc -l); \
+	  [ $$n -gt 0 ] && [ $$n = $$want ] || { echo "$(OUT)/$$s: $$n summaries for $$want runs: make speed-error first"; exit 1; }; \
+	done; rm -rf $(BIAS_RECORD); for s in $(BIAS_STUDIES); do mkdir -p $(BIAS_RECORD)/$$s; \
+	  cp $(OUT)/$$s/runs/p[0-9][0-9][0-9][0-9].summary.json $(BIAS_RECORD)/$$s/; done; \
+	echo "$(BIAS_RECORD): the bias studies' summaries (then make doc-bias-table; review and commit)"
+doc-bias-table: build
+	@mkdir -p $(OUT)
+	$(FIT) bias $(BIAS_RECORD) --knob time.dt --reference 1e-6 --tied contact.stiffness \
+	  --out /dev/null --markdown $(OUT)/time_step_bias.md > /dev/null
+	awk -v f=$(OUT)/time_step_bias.md 'BEGIN { while ((getline l < f) > 0) s = s l "\n" } \
+	  /<!-- time-step-bias:end -->/ { skip = 0 } !skip { print } \
+	  /<!-- time-step-bias:begin -->/ { printf "%s", s; skip = 1 }' doc/speed.md > doc/speed.md.tmp
+	mv doc/speed.md.tmp doc/speed.md
+.PHONY: speed-error doc-bias-table record-bias
 
 # the preset make all uses (standard: dt 2e-6 s, 10 s, 2 s transient; 12 seeds) against the
 # paper preset (dt 1e-6 s, 60 s, 5 s transient; 3 seeds) in three scenes

@@ -17,6 +17,7 @@
 #include "io/h5_file.hpp"
 #include "lib/analyze.hpp"
 #include "lib/convergence.hpp"
+#include "lib/time_step_bias.hpp"
 #include "lib/longterm.hpp"
 #include "lib/regress.hpp"
 #include "tools/tool_args.hpp"
@@ -43,6 +44,8 @@ usage:
   bedload-fit regress RECORDED_FITS.json NEW_FITS.json [--rtol R]
   bedload-fit convergence SUMMARY_OR_DIR... --knob KEY --reference VALUE [--tied KEY ...]
               [--out F.json] [--table F.dat]
+  bedload-fit bias SUMMARY_OR_DIR... --knob KEY --reference VALUE [--tied KEY ...]
+              [--out F.json] [--table F.dat] [--markdown F.md]
   bedload-fit longterm FITS.json SUMMARY_OR_DIR...
               (--conditions F.csv | --theta-lognormal MEDIAN,GSD
                [--sigma S | --sigma-lognormal MEDIAN,GSD | --sigma-tied A,B]) [--bins N]
@@ -58,6 +61,11 @@ to Theta as sigma = A Theta^B. Two routes on the same input, from the Eq. 25
 fits of FITS.json and from the runs' own grid, each with its error by sampling,
 and the linear and exponential cover models calibrated on the same runs. Time
 outside what the runs cover is left out, with a warning giving its share.
+bias: a knob's bias on paired seeds (each seed run at the reference and at
+every other value, same bed and start): per scene and value the relative bias
+of Q_s, Phi_E, C, the impact rate, the energy per impact and the kinetic
+energy with its standard error from the pairs, one run's own error, and the
+seeds a 2-standard-error resolution of 3 % (Q_s) or 5 % (the others) takes.
 incision-table: I(Theta, sigma) in m/yr with its error on a regular grid
 (law route), for a landscape-evolution model (CSV and HDF5, with units,
 reading and engine).
@@ -355,6 +363,40 @@ int convergence_command(const Args& a) {
   return 0;
 }
 
+// bias: a knob against its reference, paired seed by seed
+int bias_command(const Args& a) {
+  std::string knob, out = "bias.json", table_path, markdown_path;
+  double ref = std::nan("");
+  std::vector<std::string> in, tied;
+  for (size_t i = 1; i < a.size(); ++i) {
+    if (a[i] == "--knob")
+      knob = value_arg(a, i);
+    else if (a[i] == "--tied")
+      tied.push_back(value_arg(a, i));
+    else if (a[i] == "--reference")
+      ref = number_arg(a, i);
+    else if (a[i] == "--out")
+      out = value_arg(a, i);
+    else if (a[i] == "--table")
+      table_path = value_arg(a, i);
+    else if (a[i] == "--markdown")
+      markdown_path = value_arg(a, i);
+    else if (is_option(a[i]))
+      throw std::invalid_argument("unknown option " + a[i]);
+    else
+      in.push_back(a[i]);
+  }
+  if (knob.empty() || std::isnan(ref) || in.empty())
+    throw std::invalid_argument("bias needs summaries, --knob and --reference");
+  std::string table;
+  const json j = analysis::paired_bias(in, knob, ref, tied, table);
+  write_atomic(out, j.dump(2) + "\n");
+  if (!table_path.empty()) write_atomic(table_path, table);
+  if (!markdown_path.empty()) write_atomic(markdown_path, analysis::bias_markdown(j));
+  std::cout << table;
+  return 0;
+}
+
 // the fits of the paper's laws to run summaries
 int fit_command(const Args& a) {
   RockArgs rock;
@@ -433,6 +475,7 @@ int main(int argc, char** argv) {
     if (a[0] == "mill") return mill_command(a);
     if (a[0] == "regress") return regress_command(a);
     if (a[0] == "convergence") return convergence_command(a);
+    if (a[0] == "bias") return bias_command(a);
     if (a[0] == "longterm" || a[0] == "incision-table") return longterm_command(a);
     return fit_command(a);
   } catch (const std::invalid_argument& e) {

@@ -30,6 +30,7 @@
 #include "run/checkpoint.hpp"
 #include "run/reference_scenes.hpp"
 #include "run/run.hpp"
+#include "setup/error_budget.hpp"
 #include "setup/manifest.hpp"
 #include "setup/physics_stamp.hpp"
 #include "setup/study.hpp"
@@ -57,7 +58,7 @@ usage:
   bedload bench MANIFEST.json [--settle S] [--steps N] [--tile N] [--lammps-dir DIR]
                 [--set key=value ...]
   bedload expand STUDY.json --out-dir DIR [--name NAME] [--set key=value ...]
-  bedload plan STUDY.json [--set key=value ...] [--ns NS]
+  bedload plan STUDY.json [--set key=value ...] [--ns NS] [--error-model FILE]
   bedload fingerprints [--set key=value ...]
   bedload summary RUN.h5
   bedload frame RUN.h5 [--frame K | --bedrock]
@@ -80,7 +81,10 @@ bench     settle the scene for S s, time N steps (median of 3), print JSON; with
           in N); --lammps-dir also writes the settled state for LAMMPS (make bench)
 plan      the compute a study costs: runs, simulated seconds, particle-steps and
           core-hours at NS ns per particle-step (default 20, about this engine
-          on one core of a 2024 server; adaptive runs may stop sooner)
+          on one core of a 2024 server; adaptive runs may stop sooner), then the
+          expected error of each point's mean and the time step's bias from the
+          measured error model (default reference_data/error_model.json where it is;
+          doc/numerics.md, The error budget)
 fingerprints  run the reference scenes and print their fingerprints, as
           reference_data/physics_fingerprints.txt holds them (the physics stamp is
           their hash with the key table's); --set changes every scene
@@ -108,6 +112,8 @@ struct Cli {
   long long frame = -1;
   bool bedrock = false;
   std::string lammps_dir;
+  std::string error_model = "reference_data/error_model.json";
+  bool error_model_given = false;
 };
 
 Cli parse(int argc, char** argv) {
@@ -151,6 +157,10 @@ Cli parse(int argc, char** argv) {
       c.steps = std::stoll(value("--steps"));
     else if (a[i] == "--lammps-dir")
       c.lammps_dir = value("--lammps-dir");
+    else if (a[i] == "--error-model") {
+      c.error_model = value("--error-model");
+      c.error_model_given = true;
+    }
     else if (a[i] == "--tile") {
       c.tile = std::stoi(value("--tile"));
       if (c.tile < 1 || c.tile > 100)
@@ -488,6 +498,14 @@ int run_main(int argc, char** argv) {
           "%.2f core-hours (longest run %.2f h)\n",
           c.manifest.c_str(), points.size(), sim, particle_steps, c.ns_per_particle_step, core_h,
           longest * c.ns_per_particle_step * 1e-9 / 3600);
+      // the expected errors, from the measured model (a given model must be readable; the
+      // default one is read where it is, from the repository's root)
+      if (c.error_model_given || std::ifstream(c.error_model).good())
+        std::cout << plan_errors(points, c.manifest, read_error_model(c.error_model),
+                                 c.error_model);
+      else
+        std::cout << "  (no error model at " << c.error_model
+                  << ": --error-model FILE gives the expected errors)\n";
       return 0;
     }
     if (c.command == "expand") {

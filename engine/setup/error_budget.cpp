@@ -1,0 +1,188 @@
+// Expected errors of a study's points from the measured error model (see error_budget.hpp).
+#include "setup/error_budget.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <stdexcept>
+
+#include "core/params.hpp"
+#include "setup/manifest.hpp"
+#include "setup/study.hpp"
+
+namespace bedload {
+
+using nlohmann::json;
+
+namespace {
+
+double number(const json& j, const char* key) {
+  return j.contains(key) && j[key].is_number() ? j[key].get<double>()
+                                               : std::numeric_limits<double>::quiet_NaN();
+}
+
+ErrorScene::Obs read_obs(const json& scene, const char* name) {
+  ErrorScene::Obs o;
+  const json& sc = scene.at("scatter");
+  if (sc.contains(name) && sc[name].is_object()) {
+    o.within = number(sc[name], "within_run_sd");
+    o.bed = number(sc[name], "bed_sd");
+  } else {
+    o.within = o.bed = std::numeric_limits<double>::quiet_NaN();
+  }
+  for (const json& p : scene.at("points")) {
+    o.dt.push_back(p.at("value").get<double>());
+    o.bias.push_back(number(p.at(name), "bias"));
+    o.bias_se.push_back(number(p.at(name), "bias_stderr"));
+  }
+  return o;
+}
+
+// |bias| + its s.e. at the largest measured dt <= dt among the points at this stiffness
+double bias_at(const ErrorScene& s, const ErrorScene::Obs& o, double dt, double k) {
+  double b = std::numeric_limits<double>::quiet_NaN(), best = -1;
+  for (size_t i = 0; i < o.dt.size(); ++i)
+    if (std::fabs(s.stiffness[i] - k) <= 1e-9 * k && o.dt[i] <= dt * (1 + 1e-9) && o.dt[i] > best) {
+      best = o.dt[i];
+      b = std::fabs(o.bias[i]) + (std::isfinite(o.bias_se[i]) ? o.bias_se[i] : 0.0);
+    }
+  return b;
+}
+
+}  // namespace
+
+std::vector<ErrorScene> read_error_model(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot read the error model");
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": not JSON (" + e.what() + ")");
+  }
+  if (!j.contains("scenes") || !j["scenes"].is_array() || j.value("knob", "") != "time.dt")
+    throw std::runtime_error(path + ": not a time-step bias table (bedload-fit bias --out)");
+  std::vector<ErrorScene> model;
+  for (const json& s : j["scenes"]) {
+    ErrorScene e;
+    const json& p = s.at("scene");
+    e.sigma = p.at("sediment.sigma").get<double>();
+    e.theta = p.at("flow.shields").get<double>();
+    e.averaged_s = p.at("time.duration").get<double>() - p.at("time.transient").get<double>();
+    e.q_s = read_obs(s, "Q_s");
+    e.phi_e = read_obs(s, "Phi_E");
+    e.cover = read_obs(s, "cover");
+    for (const json& pt : s.at("points")) {
+      const json tied = pt.value("tied_values", json::object());
+      e.stiffness.push_back(number(tied, "contact.stiffness"));
+    }
+    model.push_back(e);
+  }
+  if (model.empty()) throw std::runtime_error(path + ": no scenes");
+  return model;
+}
+
+const ErrorScene& nearest_scene(const std::vector<ErrorScene>& model, double sigma, double theta) {
+  const ErrorScene* best = &model.front();
+  double dmin = std::numeric_limits<double>::infinity();
+  for (const auto& s : model) {
+    const double a = std::log(std::max(sigma, 1e-3) / s.sigma);
+    const double b = std::log(std::max(theta, 1e-4) / s.theta);
+    if (a * a + b * b < dmin) dmin = a * a + b * b, best = &s;
+  }
+  return *best;
+}
+
+PointError expected_error(const std::vector<ErrorScene>& model, double sigma, double theta,
+                          double dt, double stiffness, double averaged_s, int seeds) {
+  PointError r;
+  const ErrorScene& s = nearest_scene(model, sigma, theta);
+  r.scene = &s;
+  auto err = [&](const ErrorScene::Obs& o) {
+    return std::sqrt((o.bed * o.bed + o.within * o.within * s.averaged_s / averaged_s) /
+                     std::max(seeds, 1));
+  };
+  r.q_s = err(s.q_s);
+  r.phi_e = err(s.phi_e);
+  r.cover = err(s.cover);
+  r.bias_q_s = bias_at(s, s.q_s, dt, stiffness);
+  r.bias_phi_e = bias_at(s, s.phi_e, dt, stiffness);
+  r.bias_cover = bias_at(s, s.cover, dt, stiffness);
+  return r;
+}
+
+namespace {
+
+struct Spread {
+  std::vector<double> v;
+  void add(double x) {
+    if (std::isfinite(x)) v.push_back(x);
+  }
+  std::string text() {
+    if (v.empty()) return "not measured";
+    std::sort(v.begin(), v.end());
+    char b[96];
+    const double med =
+        v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+    if (v.size() == 1)
+      std::snprintf(b, sizeof b, "%.2g %%", 100 * med);
+    else
+      std::snprintf(b, sizeof b, "%.2g %% (%.2g-%.2g)", 100 * med, 100 * v.front(), 100 * v.back());
+    return b;
+  }
+  double max() const { return v.empty() ? std::nan("") : *std::max_element(v.begin(), v.end()); }
+};
+
+}  // namespace
+
+std::string plan_errors(const std::vector<StudyPoint>& points, const std::string& origin,
+                        const std::vector<ErrorScene>& model, const std::string& model_path) {
+  struct Scene {
+    Params p;
+    int seeds = 0;
+  };
+  std::map<std::string, Scene> scenes;  // resolved manifest without its seed -> beds
+  for (const auto& pt : points) {
+    nlohmann::json r = resolve_manifest(pt.manifest, origin);
+    const Params p = params_from_resolved(r, origin);
+    r.erase("seed");
+    Scene& s = scenes[r.dump()];
+    s.p = p;
+    ++s.seeds;
+  }
+  Spread q, e, c, bq, be, bc, ratio;
+  std::map<std::string, int> used;
+  for (const auto& [key, s] : scenes) {
+    const PointError pe = expected_error(model, s.p.sigma, s.p.shields, s.p.dt, s.p.stiffness,
+                                         s.p.duration - s.p.transient, s.seeds);
+    q.add(pe.q_s), e.add(pe.phi_e), c.add(pe.cover);
+    bq.add(pe.bias_q_s), be.add(pe.bias_phi_e), bc.add(pe.bias_cover);
+    // the rule: each bias at most half the point's statistical error
+    ratio.add(pe.bias_q_s / pe.q_s), ratio.add(pe.bias_phi_e / pe.phi_e);
+    char name[64];
+    std::snprintf(name, sizeof name, "sigma %.3g, Theta %.3g", pe.scene->sigma, pe.scene->theta);
+    ++used[name];
+  }
+  std::string out = "  expected error of a point's mean (" + std::to_string(scenes.size()) +
+                    " scenes; model " + model_path + ", nearest measured scene:";
+  for (const auto& [n, k] : used) out += " " + n + " x" + std::to_string(k) + ";";
+  out.back() = ')';
+  out += "\n    Q_s " + q.text() + ", Phi_E " + e.text() + ", C " + c.text() + "\n";
+  out += "  time-step bias (|bias| + its s.e., at the measured dt at or below the study's): Q_s " +
+         bq.text() + ", Phi_E " + be.text() + ", C " + bc.text() + "\n";
+  char b[160];
+  const double worst = ratio.max();
+  if (std::isfinite(worst))
+    std::snprintf(b, sizeof b,
+                  "  largest bias over its point's error: %.2f (%s; rule: at most 0.5)\n", worst,
+                  worst <= 0.5 ? "within" : "beyond");
+  else
+    std::snprintf(b, sizeof b, "  bias over error: not measured at this dt and stiffness\n");
+  out += b;
+  return out;
+}
+
+}  // namespace bedload
