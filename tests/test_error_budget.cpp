@@ -98,9 +98,26 @@ TEST(ErrorBudget, PlanCountsSeedsAsBedsAndAppliesTheRule) {
   // one scene on 4 beds: Q_s sqrt((0.09^2 + 0.12^2) / 4) = 7.5 %; bias 0.03 / 0.075 = 0.4
   EXPECT_NE(text.find("1 scenes"), std::string::npos) << text;
   EXPECT_NE(text.find("Q_s 7.5 %"), std::string::npos) << text;
-  // Phi_E: error sqrt((0.12^2 + 0.16^2) / 4) = 10 %, bias 0.06: 0.6 of it, beyond the rule
-  EXPECT_NE(text.find("largest bias over its point's error: 0.60 (beyond"), std::string::npos)
-      << text;
+  // Phi_E: error sqrt((0.12^2 + 0.16^2) / 4) = 10 %, bias 0.06: 0.6 of it
+  EXPECT_NE(text.find("largest bias of a point over its error: 0.60"), std::string::npos) << text;
+  EXPECT_EQ(text.find("an exponent across"), std::string::npos) << text;  // one scene: none
+}
+
+// Across sigma the exponent's bias is the range of the points' biases (+- their s.e.) over the
+// log range of sigma: at 1e-5 every scene reads Q_s -0.02 +- 0.01 and Phi_E 0.04 +- 0.02, so
+// the biases span -0.03 to 0.06: 0.09 over ln(1 / 0.3)
+TEST(ErrorBudget, AnExponentsBiasIsTheRangeOfThePointsBiasesOverTheLogRange) {
+  bedload::test::Scratch dir("error-budget", "exponent");
+  const auto model = bedload::read_error_model(write_model(dir));
+  const json study = {{"base", {{"flow.shields", 0.083}, {"time.dt", 1e-5}}},
+                      {"sweep", {{"sediment.sigma", {0.3, 0.5, 1.0}}}},
+                      {"seeds", {1}}};
+  const std::string text =
+      bedload::plan_errors(bedload::expand_study(study, "plan-test"), "plan-test", model, "m");
+  char want[96];
+  std::snprintf(want, sizeof want, "an exponent across 3 sigma (0.3-1): bias <= %.3f",
+                0.09 / std::log(1 / 0.3));
+  EXPECT_NE(text.find(want), std::string::npos) << text;
 }
 
 TEST(ErrorBudget, AModelThatIsNotABiasTableIsRefusedWithItsPath) {

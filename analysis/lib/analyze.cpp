@@ -137,40 +137,6 @@ struct Groups {
   }
 };
 
-// Theta_c combined over sigma. With few points per fit, chi2-scaled errors
-// are themselves noisy: each is floored at the median error so that no lucky
-// fit dominates, and the combined error is never less than the scatter of the
-// estimates.
-struct CombinedThreshold {
-  double value = std::nan(""), err = std::nan(""), formal_err = std::nan(""),
-         scatter_err = std::nan("");
-};
-CombinedThreshold combine_thresholds(const std::vector<double>& values,
-                                     const std::vector<double>& errors) {
-  CombinedThreshold c;
-  if (values.empty()) return c;
-  double wsum = 0, wv = 0;
-  std::vector<double> sorted = errors;
-  std::sort(sorted.begin(), sorted.end());
-  const double floor_err = sorted[sorted.size() / 2];
-  std::vector<double> w(values.size());
-  for (size_t i = 0; i < w.size(); ++i) {
-    const double e = std::max(errors[i], floor_err);
-    w[i] = 1 / (e * e);
-    wsum += w[i];
-    wv += w[i] * values[i];
-  }
-  const double mean = wv / wsum;
-  double scatter = 0;
-  for (size_t i = 0; i < w.size(); ++i) scatter += w[i] * std::pow(values[i] - mean, 2);
-  const size_t k = w.size();
-  c.value = mean;
-  c.formal_err = 1 / std::sqrt(wsum);
-  c.scatter_err = k > 1 ? std::sqrt(scatter / wsum / (k - 1)) : 0.0;
-  c.err = std::max(c.formal_err, c.scatter_err);
-  return c;
-}
-
 // What the laws in sigma hand to the laws across Theta (Eq. 24, Fig. 8, Fig. 11 inset).
 struct AcrossTheta {
   laws::Points sigma0, q_t, max_phi_e;
@@ -331,7 +297,11 @@ class Chain {
     theta_c = parameter(r->second, "theta_c", &err);
     e["theta_c"] = theta_c;
     e["theta_c_err"] = err;
-    return true;
+    // only a threshold within its law's domain enters the family's combination
+    const auto problems = domain_problems(result_json(r->second), onset);
+    e["domain"] = problems.empty() ? "valid" : "invalid";
+    if (!problems.empty()) e["domain_problems"] = problems;
+    return problems.empty();
   }
 
   // Theta_c: per sigma, Q = a (Theta - Theta_c)^n near onset, then combined over sigma
@@ -356,7 +326,7 @@ class Chain {
       }
       tc["per_sigma"].push_back(e);
     }
-    const CombinedThreshold combined = combine_thresholds(tc_values, tc_errors);
+    const laws::CombinedThreshold combined = laws::combine_thresholds(tc_values, tc_errors);
     if (!tc_values.empty()) {
       tc["combined_error_formal"] = combined.formal_err;
       tc["combined_error_scatter"] = combined.scatter_err;
@@ -371,12 +341,14 @@ class Chain {
       tc["method"] =
           "inverse-variance mean over sigma of Theta_c from Q = a (Theta - Theta_c)^n fitted in "
           "linear space with Theta_c free, on the zero-flux points and the first 4 points with "
-          "sustained transport (Q_s > 3 standard errors); per-sigma errors floored at their "
+          "sustained transport (Q_s > 3 standard errors), the fits within the law's domain "
+          "only (n >= 1, Theta_c not within its error of a grid point); per-sigma errors "
+          "floored at their "
           "median, combined error at least the scatter of the estimates";
     } else {
       fj["problem"] =
-          "no threshold: no sigma has 4 or more Theta points with a converged fit; "
-          "give --theta-c";
+          "no threshold: no sigma has 4 or more Theta points with a converged fit within its "
+          "law's domain; give --theta-c";
       return false;
     }
     tc["value"] = theta_c;

@@ -42,6 +42,7 @@ struct Result {
   std::string status;              // "converged" (only status a Result carries)
   double max_correlation = 0;      // largest |correlation| between two parameters
   std::vector<std::string> notes;  // e.g. points excluded and why
+  std::vector<double> grid;        // the distinct x of the points, where a law's rule reads them
   double reduced_chi2() const { return dof > 0 ? chi2 / dof : 0.0; }
 };
 

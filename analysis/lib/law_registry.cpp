@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/number_text.hpp"
 #include "lib/fit_domain.hpp"
 
 namespace analysis {
@@ -30,6 +31,25 @@ void threshold_rule(const json& fit, double moving_theta, std::vector<std::strin
     out.push_back(p);
   exponent_rule(fit, moving_theta, out);
   require_positive(out, pars, "a", "a flux that grows with Theta");
+}
+
+// the free threshold fit beyond the held one's rule: an exponent below 1 (a flux that rises
+// fastest at the threshold itself, where the points near onset trade n against Theta_c), or a
+// Theta_c within its error of a Theta of the grid (pinned at a point, not located between
+// points) is no threshold
+void free_threshold_rule(const json& fit, double moving_theta, std::vector<std::string>& out) {
+  threshold_rule(fit, moving_theta, out);
+  const json& pars = fit["parameters"];
+  if (pars.contains("n") && pars["n"]["value"].get<double>() < 1)
+    out.push_back("n = " + number_text(pars["n"]["value"].get<double>()) +
+                  " below 1: the exponent trades off against Theta_c near onset");
+  const double tc = pars["theta_c"]["value"], err = std::fabs(pars["theta_c"]["stderr"].get<double>());
+  for (const auto& g : fit.value("grid", json::array()))
+    if (std::fabs(tc - g.get<double>()) <= err) {
+      out.push_back("Theta_c = " + number_text(tc) + " within its error " + number_text(err) +
+                    " of the grid point Theta = " + number_text(g.get<double>()));
+      break;
+    }
 }
 
 void saturation_rule(const json& fit, double, std::vector<std::string>& out) {
@@ -60,10 +80,15 @@ double held(const Law& l, const std::string& name) {
   throw std::logic_error(l.name + ": no held parameter " + name);
 }
 
+// the threshold fits record the Theta grid they were given: the free fit's rule reads it
 fit::Result threshold_fit(const Law& l, const laws::Points& p, const LawInput& in) {
-  if (l.held.empty()) return laws::fit_threshold(p, l.name, in.subset);
-  const double n = held(l, "n");
-  return laws::fit_threshold(p, l.name, in.subset, &n);
+  double n = 0;
+  if (!l.held.empty()) n = held(l, "n");
+  fit::Result r = laws::fit_threshold(p, l.name, in.subset, l.held.empty() ? nullptr : &n);
+  r.grid = p.x;
+  std::sort(r.grid.begin(), r.grid.end());
+  r.grid.erase(std::unique(r.grid.begin(), r.grid.end()), r.grid.end());
+  return r;
 }
 
 fit::Result power_law_fit(const Law& l, const laws::Points& p, const LawInput& in) {
@@ -107,7 +132,7 @@ void add_laws_in_theta(std::vector<Law>& t) {
     Law& l = add(t, LawId::threshold, "threshold_power_law", Stage::threshold_per_sigma,
                  Input::onset_flux, "Q_s = a (Theta - Theta_c)^n");
     l.fit = threshold_fit;
-    l.domain = threshold_rule;
+    l.domain = free_threshold_rule;
   }
   {
     Law& l = add(t, LawId::threshold_n_held, "threshold_power_law_n_1.5",
@@ -283,7 +308,7 @@ json result_json(const fit::Result& r) {
   json p = json::object();
   for (size_t i = 0; i < r.names.size(); ++i)
     p[r.names[i]] = {{"value", r.value[i]}, {"stderr", r.stderr_[i]}};
-  return {{"law", r.law},
+  json j = {{"law", r.law},
           {"subset", r.subset},
           {"space", r.space},
           {"ok", true},
@@ -298,6 +323,8 @@ json result_json(const fit::Result& r) {
           {"solver_status", r.status},
           {"max_correlation", r.max_correlation},
           {"notes", r.notes}};
+  if (!r.grid.empty()) j["grid"] = r.grid;
+  return j;
 }
 
 }  // namespace analysis

@@ -340,4 +340,30 @@ fit::Result fit_cover_tail(const Points& pts, const std::string& law, double sig
   return r;
 }
 
+CombinedThreshold combine_thresholds(const std::vector<double>& values,
+                                     const std::vector<double>& errors) {
+  CombinedThreshold c;
+  if (values.empty()) return c;
+  double wsum = 0, wv = 0;
+  std::vector<double> sorted = errors;
+  std::sort(sorted.begin(), sorted.end());
+  const double floor_err = sorted[sorted.size() / 2];
+  std::vector<double> w(values.size());
+  for (size_t i = 0; i < w.size(); ++i) {
+    const double e = std::max(errors[i], floor_err);
+    w[i] = 1 / (e * e);
+    wsum += w[i];
+    wv += w[i] * values[i];
+  }
+  const double mean = wv / wsum;
+  double scatter = 0;
+  for (size_t i = 0; i < w.size(); ++i) scatter += w[i] * std::pow(values[i] - mean, 2);
+  const size_t k = w.size();
+  c.value = mean;
+  c.formal_err = 1 / std::sqrt(wsum);
+  c.scatter_err = k > 1 ? std::sqrt(scatter / wsum / (k - 1)) : 0.0;
+  c.err = std::max(c.formal_err, c.scatter_err);
+  return c;
+}
+
 }  // namespace laws

@@ -2,6 +2,7 @@
 // routine per law over the GSL wrapper. Each fit says the space it works in.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -85,5 +86,14 @@ fit::Result fit_tool_cover(const Points& pts, const std::string& law, const std:
 // ln F = ln A - phi' sigma / (3 sigma0). Returns {A, phi'}.
 fit::Result fit_cover_tail(const Points& pts, const std::string& law, double sigma0,
                            double sigma_min, const std::string& subset);
+
+// Theta_c combined over sigma (or over beds). With few points per fit, chi2-scaled errors
+// are themselves noisy: each is floored at the median error so that no lucky fit dominates,
+// and the combined error is never less than the scatter of the estimates.
+struct CombinedThreshold {
+  double value = NAN, err = NAN, formal_err = NAN, scatter_err = NAN;
+};
+CombinedThreshold combine_thresholds(const std::vector<double>& values,
+                                     const std::vector<double>& errors);
 
 }  // namespace laws

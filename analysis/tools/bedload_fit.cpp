@@ -17,9 +17,10 @@
 #include "io/h5_file.hpp"
 #include "lib/analyze.hpp"
 #include "lib/convergence.hpp"
-#include "lib/time_step_bias.hpp"
 #include "lib/longterm.hpp"
 #include "lib/regress.hpp"
+#include "lib/threshold_study.hpp"
+#include "lib/time_step_bias.hpp"
 #include "tools/tool_args.hpp"
 #include "version.hpp"
 
@@ -46,6 +47,8 @@ usage:
               [--out F.json] [--table F.dat]
   bedload-fit bias SUMMARY_OR_DIR... --knob KEY --reference VALUE [--tied KEY ...]
               [--out F.json] [--table F.dat] [--markdown F.md]
+  bedload-fit thresholds SUMMARY_OR_DIR... [--out F.json] [--markdown F.md]
+              [--stage-template STUDY.json --stages S1,S2,... --stage-out STUDY.json]
   bedload-fit longterm FITS.json SUMMARY_OR_DIR...
               (--conditions F.csv | --theta-lognormal MEDIAN,GSD
                [--sigma S | --sigma-lognormal MEDIAN,GSD | --sigma-tied A,B]) [--bins N]
@@ -66,6 +69,12 @@ every other value, same bed and start): per scene and value the relative bias
 of Q_s, Phi_E, C, the impact rate, the energy per impact and the kinetic
 energy with its standard error from the pairs, one run's own error, and the
 seeds a 2-standard-error resolution of 3 % (Q_s) or 5 % (the others) takes.
+thresholds: the threshold study (pipeline/studies/threshold_*.json) per start
+(rest, moving) and run length: per sigma Theta_c with n held at 1.5 and free,
+then the bedrock's (sigma <= 0.6) and the cover's thresholds combined over
+sigma, and whether the two longest run lengths agree within one standard
+error; --out is readable by --theta-c-from (the bedrock's, from rest);
+--stage-out writes the stage template's study with Theta = Theta_c (1 + stage).
 incision-table: I(Theta, sigma) in m/yr with its error on a regular grid
 (law route), for a landscape-evolution model (CSV and HDF5, with units,
 reading and engine).
@@ -397,6 +406,49 @@ int bias_command(const Args& a) {
   return 0;
 }
 
+// thresholds: the threshold study's table and the thresholds every stage mapping reads
+int thresholds_command(const Args& a) {
+  std::string out = "thresholds.json", markdown_path, templ, stage_out;
+  std::vector<double> stages;
+  std::vector<std::string> in;
+  for (size_t i = 1; i < a.size(); ++i) {
+    if (a[i] == "--out")
+      out = value_arg(a, i);
+    else if (a[i] == "--markdown")
+      markdown_path = value_arg(a, i);
+    else if (a[i] == "--stage-template")
+      templ = value_arg(a, i);
+    else if (a[i] == "--stage-out")
+      stage_out = value_arg(a, i);
+    else if (a[i] == "--stages") {
+      std::stringstream ss(value_arg(a, i));
+      for (std::string item; std::getline(ss, item, ',');) {
+        char* end = nullptr;
+        const double v = std::strtod(item.c_str(), &end);
+        if (end == item.c_str() || *end != '\0' || !(v > 0) || v > 100)
+          throw std::invalid_argument("--stages: '" + item + "' is not a stage in (0, 100]");
+        stages.push_back(v);
+      }
+    } else if (is_option(a[i]))
+      throw std::invalid_argument("unknown option " + a[i]);
+    else
+      in.push_back(a[i]);
+  }
+  if (in.empty()) throw std::invalid_argument("thresholds needs the threshold study's summaries");
+  if (templ.empty() != stage_out.empty() || templ.empty() != stages.empty())
+    throw std::invalid_argument("--stage-template, --stages and --stage-out go together");
+  const analysis::Table table = analysis::read_summaries(in);
+  analysis::require_one_physics(table);
+  const json j = analysis::threshold_study(table);
+  write_atomic(out, j.dump(2) + "\n");
+  const std::string md = analysis::threshold_markdown(j);
+  if (!markdown_path.empty()) write_atomic(markdown_path, md);
+  if (!templ.empty())
+    write_atomic(stage_out, analysis::stage_study(j, read_json_file(templ), stages).dump(1) + "\n");
+  std::cout << md;
+  return 0;
+}
+
 // the fits of the paper's laws to run summaries
 int fit_command(const Args& a) {
   RockArgs rock;
@@ -476,6 +528,7 @@ int main(int argc, char** argv) {
     if (a[0] == "regress") return regress_command(a);
     if (a[0] == "convergence") return convergence_command(a);
     if (a[0] == "bias") return bias_command(a);
+    if (a[0] == "thresholds") return thresholds_command(a);
     if (a[0] == "longterm" || a[0] == "incision-table") return longterm_command(a);
     return fit_command(a);
   } catch (const std::invalid_argument& e) {

@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <stdexcept>
+#include <tuple>
 
 #include "core/params.hpp"
 #include "setup/manifest.hpp"
@@ -41,13 +42,19 @@ ErrorScene::Obs read_obs(const json& scene, const char* name) {
   return o;
 }
 
-// |bias| + its s.e. at the largest measured dt <= dt among the points at this stiffness
-double bias_at(const ErrorScene& s, const ErrorScene::Obs& o, double dt, double k) {
-  double b = std::numeric_limits<double>::quiet_NaN(), best = -1;
+// the bias and its s.e. at the largest measured dt <= dt among the points at this stiffness
+struct Bias {
+  double value = std::numeric_limits<double>::quiet_NaN(), se = 0;
+  double bound() const { return std::fabs(value) + se; }
+};
+Bias bias_at(const ErrorScene& s, const ErrorScene::Obs& o, double dt, double k) {
+  Bias b;
+  double best = -1;
   for (size_t i = 0; i < o.dt.size(); ++i)
     if (std::fabs(s.stiffness[i] - k) <= 1e-9 * k && o.dt[i] <= dt * (1 + 1e-9) && o.dt[i] > best) {
       best = o.dt[i];
-      b = std::fabs(o.bias[i]) + (std::isfinite(o.bias_se[i]) ? o.bias_se[i] : 0.0);
+      b.value = o.bias[i];
+      b.se = std::isfinite(o.bias_se[i]) ? o.bias_se[i] : 0.0;
     }
   return b;
 }
@@ -108,9 +115,11 @@ PointError expected_error(const std::vector<ErrorScene>& model, double sigma, do
   r.q_s = err(s.q_s);
   r.phi_e = err(s.phi_e);
   r.cover = err(s.cover);
-  r.bias_q_s = bias_at(s, s.q_s, dt, stiffness);
-  r.bias_phi_e = bias_at(s, s.phi_e, dt, stiffness);
-  r.bias_cover = bias_at(s, s.cover, dt, stiffness);
+  const Bias bq = bias_at(s, s.q_s, dt, stiffness), be = bias_at(s, s.phi_e, dt, stiffness),
+             bc = bias_at(s, s.cover, dt, stiffness);
+  r.bias_q_s = bq.bound(), r.bias_phi_e = be.bound(), r.bias_cover = bc.bound();
+  r.signed_q_s = {bq.value - bq.se, bq.value + bq.se};
+  r.signed_phi_e = {be.value - be.se, be.value + be.se};
   return r;
 }
 
@@ -153,15 +162,23 @@ std::string plan_errors(const std::vector<StudyPoint>& points, const std::string
     s.p = p;
     ++s.seeds;
   }
-  Spread q, e, c, bq, be, bc, ratio;
+  Spread q, e, c, bq, be, bc, ratio;  // over the scenes
   std::map<std::string, int> used;
+  // what moves a fitted exponent is how the bias varies across the points: its range (each
+  // bias +- its s.e.) over the log range of the variable
+  double lo = INFINITY, hi = -INFINITY, s_min = INFINITY, s_max = 0, t_min = INFINITY, t_max = 0;
+  std::map<double, int> sigmas, thetas;
   for (const auto& [key, s] : scenes) {
     const PointError pe = expected_error(model, s.p.sigma, s.p.shields, s.p.dt, s.p.stiffness,
                                          s.p.duration - s.p.transient, s.seeds);
     q.add(pe.q_s), e.add(pe.phi_e), c.add(pe.cover);
     bq.add(pe.bias_q_s), be.add(pe.bias_phi_e), bc.add(pe.bias_cover);
-    // the rule: each bias at most half the point's statistical error
     ratio.add(pe.bias_q_s / pe.q_s), ratio.add(pe.bias_phi_e / pe.phi_e);
+    for (const auto& [a, b] : {pe.signed_q_s, pe.signed_phi_e})
+      if (std::isfinite(a)) lo = std::min(lo, a), hi = std::max(hi, b);
+    s_min = std::min(s_min, s.p.sigma), s_max = std::max(s_max, s.p.sigma);
+    t_min = std::min(t_min, s.p.shields), t_max = std::max(t_max, s.p.shields);
+    ++sigmas[s.p.sigma], ++thetas[s.p.shields];
     char name[64];
     std::snprintf(name, sizeof name, "sigma %.3g, Theta %.3g", pe.scene->sigma, pe.scene->theta);
     ++used[name];
@@ -173,15 +190,30 @@ std::string plan_errors(const std::vector<StudyPoint>& points, const std::string
   out += "\n    Q_s " + q.text() + ", Phi_E " + e.text() + ", C " + c.text() + "\n";
   out += "  time-step bias (|bias| + its s.e., at the measured dt at or below the study's): Q_s " +
          bq.text() + ", Phi_E " + be.text() + ", C " + bc.text() + "\n";
-  char b[160];
+  char b[320];
   const double worst = ratio.max();
   if (std::isfinite(worst))
-    std::snprintf(b, sizeof b,
-                  "  largest bias over its point's error: %.2f (%s; rule: at most 0.5)\n", worst,
-                  worst <= 0.5 ? "within" : "beyond");
+    std::snprintf(b, sizeof b, "  largest bias of a point over its error: %.2f\n", worst);
   else
     std::snprintf(b, sizeof b, "  bias over error: not measured at this dt and stiffness\n");
   out += b;
+  // the rule (doc/numerics.md): an exponent's bias at most half its statistical error, whose
+  // floor is a pure power law's slope error over the study's points
+  const double e_med = q.v.empty() ? NAN : q.v[q.v.size() / 2];
+  for (const auto& [what, n, range] :
+       {std::tuple<const char*, size_t, double>{"sigma", sigmas.size(), s_max / s_min},
+        {"Theta", thetas.size(), t_max / t_min}}) {
+    if (n < 3 || !(range > 1) || !std::isfinite(lo)) continue;
+    const double span = std::log(range);
+    const double bias_bound = (hi - lo) / span, floor = e_med * std::sqrt(12.0 / n) / span;
+    std::snprintf(b, sizeof b,
+                  "  an exponent across %zu %s (%.3g-%.3g): bias <= %.3f (a pure power law's "
+                  "slope error on these points would be %.3f; the fitted laws' are larger: "
+                  "doc/numerics.md)\n",
+                  n, what, what[0] == 's' ? s_min : t_min, what[0] == 's' ? s_max : t_max,
+                  bias_bound, floor);
+    out += b;
+  }
   return out;
 }
 

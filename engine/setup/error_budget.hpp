@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace bedload {
@@ -31,6 +32,7 @@ const ErrorScene& nearest_scene(const std::vector<ErrorScene>& model, double sig
 struct PointError {
   double q_s = 0, phi_e = 0, cover = 0;  // relative standard error of the point's mean
   double bias_q_s = 0, bias_phi_e = 0, bias_cover = 0;  // |bias| + its s.e. at the point's dt
+  std::pair<double, double> signed_q_s, signed_phi_e;   // bias - s.e., bias + s.e.
   const ErrorScene* scene = nullptr;
 };
 
@@ -46,7 +48,10 @@ struct StudyPoint;
 // The lines `bedload plan` prints after a study's cost: for its scenes (points that differ
 // only in the seed, counted as that many beds), the expected relative error of a point's mean
 // of Q_s, Phi_E and C (median and range over the scenes), the time step's bias where the
-// model measured it, and the largest bias over the error it should stay below half of.
+// model measured it, and, for an exponent fitted across the study's sigma or Theta, the bound
+// on its bias (the range of the points' biases over the log range of the variable) against
+// the floor of its statistical error (a pure power law's slope error): the rule holds the
+// first below half the second.
 std::string plan_errors(const std::vector<StudyPoint>& points, const std::string& origin,
                         const std::vector<ErrorScene>& model, const std::string& model_path);
 
