@@ -6,6 +6,10 @@
 #                             10 s runs); time on 2 cores measured in README ("make all")
 #   make all FIDELITY=NAME    the same chain at another preset (fast, long, paper)
 #   make study-NAME           one study's runs and fits
+#   make thresholds           the threshold study (from rest and moving, three run lengths):
+#                             the bedrock's and the cover's thresholds, and the matched-stage
+#                             study's Theta from them (make study-matched_stage runs it)
+#   make speed-error          the time step's bias on paired seeds, and the other scans
 #   make fig07                one figure (and what it needs)
 #   make quick                the CI study, end to end, checked against its baselines
 
@@ -62,6 +66,41 @@ $(addprefix study-,$(STUDY_NAMES)): study-%: build | progress-start
 	+$(STUDY_MAKE) STUDY=$*
 	$(if $(wildcard figures/$*.gp),@mkdir -p $(OUT)/figures)
 	$(if $(wildcard figures/$*.gp),$(call draw_figure,$*,; tables='$(OUT)/$*/tables'))
+
+# The threshold, measured (doc/model.md): Q_s(Theta) near onset from rest and from a moving bed
+# at three run lengths; the bedrock's and the cover's thresholds, and the matched-stage study
+# with its Theta from the bedrock's (every stage mapping reads them from here)
+THRESHOLD_STUDIES := threshold_rest threshold_moving
+STAGES := 1.25,2.6,4.1,5.9
+$(OUT)/thresholds/thresholds.json: $(addprefix study-,$(THRESHOLD_STUDIES))
+	@mkdir -p $(OUT)/thresholds
+	$(FIT) thresholds $(foreach s,$(THRESHOLD_STUDIES),$(OUT)/$(s)/runs) --out $@ \
+	  --markdown $(OUT)/thresholds/thresholds.md --stage-template pipeline/templates/matched_stage.json \
+	  --stages $(STAGES) --stage-out $(OUT)/thresholds/matched_stage.json
+thresholds: $(OUT)/thresholds/thresholds.json
+study-matched_stage: $(OUT)/thresholds/thresholds.json
+	+$(STUDY_MAKE) STUDY=matched_stage STUDY_FILE=$(OUT)/thresholds/matched_stage.json
+	@mkdir -p $(OUT)/figures
+	$(call draw_figure,matched_stage,; tables='$(OUT)/matched_stage/tables')
+# the threshold table of doc/model.md and the record's thresholds, from the recorded summaries
+THRESHOLD_RECORD := reference_data/summaries/thresholds
+record-thresholds:
+	@set -e; for s in $(THRESHOLD_STUDIES); do \
+	  n=$$(ls $(OUT)/$$s/runs/p[0-9][0-9][0-9][0-9].summary.json 2> /dev/null | wc -l); \
+	  want=$$(ls $(OUT)/$$s/runs/p[0-9][0-9][0-9][0-9].json 2> /dev/null | wc -l); \
+	  [ $$n -gt 0 ] && [ $$n = $$want ] || { echo "$(OUT)/$$s: $$n summaries for $$want runs: make thresholds first"; exit 1; }; \
+	done; rm -rf $(THRESHOLD_RECORD); for s in $(THRESHOLD_STUDIES); do mkdir -p $(THRESHOLD_RECORD)/$$s; \
+	  cp $(OUT)/$$s/runs/p[0-9][0-9][0-9][0-9].summary.json $(THRESHOLD_RECORD)/$$s/; done; \
+	echo "$(THRESHOLD_RECORD): the threshold studies' summaries (then make doc-threshold-table; review and commit)"
+doc-threshold-table: build
+	@mkdir -p $(OUT)
+	$(FIT) thresholds $(THRESHOLD_RECORD) --out $(OUT)/recorded_thresholds.json \
+	  --markdown $(OUT)/recorded_thresholds.md > /dev/null
+	awk -v f=$(OUT)/recorded_thresholds.md 'BEGIN { while ((getline l < f) > 0) s = s l "\n" } \
+	  /<!-- threshold-study:end -->/ { skip = 0 } !skip { print } \
+	  /<!-- threshold-study:begin -->/ { printf "%s", s; skip = 1 }' doc/model.md > doc/model.md.tmp
+	mv doc/model.md.tmp doc/model.md
+.PHONY: thresholds study-matched_stage record-thresholds doc-threshold-table
 
 # the paper's laws use both sweeps together: Theta laws from theta_sweep's
 # sigma groups, sigma laws from sigma_sweep's Theta groups
@@ -262,7 +301,7 @@ RECORD_DIR := reference_data/summaries
 RECORD_STUDIES := theta_sweep sigma_sweep roughness_chi roughness_hb
 # studies recorded apart (not by make all): a re-record keeps them as they are, and the physics
 # test (Fits.RecordedSummariesCarryTheEnginesPhysics) says when they are of another engine
-RECORD_KEPT := matched_stage mask_test time_step_bias
+RECORD_KEPT := matched_stage mask_test time_step_bias thresholds
 # (no prerequisites: it records what the last make all left in OUT, and must
 # not re-expand the studies at another fidelity)
 record-summaries:

@@ -16,8 +16,9 @@ SUBMIT  ?=
 PROGRESS ?= sh pipeline/progress.sh $(OUT)
 
 # a study's own fit options: the matched-stage study is read in the model's own
-# reduced units, so its threshold is fixed at the bedrock's (doc/model.md)
-FIT_FLAGS_matched_stage ?= --theta-c 0.041
+# reduced units, so its threshold is the bedrock's, as the threshold study measured it
+# (make thresholds; doc/model.md)
+FIT_FLAGS_matched_stage ?= --theta-c-from $(OUT)/thresholds/thresholds.json
 
 ifeq ($(STUDY),)
 $(error STUDY is not set: make -f pipeline/run_study.mk STUDY=name)

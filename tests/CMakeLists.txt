@@ -270,3 +270,10 @@ set_tests_properties(Docs.NoAnalysisFunctionOver120Lines PROPERTIES LABELS unit)
 add_executable(test_bias_table test_bias_table.cpp)
 target_link_libraries(test_bias_table PRIVATE bedload_analysis GTest::gtest GTest::gtest_main)
 gtest_discover_tests(test_bias_table PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+# the docs' tables computed from recorded summaries are today's computation of them
+add_test(NAME Docs.TimeStepBiasTableIsTheRecords
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/generated_tables.sh bias ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+add_test(NAME Docs.ThresholdTableIsTheRecords
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/generated_tables.sh thresholds ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(Docs.TimeStepBiasTableIsTheRecords Docs.ThresholdTableIsTheRecords
+                     PROPERTIES LABELS unit)

@@ -435,27 +435,26 @@ TEST(FitInputs, ThresholdWithNHeldAt1p5TakesTheSamePoints) {
              threshold_held(1, kThreshold1), "valid");
 }
 
-// The family's Theta_c: the fits of sigma 0.3 and 1 (the only ones), each error floored at the
-// median of the two (the larger): an unweighted mean; its error the larger of the formal one
-// and the scatter; judged against the family's onset, the largest of the two (0.02).
-TEST(FitInputs, CombinedThresholdTakesTheFittedSigmasOnly) {
-  double ea, eb;
-  const double a = threshold_free(0.3, kThreshold03).par("theta_c", &ea);
+// The family's Theta_c: of the fits of sigma 0.3 and 1 (the only ones), sigma 0.3's lies above
+// its onset 0.008 (invalid), so only sigma 1's enters: its value and error, no scatter; judged
+// against the family's onset, the largest of the two (0.02).
+TEST(FitInputs, CombinedThresholdTakesTheValidFittedSigmasOnly) {
+  double eb;
   const double b = threshold_free(1, kThreshold1).par("theta_c", &eb);
-  const double e = std::max(ea, eb);
-  const double formal = e / std::sqrt(2.0), scatter = std::fabs(a - b) / 2;
   const json& tc = fitted().fits["families"][0]["theta_c"];
-  EXPECT_NEAR(tc["value"].get<double>(), (a + b) / 2, 1e-7);
-  EXPECT_NEAR(tc["combined_error_formal"].get<double>(), formal, 1e-4 * formal);
-  EXPECT_NEAR(tc["combined_error_scatter"].get<double>(), scatter, 1e-4 * scatter + 1e-9);
-  EXPECT_NEAR(tc["stderr"].get<double>(), std::max(formal, scatter), 1e-4 * formal);
-  EXPECT_EQ(tc["domain"], "valid");  // 0 < 0.0141 < 0.02, and known better than its size
+  EXPECT_EQ(tc["per_sigma"][1]["domain"], "invalid");
+  EXPECT_EQ(tc["per_sigma"][3]["domain"], "valid");
+  EXPECT_NEAR(tc["value"].get<double>(), b, 1e-7);
+  EXPECT_NEAR(tc["combined_error_formal"].get<double>(), eb, 1e-4 * eb);
+  EXPECT_EQ(tc["combined_error_scatter"].get<double>(), 0.0);
+  EXPECT_NEAR(tc["stderr"].get<double>(), eb, 1e-4 * eb);
+  EXPECT_EQ(tc["domain"], "valid");  // 0 < b < 0.02, and known better than its size
   // held: the given value, errorless, and the fitted sigmas reported beside
   const json& tch = held().fits["families"][0]["theta_c"];
   EXPECT_EQ(tch["value"].get<double>(), kThetaC);
   EXPECT_EQ(tch["stderr"].get<double>(), 0.0);
   EXPECT_FALSE(tch.contains("domain"));
-  EXPECT_NEAR(tch["combined_error_formal"].get<double>(), formal, 1e-4 * formal);
+  EXPECT_NEAR(tch["combined_error_formal"].get<double>(), eb, 1e-4 * eb);
 }
 
 // ---- the laws in Theta ---------------------------------------------------------------------

@@ -487,7 +487,20 @@ TEST(FitDomain, EachRuleFiresAloneAndAValidFitPasses) {
   EXPECT_EQ(domain_problems(thr(0.060, 0.002, 1.5), 0.05).size(), 1u);        // above the onset
   EXPECT_EQ(domain_problems(thr(0.040, 0.050, 1.5), 0.05).size(), 1u);        // error > value
   EXPECT_EQ(domain_problems(thr(0.040, 0.002, 4.2 + 1.0), 0.05).size(), 1u);  // n outside
-  EXPECT_EQ(domain_problems(thr(0.040, 0.002, 0.3), 0.05).size(), 1u);
+  // below the range, and below 1 (the free fit's own rule): two problems
+  EXPECT_EQ(domain_problems(thr(0.040, 0.002, 0.3), 0.05).size(), 2u);
+  EXPECT_EQ(domain_problems(thr(0.040, 0.002, 0.8), 0.05).size(), 1u);  // n below 1 alone
+  // the free fit's Theta_c within its error of a grid point: pinned there, not located
+  auto on_grid = thr(0.0405, 0.002, 1.5);
+  on_grid["grid"] = {0.035, 0.04, 0.045};
+  EXPECT_EQ(domain_problems(on_grid, 0.05).size(), 1u);
+  on_grid["parameters"]["theta_c"] = par(0.0425, 0.002);  // 0.0025 from each point: located
+  EXPECT_TRUE(domain_problems(on_grid, 0.05).empty());
+  // the held fit (n = 1.5 given) has neither rule
+  auto held_on_grid = converged("threshold_power_law_n_1.5",
+                                {{"a", par(3000, 5000)}, {"theta_c", par(0.0405, 0.002)}});
+  held_on_grid["grid"] = {0.035, 0.04, 0.045};
+  EXPECT_TRUE(domain_problems(held_on_grid, 0.05).empty());
   EXPECT_TRUE(domain_problems(thr(0.060, 0.002, 1.5)).empty());  // no onset known: no ceiling
   const auto tool = [](double p, double pe) {
     return converged("eq27_tool_cover",

@@ -292,6 +292,15 @@ class Chain {
     // determine where a free n trades off against it
     const auto fits =
         fit_stage(Stage::threshold_per_sigma, {{Input::onset_flux, p}}, sub, true, onset);
+    // the held fit's threshold, recorded beside: the family's where no free fit is valid
+    const auto h = fits.find(LawId::threshold_n_held);
+    if (h != fits.end()) {
+      double he;
+      e["held_theta_c"] = parameter(h->second, "theta_c", &he);
+      e["held_theta_c_err"] = he;
+      e["held_domain"] =
+          domain_problems(result_json(h->second), onset).empty() ? "valid" : "invalid";
+    }
     const auto r = fits.find(LawId::threshold);
     if (r == fits.end()) return false;
     theta_c = parameter(r->second, "theta_c", &err);
@@ -326,6 +335,15 @@ class Chain {
       }
       tc["per_sigma"].push_back(e);
     }
+    // no valid free fit: the valid held fits (n = 1.5 determines the threshold on the points
+    // where a free n trades off against it)
+    const bool held_only = tc_values.empty();
+    if (held_only)
+      for (const json& e : tc["per_sigma"])
+        if (e.value("held_domain", "") == "valid") {
+          tc_values.push_back(e["held_theta_c"].get<double>());
+          tc_errors.push_back(e["held_theta_c_err"].get<double>());
+        }
     const laws::CombinedThreshold combined = laws::combine_thresholds(tc_values, tc_errors);
     if (!tc_values.empty()) {
       tc["combined_error_formal"] = combined.formal_err;
@@ -339,11 +357,14 @@ class Chain {
       theta_c = combined.value;
       theta_c_err = combined.err;
       tc["method"] =
-          "inverse-variance mean over sigma of Theta_c from Q = a (Theta - Theta_c)^n fitted in "
-          "linear space with Theta_c free, on the zero-flux points and the first 4 points with "
-          "sustained transport (Q_s > 3 standard errors), the fits within the law's domain "
-          "only (n >= 1, Theta_c not within its error of a grid point); per-sigma errors "
-          "floored at their "
+          std::string(
+              "inverse-variance mean over sigma of Theta_c from Q = a (Theta - "
+              "Theta_c)^n fitted in linear space with ") +
+          (held_only ? "n held at 1.5 (no free fit of any sigma within its domain)"
+                     : "Theta_c and n free") +
+          ", on the zero-flux points and the first 4 points with sustained transport (Q_s > "
+          "3 standard errors), the fits within their law's domain only (a free fit: n >= 1, "
+          "Theta_c not within its error of a grid point); per-sigma errors floored at their "
           "median, combined error at least the scatter of the estimates";
     } else {
       fj["problem"] =

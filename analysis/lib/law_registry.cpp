@@ -43,7 +43,8 @@ void free_threshold_rule(const json& fit, double moving_theta, std::vector<std::
   if (pars.contains("n") && pars["n"]["value"].get<double>() < 1)
     out.push_back("n = " + number_text(pars["n"]["value"].get<double>()) +
                   " below 1: the exponent trades off against Theta_c near onset");
-  const double tc = pars["theta_c"]["value"], err = std::fabs(pars["theta_c"]["stderr"].get<double>());
+  const double tc = pars["theta_c"]["value"];
+  const double err = std::fabs(pars["theta_c"]["stderr"].get<double>());
   for (const auto& g : fit.value("grid", json::array()))
     if (std::fabs(tc - g.get<double>()) <= err) {
       out.push_back("Theta_c = " + number_text(tc) + " within its error " + number_text(err) +
@@ -309,20 +310,20 @@ json result_json(const fit::Result& r) {
   for (size_t i = 0; i < r.names.size(); ++i)
     p[r.names[i]] = {{"value", r.value[i]}, {"stderr", r.stderr_[i]}};
   json j = {{"law", r.law},
-          {"subset", r.subset},
-          {"space", r.space},
-          {"ok", true},
-          {"parameters", p},
-          {"covariance", r.covariance},
-          {"parameter_order", r.names},
-          {"chi2", r.chi2},
-          {"dof", r.dof},
-          {"reduced_chi2", r.dof > 0 ? json(r.reduced_chi2()) : json(nullptr)},
-          {"n_points", r.n_points},
-          {"iterations", r.iterations},
-          {"solver_status", r.status},
-          {"max_correlation", r.max_correlation},
-          {"notes", r.notes}};
+            {"subset", r.subset},
+            {"space", r.space},
+            {"ok", true},
+            {"parameters", p},
+            {"covariance", r.covariance},
+            {"parameter_order", r.names},
+            {"chi2", r.chi2},
+            {"dof", r.dof},
+            {"reduced_chi2", r.dof > 0 ? json(r.reduced_chi2()) : json(nullptr)},
+            {"n_points", r.n_points},
+            {"iterations", r.iterations},
+            {"solver_status", r.status},
+            {"max_correlation", r.max_correlation},
+            {"notes", r.notes}};
   if (!r.grid.empty()) j["grid"] = r.grid;
   return j;
 }

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "lib/analyze.hpp"
+#include "lib/law_registry.hpp"
 #include "lib/laws.hpp"
 
 namespace analysis {
@@ -53,11 +54,12 @@ json fit_group(const std::vector<Run>& runs) {
   std::map<double, json> per_sigma;
   for (const json& f : out.fits.at("fits")) {
     const std::string law = f.value("law", "");
-    if (law != "threshold_power_law" && law != "threshold_power_law_n_1.5") continue;
+    const std::string& free = law_name(LawId::threshold);
+    if (law != free && law != law_name(LawId::threshold_n_held)) continue;
     const double s = sigma_of(f.value("subset", ""));
     json& e = per_sigma[s];
     e["sigma"] = s;
-    e[law == "threshold_power_law" ? "free" : "held"] = fit_summary(f);
+    e[law == free ? "free" : "held"] = fit_summary(f);
   }
   json arr = json::array();
   for (auto& [s, e] : per_sigma) arr.push_back(e);
@@ -156,7 +158,8 @@ std::string fit_cell(const json& f) {
 
 std::string threshold_markdown(const json& study) {
   std::ostringstream m;
-  m << "| start | run length (s) | σ | Θc, n held at 1.5 | Θc free (n) |\n|---|---|---|---|---|\n";
+  m << "| start | run length (s) | σ | Θc, n held at 1.5 | Θc free (n) |\n"
+    << "|---|---|---|---|---|\n";
   for (const json& g : study.at("groups"))
     for (const json& e : g["per_sigma"]) {
       char s[32];
@@ -165,7 +168,8 @@ std::string threshold_markdown(const json& study) {
         << s << " | " << fit_cell(e.value("held", json{})) << " | "
         << fit_cell(e.value("free", json{})) << " |\n";
     }
-  m << "\n| start | run length (s) | bedrock (σ ≤ 0.6) | cover (σ > 0.6) |\n|---|---|---|---|\n";
+  m << "\n| start | run length (s) | bedrock (σ ≤ 0.6) | cover (σ > 0.6) |\n"
+    << "|---|---|---|---|\n";
   for (const json& g : study.at("groups"))
     m << "| " << g["start"].get<std::string>() << " | " << g["duration_s"].get<double>() << " | "
       << num(g["bedrock"]["value"], g["bedrock"].value("stderr", json{})) << " | "

@@ -1,0 +1,30 @@
+#!/bin/sh
+# A table of the docs that a tool computes from recorded summaries is what the tool gives from
+# them today (the block between <!-- NAME:begin --> and <!-- NAME:end --> of the doc):
+#   generated_tables.sh bias SOURCE_DIR BUILD_DIR        doc/speed.md's time-step bias table
+#   generated_tables.sh thresholds SOURCE_DIR BUILD_DIR  doc/model.md's threshold table
+# Exit 1 with the difference and the make target that rewrites the block, 0 when it holds.
+set -eu
+mode=$1 src=$2 build=$3
+fit=$build/analysis/bedload-fit
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+case $mode in
+bias)
+  doc=$src/doc/speed.md name=time-step-bias target=doc-bias-table
+  "$fit" bias "$src/reference_data/summaries/time_step_bias" --knob time.dt --reference 1e-6 \
+    --tied contact.stiffness --out "$work/bias.json" --markdown "$work/table.md" > /dev/null ;;
+thresholds)
+  doc=$src/doc/model.md name=threshold-study target=doc-threshold-table
+  "$fit" thresholds "$src/reference_data/summaries/thresholds" --out "$work/thresholds.json" \
+    --markdown "$work/table.md" > /dev/null 2>&1 ;;
+*) echo "usage: generated_tables.sh bias|thresholds SOURCE_DIR BUILD_DIR"; exit 2 ;;
+esac
+awk -v n="$name" '$0 == "<!-- " n ":end -->" { on = 0 } on { print } $0 == "<!-- " n ":begin -->" { on = 1 }' \
+  "$doc" > "$work/block.md"
+test -s "$work/block.md" || { echo "$doc has no $name block"; exit 1; }
+if ! diff -u "$work/block.md" "$work/table.md"; then
+  echo "$doc's $name table is not what the recorded summaries give: make $target"
+  exit 1
+fi
+echo "$doc's $name table is the record's ($(grep -c '^| ' "$work/table.md") rows)"
