@@ -408,7 +408,12 @@ doc-bias-table: build
 	  /<!-- time-step-bias:end -->/ { skip = 0 } !skip { print } \
 	  /<!-- time-step-bias:begin -->/ { printf "%s", s; skip = 1 }' doc/speed.md > doc/speed.md.tmp
 	mv doc/speed.md.tmp doc/speed.md
-.PHONY: speed-error doc-bias-table record-bias
+# the error model bedload plan reads: the bias table of the recorded bias studies
+error-model: build
+	$(FIT) bias $(BIAS_RECORD) --knob time.dt --reference 1e-6 --tied contact.stiffness \
+	  --out reference_data/error_model.json > /dev/null
+	@echo "reference_data/error_model.json: the bias table of $(BIAS_RECORD) (bedload plan reads it)"
+.PHONY: speed-error doc-bias-table record-bias error-model
 
 # the preset make all uses (standard: dt 2e-6 s, 10 s, 2 s transient; 12 seeds) against the
 # paper preset (dt 1e-6 s, 60 s, 5 s transient; 3 seeds) in three scenes

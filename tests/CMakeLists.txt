@@ -275,5 +275,7 @@ add_test(NAME Docs.TimeStepBiasTableIsTheRecords
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/generated_tables.sh bias ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 add_test(NAME Docs.ThresholdTableIsTheRecords
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/generated_tables.sh thresholds ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+add_test(NAME Docs.ErrorModelIsTheRecords
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/generated_tables.sh model ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(Docs.TimeStepBiasTableIsTheRecords Docs.ThresholdTableIsTheRecords
-                     PROPERTIES LABELS unit)
+                     Docs.ErrorModelIsTheRecords PROPERTIES LABELS unit)

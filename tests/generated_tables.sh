@@ -3,6 +3,7 @@
 # them today (the block between <!-- NAME:begin --> and <!-- NAME:end --> of the doc):
 #   generated_tables.sh bias SOURCE_DIR BUILD_DIR        doc/speed.md's time-step bias table
 #   generated_tables.sh thresholds SOURCE_DIR BUILD_DIR  doc/model.md's threshold table
+#   generated_tables.sh model SOURCE_DIR BUILD_DIR       reference_data/error_model.json
 # Exit 1 with the difference and the make target that rewrites the block, 0 when it holds.
 set -eu
 mode=$1 src=$2 build=$3
@@ -18,7 +19,15 @@ thresholds)
   doc=$src/doc/model.md name=threshold-study target=doc-threshold-table
   "$fit" thresholds "$src/reference_data/summaries/thresholds" --out "$work/thresholds.json" \
     --markdown "$work/table.md" > /dev/null 2>&1 ;;
-*) echo "usage: generated_tables.sh bias|thresholds SOURCE_DIR BUILD_DIR"; exit 2 ;;
+model)
+  "$fit" bias "$src/reference_data/summaries/time_step_bias" --knob time.dt --reference 1e-6 \
+    --tied contact.stiffness --out "$work/model.json" > /dev/null
+  if ! cmp -s "$work/model.json" "$src/reference_data/error_model.json"; then
+    echo "reference_data/error_model.json is not the recorded bias studies' table: make error-model"
+    exit 1
+  fi
+  echo "reference_data/error_model.json is the recorded bias studies' table"; exit 0 ;;
+*) echo "usage: generated_tables.sh bias|thresholds|model SOURCE_DIR BUILD_DIR"; exit 2 ;;
 esac
 awk -v n="$name" '$0 == "<!-- " n ":end -->" { on = 0 } on { print } $0 == "<!-- " n ":begin -->" { on = 1 }' \
   "$doc" > "$work/block.md"
