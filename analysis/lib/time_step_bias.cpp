@@ -144,9 +144,10 @@ json scatter_split(const std::map<double, std::map<long, RunValues>>& byk, doubl
   json out = json::object();
   const auto& obs = bias_observables();
   for (size_t o = 0; o < obs.size(); ++o) {
-    std::vector<double> r, d;
+    std::vector<double> r, d, claimed;
     for (const auto& [seed, v] : ref->second) {
       r.push_back(v.mean[o]);
+      claimed.push_back(v.rel_err[o]);
       if (next != byk.end() && next->second.count(seed))
         d.push_back(next->second.at(seed).mean[o] - v.mean[o]);
     }
@@ -160,7 +161,8 @@ json scatter_split(const std::map<double, std::map<long, RunValues>>& byk, doubl
     out[obs[o].name] = {{"seeds", mr.n},
                         {"total_sd", mr.sd / scale},
                         {"within_run_sd", std::sqrt(within) / scale},
-                        {"bed_sd", std::sqrt(std::max(0.0, total - within)) / scale}};
+                        {"bed_sd", std::sqrt(std::max(0.0, total - within)) / scale},
+                        {"claimed_sd", number_or_null(median(claimed))}};
   }
   return out;
 }
@@ -295,11 +297,12 @@ std::string bias_markdown(const json& bias) {
     }
     m << "\n";
   }
-  // the error budget's two terms, per scene
+  // the error budget's two terms per scene, and the runs' own claimed error beside the first
+  const std::vector<std::string> fitted = {"Q_s", "Phi_E", "cover"};
   m << "\n| scene | averaged (s) | seeds | ";
-  for (const auto& o : obs) m << o.name << ": total / one run / beds (%) | ";
+  for (const auto& o : fitted) m << o << ": total / one run / beds / claimed (%) | ";
   m << "\n|---|---|---|";
-  for (size_t i = 0; i < obs.size(); ++i) m << "---|";
+  for (size_t i = 0; i < fitted.size(); ++i) m << "---|";
   m << "\n";
   for (const json& sc : bias.at("scenes")) {
     const json& s = sc["scene"];
@@ -307,18 +310,21 @@ std::string bias_markdown(const json& bias) {
       << short_number(s.value("flow.shields", 0.0)) << " | "
       << short_number(s.value("time.duration", 0.0) - s.value("time.transient", 0.0)) << " | ";
     int seeds = 0;
-    for (const auto& o : obs)
-      if (sc["scatter"][o.name].is_object()) seeds = sc["scatter"][o.name].value("seeds", 0);
+    for (const auto& o : fitted)
+      if (sc["scatter"][o].is_object()) seeds = sc["scatter"][o].value("seeds", 0);
     m << seeds << " | ";
-    for (const auto& o : obs) {
-      const json& x = sc["scatter"][o.name];
+    for (const auto& o : fitted) {
+      const json& x = sc["scatter"][o];
       if (!x.is_object()) {
         m << "— | ";
         continue;
       }
       m << short_number(100 * x["total_sd"].get<double>(), "%.1f") << " / "
         << short_number(100 * x["within_run_sd"].get<double>(), "%.1f") << " / "
-        << short_number(100 * x["bed_sd"].get<double>(), "%.1f") << " | ";
+        << short_number(100 * x["bed_sd"].get<double>(), "%.1f") << " / "
+        << (x["claimed_sd"].is_number() ? short_number(100 * x["claimed_sd"].get<double>(), "%.1f")
+                                        : std::string("—"))
+        << " | ";
     }
     m << "\n";
   }
