@@ -70,7 +70,7 @@ $(addprefix study-,$(STUDY_NAMES)): study-%: build | progress-start
 # The threshold, measured (doc/model.md): Q_s(Theta) near onset from rest and from a moving bed
 # at three run lengths; the bedrock's and the cover's thresholds, and the matched-stage study
 # with its Theta from the bedrock's (every stage mapping reads them from here)
-THRESHOLD_STUDIES := threshold_rest threshold_moving
+THRESHOLD_STUDIES := threshold_rest threshold_rest_beds threshold_moving
 STAGES := 1.25,2.6,4.1,5.9
 $(OUT)/thresholds/thresholds.json: $(addprefix study-,$(THRESHOLD_STUDIES))
 	@mkdir -p $(OUT)/thresholds

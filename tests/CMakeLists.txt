@@ -279,3 +279,8 @@ add_test(NAME Docs.ErrorModelIsTheRecords
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/generated_tables.sh model ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(Docs.TimeStepBiasTableIsTheRecords Docs.ThresholdTableIsTheRecords
                      Docs.ErrorModelIsTheRecords PROPERTIES LABELS unit)
+
+# the threshold study's table on hand-made runs of known thresholds (analysis/lib/threshold_study.cpp)
+add_executable(test_threshold_study test_threshold_study.cpp)
+target_link_libraries(test_threshold_study PRIVATE bedload_analysis GTest::gtest GTest::gtest_main)
+gtest_discover_tests(test_threshold_study PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)

@@ -90,33 +90,59 @@ json combined(const json& per_sigma, bool bedrock) {
 }  // namespace
 
 json threshold_study(const Table& runs) {
-  std::map<std::string, std::map<double, std::vector<Run>>> groups;  // start -> duration -> runs
+  // start -> seed -> run length -> runs
+  std::map<std::string, std::map<long long, std::map<double, std::vector<Run>>>> groups;
   for (const Run& r : runs.runs)
-    groups[start_of(r)][r.parameters.value("time.duration", 0.0)].push_back(r);
+    groups[start_of(r)][r.seed][r.parameters.value("time.duration", 0.0)].push_back(r);
   json out = {{"groups", json::array()}, {"thresholds", json::object()}};
-  for (const auto& [start, by_length] : groups) {
-    json series = json::array();  // the combined thresholds against run length
-    for (const auto& [length, rs] : by_length) {
-      json g = {{"start", start}, {"duration_s", length}, {"runs", rs.size()}};
-      g["per_sigma"] = fit_group(rs);
-      g["bedrock"] = combined(g["per_sigma"], true);
-      g["cover"] = combined(g["per_sigma"], false);
-      series.push_back(g);
-      out["groups"].push_back(g);
-    }
+  for (const auto& [start, by_seed] : groups) {
+    // per seed, the combined thresholds against run length
+    std::map<long long, json> series;
+    for (const auto& [seed, by_length] : by_seed)
+      for (const auto& [length, rs] : by_length) {
+        json g = {{"start", start}, {"seed", seed}, {"duration_s", length}, {"runs", rs.size()}};
+        g["per_sigma"] = fit_group(rs);
+        g["bedrock"] = combined(g["per_sigma"], true);
+        g["cover"] = combined(g["per_sigma"], false);
+        series[seed].push_back(g);
+        out["groups"].push_back(g);
+      }
+    // the bed with the most run lengths carries the drift with run length
+    long long main_seed = series.begin()->first;
+    for (const auto& [seed, sr] : series)
+      if (sr.size() > series[main_seed].size()) main_seed = seed;
+    const json& sr = series[main_seed];
+    const double shortest = sr.front()["duration_s"].get<double>();
     json th = json::object();
     for (const char* where : {"bedrock", "cover"}) {
-      const json& last = series.back()[where];
+      const json& last = sr.back()[where];
       json t = last;
-      t["duration_s"] = series.back()["duration_s"];
-      if (series.size() >= 2) {
-        const json& prev = series[series.size() - 2][where];
-        t["previous_duration_s"] = series[series.size() - 2]["duration_s"];
+      t["seed"] = main_seed;
+      t["duration_s"] = sr.back()["duration_s"];
+      if (sr.size() >= 2) {
+        const json& prev = sr[sr.size() - 2][where];
+        t["previous_duration_s"] = sr[sr.size() - 2]["duration_s"];
         t["previous_value"] = prev["value"];
         if (last["value"].is_number() && prev["value"].is_number()) {
           const double d = std::fabs(last["value"].get<double>() - prev["value"].get<double>());
           t["converged"] = d <= last["stderr"].get<double>();
         }
+      }
+      // the beds' scatter at the shortest run length, where every bed ran
+      std::vector<double> beds;
+      for (const auto& [seed, s2] : series)
+        for (const json& g : s2)
+          if (g["duration_s"].get<double>() == shortest && g[where]["value"].is_number())
+            beds.push_back(g[where]["value"].get<double>());
+      if (beds.size() >= 2 && last["value"].is_number()) {
+        double m = 0, v = 0;
+        for (double x : beds) m += x / beds.size();
+        for (double x : beds) v += (x - m) * (x - m) / (beds.size() - 1);
+        t["beds"] = beds.size();
+        t["beds_mean_at_shortest"] = m;
+        t["bed_sd"] = std::sqrt(v);
+        t["fit_stderr"] = last["stderr"];
+        t["stderr"] = std::hypot(last["stderr"].get<double>(), std::sqrt(v));
       }
       th[where] = t;
     }
@@ -131,7 +157,8 @@ json threshold_study(const Table& runs) {
                       {"method",
                        "the bedrock's threshold from rest, measured (the threshold study, "
                        "bedload-fit thresholds): Q_s = a (Theta - Theta_c)^1.5 per sigma <= 0.6, "
-                       "combined over sigma, at the longest run length"}};
+                       "combined over sigma, at the longest run length; its error with the "
+                       "beds' scatter where several beds ran"}};
   out["families"] = json::array({fam});
   return out;
 }
@@ -158,22 +185,42 @@ std::string fit_cell(const json& f) {
 
 std::string threshold_markdown(const json& study) {
   std::ostringstream m;
-  m << "| start | run length (s) | σ | Θc, n held at 1.5 | Θc free (n) |\n"
-    << "|---|---|---|---|---|\n";
+  m << "| start | bed | run length (s) | σ | Θc, n held at 1.5 | Θc free (n) |\n"
+    << "|---|---|---|---|---|---|\n";
   for (const json& g : study.at("groups"))
     for (const json& e : g["per_sigma"]) {
       char s[32];
       std::snprintf(s, sizeof s, "%g", e["sigma"].get<double>());
-      m << "| " << g["start"].get<std::string>() << " | " << g["duration_s"].get<double>() << " | "
-        << s << " | " << fit_cell(e.value("held", json{})) << " | "
-        << fit_cell(e.value("free", json{})) << " |\n";
+      m << "| " << g["start"].get<std::string>() << " | " << g["seed"].get<long long>() << " | "
+        << g["duration_s"].get<double>() << " | " << s << " | " << fit_cell(e.value("held", json{}))
+        << " | " << fit_cell(e.value("free", json{})) << " |\n";
     }
-  m << "\n| start | run length (s) | bedrock (σ ≤ 0.6) | cover (σ > 0.6) |\n"
-    << "|---|---|---|---|\n";
+  m << "\n| start | bed | run length (s) | bedrock (σ ≤ 0.6) | cover (σ > 0.6) |\n"
+    << "|---|---|---|---|---|\n";
   for (const json& g : study.at("groups"))
-    m << "| " << g["start"].get<std::string>() << " | " << g["duration_s"].get<double>() << " | "
+    m << "| " << g["start"].get<std::string>() << " | " << g["seed"].get<long long>() << " | "
+      << g["duration_s"].get<double>() << " | "
       << num(g["bedrock"]["value"], g["bedrock"].value("stderr", json{})) << " | "
       << num(g["cover"]["value"], g["cover"].value("stderr", json{})) << " |\n";
+  // the thresholds: the longest run of the bed with the most lengths, the drift from the
+  // length before, the beds' scatter and the error with it
+  m << "\n| start | where | Θc (error with the beds') | bed, run length | the length before | "
+       "within one error | beds' sd (beds) |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& [start, th] : study.at("thresholds").items())
+    for (const char* where : {"bedrock", "cover"}) {
+      const json& t = th[where];
+      m << "| " << start << " | " << where << " | " << num(t["value"], t.value("stderr", json{}))
+        << " | " << t.value("seed", 0LL) << ", " << t.value("duration_s", 0.0) << " s | ";
+      if (t.contains("previous_value"))
+        m << num(t["previous_value"], json{}) << " at " << t["previous_duration_s"].get<double>()
+          << " s | " << (t.value("converged", false) ? "yes" : "no") << " | ";
+      else
+        m << "— | — | ";
+      if (t.contains("bed_sd"))
+        m << num(t["bed_sd"], json{}) << " (" << t["beds"].get<int>() << ") |\n";
+      else
+        m << "— |\n";
+    }
   return m.str();
 }
 

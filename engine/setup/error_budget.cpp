@@ -177,8 +177,11 @@ std::string plan_errors(const std::vector<StudyPoint>& points, const std::string
     for (const auto& [a, b] : {pe.signed_q_s, pe.signed_phi_e})
       if (std::isfinite(a)) lo = std::min(lo, a), hi = std::max(hi, b);
     s_min = std::min(s_min, s.p.sigma), s_max = std::max(s_max, s.p.sigma);
-    t_min = std::min(t_min, s.p.shields), t_max = std::max(t_max, s.p.shields);
-    ++sigmas[s.p.sigma], ++thetas[s.p.shields];
+    ++sigmas[s.p.sigma];
+    if (s.p.shields > 0) {  // still water fits nothing in Theta
+      t_min = std::min(t_min, s.p.shields), t_max = std::max(t_max, s.p.shields);
+      ++thetas[s.p.shields];
+    }
     char name[64];
     std::snprintf(name, sizeof name, "sigma %.3g, Theta %.3g", pe.scene->sigma, pe.scene->theta);
     ++used[name];
