@@ -67,6 +67,27 @@ $(addprefix study-,$(STUDY_NAMES)): study-%: build | progress-start
 	$(if $(wildcard figures/$*.gp),@mkdir -p $(OUT)/figures)
 	$(if $(wildcard figures/$*.gp),$(call draw_figure,$*,; tables='$(OUT)/$*/tables'))
 
+# record what a make left in OUT of some studies: every run of each, or nothing
+# (1: the studies, 2: the record folder, 3: the make target that runs them)
+define record_studies
+	@set -e; for s in $(1); do \
+	  n=$$(ls $(OUT)/$$s/runs/p[0-9][0-9][0-9][0-9].summary.json 2> /dev/null | wc -l); \
+	  want=$$(ls $(OUT)/$$s/runs/p[0-9][0-9][0-9][0-9].json 2> /dev/null | wc -l); \
+	  [ $$n -gt 0 ] && [ $$n = $$want ] || { echo "$(OUT)/$$s: $$n summaries for $$want runs: make $(3) first"; exit 1; }; \
+	done; rm -rf $(2); for s in $(1); do mkdir -p $(2)/$$s; \
+	  cp $(OUT)/$$s/runs/p[0-9][0-9][0-9][0-9].summary.json $(2)/$$s/; done; \
+	echo "$(2): the summaries of $(1) (review and commit)"
+endef
+
+# a generated table into a doc, between <!-- NAME:begin --> and <!-- NAME:end -->
+# (1: the table, 2: NAME, 3: the doc)
+define splice_doc_block
+	awk -v f=$(1) 'BEGIN { while ((getline l < f) > 0) s = s l "\n" } \
+	  /<!-- $(2):end -->/ { skip = 0 } !skip { print } \
+	  /<!-- $(2):begin -->/ { printf "%s", s; skip = 1 }' $(3) > $(3).tmp
+	mv $(3).tmp $(3)
+endef
+
 # The threshold, measured (doc/model.md): Q_s(Theta) near onset from rest and from a moving bed
 # at three run lengths; the bedrock's and the cover's thresholds, and the matched-stage study
 # with its Theta from the bedrock's (every stage mapping reads them from here)
@@ -85,21 +106,12 @@ study-matched_stage: $(OUT)/thresholds/thresholds.json
 # the threshold table of doc/model.md and the record's thresholds, from the recorded summaries
 THRESHOLD_RECORD := reference_data/summaries/thresholds
 record-thresholds:
-	@set -e; for s in $(THRESHOLD_STUDIES); do \
-	  n=$$(ls $(OUT)/$$s/runs/p[0-9][0-9][0-9][0-9].summary.json 2> /dev/null | wc -l); \
-	  want=$$(ls $(OUT)/$$s/runs/p[0-9][0-9][0-9][0-9].json 2> /dev/null | wc -l); \
-	  [ $$n -gt 0 ] && [ $$n = $$want ] || { echo "$(OUT)/$$s: $$n summaries for $$want runs: make thresholds first"; exit 1; }; \
-	done; rm -rf $(THRESHOLD_RECORD); for s in $(THRESHOLD_STUDIES); do mkdir -p $(THRESHOLD_RECORD)/$$s; \
-	  cp $(OUT)/$$s/runs/p[0-9][0-9][0-9][0-9].summary.json $(THRESHOLD_RECORD)/$$s/; done; \
-	echo "$(THRESHOLD_RECORD): the threshold studies' summaries (then make doc-threshold-table; review and commit)"
+	$(call record_studies,$(THRESHOLD_STUDIES),$(THRESHOLD_RECORD),thresholds)
 doc-threshold-table: build
 	@mkdir -p $(OUT)
 	$(FIT) thresholds $(THRESHOLD_RECORD) --out $(OUT)/recorded_thresholds.json \
 	  --markdown $(OUT)/recorded_thresholds.md > /dev/null
-	awk -v f=$(OUT)/recorded_thresholds.md 'BEGIN { while ((getline l < f) > 0) s = s l "\n" } \
-	  /<!-- threshold-study:end -->/ { skip = 0 } !skip { print } \
-	  /<!-- threshold-study:begin -->/ { printf "%s", s; skip = 1 }' doc/model.md > doc/model.md.tmp
-	mv doc/model.md.tmp doc/model.md
+	$(call splice_doc_block,$(OUT)/recorded_thresholds.md,threshold-study,doc/model.md)
 .PHONY: thresholds study-matched_stage record-thresholds doc-threshold-table
 
 # the paper's laws use both sweeps together: Theta laws from theta_sweep's
@@ -393,21 +405,12 @@ speed-error: $(addprefix study-,$(SPEED_STUDIES))
 BIAS_RECORD := reference_data/summaries/time_step_bias
 # record what make speed-error left in OUT (every run of each bias study, or nothing)
 record-bias:
-	@set -e; for s in $(BIAS_STUDIES); do \
-	  n=$$(ls $(OUT)/$$s/runs/p[0-9][0-9][0-9][0-9].summary.json 2> /dev/null | wc -l); \
-	  want=$$(ls $(OUT)/$$s/runs/p[0-9][0-9][0-9][0-9].json 2> /dev/null | wc -l); \
-	  [ $$n -gt 0 ] && [ $$n = $$want ] || { echo "$(OUT)/$$s: $$n summaries for $$want runs: make speed-error first"; exit 1; }; \
-	done; rm -rf $(BIAS_RECORD); for s in $(BIAS_STUDIES); do mkdir -p $(BIAS_RECORD)/$$s; \
-	  cp $(OUT)/$$s/runs/p[0-9][0-9][0-9][0-9].summary.json $(BIAS_RECORD)/$$s/; done; \
-	echo "$(BIAS_RECORD): the bias studies' summaries (then make doc-bias-table; review and commit)"
+	$(call record_studies,$(BIAS_STUDIES),$(BIAS_RECORD),speed-error)
 doc-bias-table: build
 	@mkdir -p $(OUT)
 	$(FIT) bias $(BIAS_RECORD) --knob time.dt --reference 1e-6 --tied contact.stiffness \
 	  --out /dev/null --markdown $(OUT)/time_step_bias.md > /dev/null
-	awk -v f=$(OUT)/time_step_bias.md 'BEGIN { while ((getline l < f) > 0) s = s l "\n" } \
-	  /<!-- time-step-bias:end -->/ { skip = 0 } !skip { print } \
-	  /<!-- time-step-bias:begin -->/ { printf "%s", s; skip = 1 }' doc/speed.md > doc/speed.md.tmp
-	mv doc/speed.md.tmp doc/speed.md
+	$(call splice_doc_block,$(OUT)/time_step_bias.md,time-step-bias,doc/speed.md)
 # the error model bedload plan reads: the bias table of the recorded bias studies
 error-model: build
 	$(FIT) bias $(BIAS_RECORD) --knob time.dt --reference 1e-6 --tied contact.stiffness \

@@ -341,68 +341,60 @@ int regress_command(const Args& a) {
   return r.problems.empty() ? 0 : 1;
 }
 
-// convergence: an observable against one knob (speed against error)
-int convergence_command(const Args& a) {
-  std::string knob, out = "convergence.json", table_path;
+// the arguments of the two commands that compare runs along one knob (convergence, bias)
+struct KnobArgs {
+  std::string knob, out, table_path, markdown_path;
   double ref = std::nan("");
   std::vector<std::string> in, tied;
+};
+
+KnobArgs knob_args(const Args& a, const std::string& command, bool markdown) {
+  KnobArgs k;
+  k.out = command + ".json";
   for (size_t i = 1; i < a.size(); ++i) {
     if (a[i] == "--knob")
-      knob = value_arg(a, i);
+      k.knob = value_arg(a, i);
     else if (a[i] == "--tied")
-      tied.push_back(value_arg(a, i));
+      k.tied.push_back(value_arg(a, i));
     else if (a[i] == "--reference")
-      ref = number_arg(a, i);
+      k.ref = number_arg(a, i);
     else if (a[i] == "--out")
-      out = value_arg(a, i);
+      k.out = value_arg(a, i);
     else if (a[i] == "--table")
-      table_path = value_arg(a, i);
+      k.table_path = value_arg(a, i);
+    else if (markdown && a[i] == "--markdown")
+      k.markdown_path = value_arg(a, i);
     else if (is_option(a[i]))
       throw std::invalid_argument("unknown option " + a[i]);
     else
-      in.push_back(a[i]);
+      k.in.push_back(a[i]);
   }
-  if (knob.empty() || std::isnan(ref) || in.empty())
-    throw std::invalid_argument("convergence needs summaries, --knob and --reference");
-  std::string table;
-  const json j = analysis::convergence(in, knob, ref, table, tied);
-  write_atomic(out, j.dump(2) + "\n");
-  if (!table_path.empty()) write_atomic(table_path, table);
+  if (k.knob.empty() || std::isnan(k.ref) || k.in.empty())
+    throw std::invalid_argument(command + " needs summaries, --knob and --reference");
+  return k;
+}
+
+void write_knob_outputs(const KnobArgs& k, const json& j, const std::string& table) {
+  write_atomic(k.out, j.dump(2) + "\n");
+  if (!k.table_path.empty()) write_atomic(k.table_path, table);
   std::cout << table;
+}
+
+// convergence: an observable against one knob (speed against error)
+int convergence_command(const Args& a) {
+  const KnobArgs k = knob_args(a, "convergence", false);
+  std::string table;
+  write_knob_outputs(k, analysis::convergence(k.in, k.knob, k.ref, table, k.tied), table);
   return 0;
 }
 
 // bias: a knob against its reference, paired seed by seed
 int bias_command(const Args& a) {
-  std::string knob, out = "bias.json", table_path, markdown_path;
-  double ref = std::nan("");
-  std::vector<std::string> in, tied;
-  for (size_t i = 1; i < a.size(); ++i) {
-    if (a[i] == "--knob")
-      knob = value_arg(a, i);
-    else if (a[i] == "--tied")
-      tied.push_back(value_arg(a, i));
-    else if (a[i] == "--reference")
-      ref = number_arg(a, i);
-    else if (a[i] == "--out")
-      out = value_arg(a, i);
-    else if (a[i] == "--table")
-      table_path = value_arg(a, i);
-    else if (a[i] == "--markdown")
-      markdown_path = value_arg(a, i);
-    else if (is_option(a[i]))
-      throw std::invalid_argument("unknown option " + a[i]);
-    else
-      in.push_back(a[i]);
-  }
-  if (knob.empty() || std::isnan(ref) || in.empty())
-    throw std::invalid_argument("bias needs summaries, --knob and --reference");
+  const KnobArgs k = knob_args(a, "bias", true);
   std::string table;
-  const json j = analysis::paired_bias(in, knob, ref, tied, table);
-  write_atomic(out, j.dump(2) + "\n");
-  if (!table_path.empty()) write_atomic(table_path, table);
-  if (!markdown_path.empty()) write_atomic(markdown_path, analysis::bias_markdown(j));
-  std::cout << table;
+  const json j = analysis::paired_bias(k.in, k.knob, k.ref, k.tied, table);
+  if (!k.markdown_path.empty()) write_atomic(k.markdown_path, analysis::bias_markdown(j));
+  write_knob_outputs(k, j, table);
   return 0;
 }
 
