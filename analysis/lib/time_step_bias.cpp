@@ -285,10 +285,12 @@ std::string bias_markdown(const json& bias) {
       << short_number(ref_point->value("ns_per_particle_step_median", 0.0), "%.1f") << " | ";
     for (const auto& o : obs) {
       const json& r = (*ref_point)[o.name];
-      // the seeds come from the pairs of the most biased-looking value: the largest need
+      // the seeds come from the largest pair scatter among the values of the knob alone (a
+      // point whose tied keys differ, k/10 at its own dt, is another model)
       double need = 0;
       for (const json& p : sc["points"])
-        if (p[o.name]["seeds_to_resolve_target"].is_number())
+        if (p.value("tied_values", json::object()) == ref_point->value("tied_values", json{}) &&
+            p[o.name]["seeds_to_resolve_target"].is_number())
           need = std::max(need, p[o.name]["seeds_to_resolve_target"].get<double>());
       m << (r["run_relative_error"].is_number()
                 ? short_number(100 * r["run_relative_error"].get<double>(), "%.1f")
