@@ -409,7 +409,7 @@ record-bias:
 doc-bias-table: build
 	@mkdir -p $(OUT)
 	$(FIT) bias $(BIAS_RECORD) --knob time.dt --reference 1e-6 --tied contact.stiffness \
-	  --out /dev/null --markdown $(OUT)/time_step_bias.md > /dev/null
+	  --out $(OUT)/time_step_bias.json --markdown $(OUT)/time_step_bias.md > /dev/null
 	$(call splice_doc_block,$(OUT)/time_step_bias.md,time-step-bias,doc/speed.md)
 # the error model bedload plan reads: the bias table of the recorded bias studies
 error-model: build

@@ -1,9 +1,11 @@
 // What survives what: byte-identical outputs, kill-and-resume, interrupts,
 // foreign checkpoints, bad output locations, damaged inputs. Each test drives
 // the real command line (BEDLOAD_EXE) in a scratch directory.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -20,6 +22,7 @@
 #include <vector>
 
 #include "cli_scratch.hpp"
+#include "core/atomic_file.hpp"
 #include "core/isa.hpp"
 #include "h5_read.hpp"
 
@@ -104,6 +107,26 @@ void expect_same_run(const Scratch& s, const std::string& a, const std::string& 
 }
 
 }  // namespace
+
+// A whole-file write to a path that is a pipe (as /dev/null is a device) writes into it and
+// leaves it what it was: renaming a temporary file over it would replace it with a file.
+TEST(Output, AWholeFileWriteToAPipeLeavesThePipe) {
+  bedload::test::Scratch dir("reliability", "pipe");
+  const std::string fifo = dir / "out.fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  // the reading end first (non-blocking), so that the write neither waits nor, should the pipe
+  // be replaced, leaves a reader waiting: the few bytes fit in the pipe's buffer
+  const int fd = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  ASSERT_GE(fd, 0);
+  bedload::write_file_atomic(fifo, "{\"a\": 1}\n");
+  char buf[64];
+  const ssize_t n = ::read(fd, buf, sizeof buf);
+  ::close(fd);
+  EXPECT_EQ(std::string(buf, n > 0 ? static_cast<size_t>(n) : 0), "{\"a\": 1}\n");
+  struct stat st;
+  ASSERT_EQ(::stat(fifo.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode)) << "the pipe was replaced by a file";
+}
 
 TEST(Output, SameManifestAndSeedGiveTheSameBytesOutsideTheTimingDatasets) {
   Scratch s("bytes");
