@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "lib/summaries.hpp"
 
@@ -29,23 +30,37 @@ double seed_variance(const Agg& a, int o) {
 }
 }  // namespace
 
+std::vector<KnobPlace> knob_places(const std::vector<std::string>& inputs, const std::string& knob,
+                                   const std::vector<std::string>& tied) {
+  std::vector<KnobPlace> out;
+  for (const auto& f : summary_files(inputs)) {
+    std::ifstream in(f);
+    KnobPlace k;
+    k.summary = json::parse(in);
+    if (k.summary.value("status", "") != "completed") continue;
+    json p = k.summary.at("parameters");
+    if (!p.contains(knob)) throw std::invalid_argument(f + ": no parameter '" + knob + "'");
+    k.file = f;
+    k.value = p[knob].get<double>();
+    k.seed = p.value("seed", 0L);
+    for (const char* drop : {"seed", "_study", "_point"}) p.erase(drop);
+    p.erase(knob);
+    k.tied = json::object();
+    for (const auto& t : tied)
+      if (p.contains(t)) k.tied[t] = p[t], p.erase(t);
+    k.scene = p.dump();
+    out.push_back(std::move(k));
+  }
+  return out;
+}
+
 json convergence(const std::vector<std::string>& inputs, const std::string& knob, double reference,
                  std::string& table, const std::vector<std::string>& tied) {
   // scene -> knob value -> aggregate
   std::map<std::string, std::map<double, Agg>> groups;
-  for (const auto& f : summary_files(inputs)) {
-    std::ifstream in(f);
-    const json s = json::parse(in);
-    if (s.value("status", "") != "completed") continue;
-    json p = s.at("parameters");
-    if (!p.contains(knob)) throw std::invalid_argument(f + ": no parameter '" + knob + "'");
-    const double kv = p[knob].get<double>();
-    p.erase(knob);
-    p.erase("seed");
-    for (const auto& k : tied) p.erase(k);
-    p.erase("_study");
-    p.erase("_point");
-    Agg& a = groups[p.dump()][kv];
+  for (const KnobPlace& k : knob_places(inputs, knob, tied)) {
+    const json& s = k.summary;
+    Agg& a = groups[k.scene][k.value];
     for (int o = 0; o < 3; ++o) {
       const double m = s[kObs[o]]["mean"].get<double>();
       a.sum[o] += m;

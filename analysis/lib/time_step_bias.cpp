@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "lib/convergence.hpp"
 #include "lib/summaries.hpp"
 
 namespace analysis {
@@ -174,25 +175,14 @@ json paired_bias(const std::vector<std::string>& inputs, const std::string& knob
   // scene -> knob value -> seed -> values
   std::map<std::string, std::map<double, std::map<long, RunValues>>> groups;
   std::map<std::string, std::map<double, json>> tied_values;  // what changed with the knob
-  for (const auto& f : summary_files(inputs)) {
-    std::ifstream in(f);
-    const json s = json::parse(in);
-    if (s.value("status", "") != "completed") continue;
-    json p = s.at("parameters");
-    if (!p.contains(knob)) throw std::invalid_argument(f + ": no parameter '" + knob + "'");
-    const double kv = p[knob].get<double>();
-    const long seed = p.value("seed", 0L);
-    for (const char* k : {"seed", "_study", "_point"}) p.erase(k);
-    p.erase(knob);
-    json tv = json::object();
-    for (const auto& k : tied)
-      if (p.contains(k)) tv[k] = p[k], p.erase(k);
-    auto& slot = groups[p.dump()][kv];
-    if (slot.count(seed))
-      throw std::invalid_argument(f + ": two runs of one scene with seed " + std::to_string(seed) +
-                                  " at " + knob + " = " + std::to_string(kv));
-    slot[seed] = read_values(s);
-    tied_values[p.dump()][kv] = tv;
+  for (const KnobPlace& k : knob_places(inputs, knob, tied)) {
+    auto& slot = groups[k.scene][k.value];
+    if (slot.count(k.seed))
+      throw std::invalid_argument(k.file + ": two runs of one scene with seed " +
+                                  std::to_string(k.seed) + " at " + knob + " = " +
+                                  std::to_string(k.value));
+    slot[k.seed] = read_values(k.summary);
+    tied_values[k.scene][k.value] = k.tied;
   }
   json out = {{"knob", knob}, {"reference", reference}, {"tied", tied}, {"scenes", json::array()}};
   std::ostringstream t;

@@ -126,13 +126,12 @@ PointError expected_error(const std::vector<ErrorScene>& model, double sigma, do
 namespace {
 
 struct Spread {
-  std::vector<double> v;
+  std::vector<double> v;  // kept sorted
   void add(double x) {
-    if (std::isfinite(x)) v.push_back(x);
+    if (std::isfinite(x)) v.insert(std::upper_bound(v.begin(), v.end(), x), x);
   }
-  std::string text() {
+  std::string text() const {
     if (v.empty()) return "not measured";
-    std::sort(v.begin(), v.end());
     char b[96];
     const double med =
         v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
@@ -142,7 +141,9 @@ struct Spread {
       std::snprintf(b, sizeof b, "%.2g %% (%.2g-%.2g)", 100 * med, 100 * v.front(), 100 * v.back());
     return b;
   }
-  double max() const { return v.empty() ? std::nan("") : *std::max_element(v.begin(), v.end()); }
+  // the upper of the two middle values (the median for an odd count)
+  double upper_median() const { return v.empty() ? NAN : v[v.size() / 2]; }
+  double max() const { return v.empty() ? std::nan("") : v.back(); }
 };
 
 }  // namespace
@@ -202,7 +203,7 @@ std::string plan_errors(const std::vector<StudyPoint>& points, const std::string
   out += b;
   // the rule (doc/numerics.md): an exponent's bias at most half its statistical error, whose
   // floor is a pure power law's slope error over the study's points
-  const double e_med = q.v.empty() ? NAN : q.v[q.v.size() / 2];
+  const double e_med = q.upper_median();
   for (const auto& [what, n, range] :
        {std::tuple<const char*, size_t, double>{"sigma", sigmas.size(), s_max / s_min},
         {"Theta", thetas.size(), t_max / t_min}}) {
