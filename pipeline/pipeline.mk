@@ -29,6 +29,13 @@ EXPAND_SET := $(if $(STUDY_SETS),EXPAND_SETS="$(STUDY_SETS)")
 STUDY_MAKE = $(MAKE) --no-print-directory -f pipeline/run_study.mk OUT=$(OUT) BUILD=$(BUILD) $(EXPAND_SET)
 
 PAPER_STUDIES := fig03 fig05 theta_sweep sigma_sweep roughness_chi roughness_hb
+# the threshold study (make thresholds), which also writes the matched-stage study
+THRESHOLD_STUDIES := threshold_rest threshold_rest_beds threshold_moving
+# the studies behind the report's section at the paper's transport stage
+STAGE_STUDIES := $(THRESHOLD_STUDIES) matched_stage
+# the momentum bound's own scenes (mu_eff) and its runs forced by velocity (make momentum-bound)
+MOMENTUM_STUDIES := momentum_mu momentum_velocity
+comma := ,
 FIGURES := fig03 fig04 fig05 fig06 fig07 fig08 fig09 fig10 fig11 fig13 fig14 fig15
 # drawn from the engine's HDF5 output (snapshots and roughness spheres)
 SCENE_FIGURES := fig01 fig12
@@ -48,12 +55,17 @@ all: build report $(INCISION_TABLE) longterm-example $(if $(filter 1,$(STRICT)),
 
 # progress of a make that runs studies (make all: the paper studies; make study-NAME: that one):
 # the runs it plans (bedload plan), counted as they finish
-PROGRESS_STUDIES := $(if $(filter all,$(MAKECMDGOALS)),$(PAPER_STUDIES),$(patsubst study-%,%,$(filter study-%,$(MAKECMDGOALS))))
+# (make all: the matched-stage study too, whose Theta the threshold study writes: the template's
+# runs at each of the STAGES)
+PROGRESS_STUDIES := $(if $(filter all,$(MAKECMDGOALS)),$(PAPER_STUDIES) $(THRESHOLD_STUDIES) $(MOMENTUM_STUDIES),$(patsubst study-%,%,$(filter study-%,$(MAKECMDGOALS))))
+STAGE_RUNS_PLANNED = $(if $(filter all,$(MAKECMDGOALS)),$$(( $(words $(subst $(comma), ,$(STAGES))) * \
+  $$($(BEDLOAD) plan pipeline/templates/matched_stage.json $(STUDY_SETS) | sed -E 's/.*: ([0-9]+) runs.*/\1/') )),0)
 progress-start: build
 ifneq ($(PROGRESS_STUDIES),)
-	@mkdir -p $(OUT); total=0; for s in $(addprefix pipeline/studies/,$(addsuffix .json,$(PROGRESS_STUDIES))); do \
+	@mkdir -p $(OUT); total=$(STAGE_RUNS_PLANNED); \
+	for s in $(addprefix pipeline/studies/,$(addsuffix .json,$(filter-out matched_stage,$(PROGRESS_STUDIES)))); do \
 	  n=$$($(BEDLOAD) plan $$s $(STUDY_SETS) | sed -E 's/.*: ([0-9]+) runs.*/\1/'); total=$$((total + n)); done; \
-	sh pipeline/progress.sh $(OUT) --start $$total $(PROGRESS_STUDIES); \
+	sh pipeline/progress.sh $(OUT) --start $$total $(PROGRESS_STUDIES) $(if $(filter all,$(MAKECMDGOALS)),matched_stage); \
 	echo "make $(MAKECMDGOALS): $$total runs planned ($(if $(FIDELITY),fidelity $(FIDELITY),each study's own fidelity)$(if $(READING), with the reading $(READING))) into $(OUT); progress after each run"
 else
 	@sh pipeline/progress.sh $(OUT) --stop
@@ -91,7 +103,6 @@ endef
 # The threshold, measured (doc/model.md): Q_s(Theta) near onset from rest and from a moving bed
 # at three run lengths; the bedrock's and the cover's thresholds, and the matched-stage study
 # with its Theta from the bedrock's (every stage mapping reads them from here)
-THRESHOLD_STUDIES := threshold_rest threshold_rest_beds threshold_moving
 STAGES := 1.25,2.6,4.1,5.9
 $(OUT)/thresholds/thresholds.json: $(addprefix study-,$(THRESHOLD_STUDIES))
 	@mkdir -p $(OUT)/thresholds
@@ -107,12 +118,45 @@ study-matched_stage: $(OUT)/thresholds/thresholds.json
 THRESHOLD_RECORD := reference_data/summaries/thresholds
 record-thresholds:
 	$(call record_studies,$(THRESHOLD_STUDIES),$(THRESHOLD_RECORD),thresholds)
+# the matched-stage study's summaries into the record (its fits are redone from them, with the
+# recorded threshold study's Theta_c, by make report-recorded)
+record-matched-stage:
+	$(call record_studies,matched_stage,$(OUT)/matched_stage.record,study-matched_stage)
+	rm -rf $(RECORD_DIR)/matched_stage
+	mv $(OUT)/matched_stage.record/matched_stage $(RECORD_DIR)/ && rm -rf $(OUT)/matched_stage.record
 doc-threshold-table: build
 	@mkdir -p $(OUT)
 	$(FIT) thresholds $(THRESHOLD_RECORD) --out $(OUT)/recorded_thresholds.json \
 	  --markdown $(OUT)/recorded_thresholds.md > /dev/null
 	$(call splice_doc_block,$(OUT)/recorded_thresholds.md,threshold-study,doc/model.md)
-.PHONY: thresholds study-matched_stage record-thresholds doc-threshold-table
+.PHONY: thresholds study-matched_stage record-thresholds record-matched-stage doc-threshold-table
+
+# The momentum bound (doc/model.md): mu_eff on scenes of its own, the runs of the tree $(1) (the
+# sweeps, the threshold and matched-stage studies, the runs forced by velocity) against it, the
+# paper's sigma0 and sigma_m beyond it; and the report's section ($(2): the scenes' summaries)
+MOMENTUM_TESTED := theta_sweep sigma_sweep $(STAGE_STUDIES) momentum_velocity
+MOMENTUM_RECORD := reference_data/summaries/momentum
+define momentum_bound
+	@mkdir -p $(1)/momentum
+	$(FIT) momentum-bound $(2) --bands reference_data/paper_bands.json \
+	  $(foreach s,$(MOMENTUM_TESTED),--runs $(1)/$(s)/runs) \
+	  --theta-c-from $(1)/thresholds/thresholds.json --out $(1)/momentum/bound.json \
+	  --markdown $(1)/momentum/bound.md > /dev/null
+	@{ echo "# The momentum bound: what a flow forced by stress can carry"; echo; \
+	  echo "doc/model.md derives it; the scenes, the runs against it and the paper's findings:"; \
+	  echo; cat $(1)/momentum/bound.md; } > $(1)/momentum/section.md
+endef
+$(OUT)/momentum/bound.json: $(addprefix study-,$(MOMENTUM_STUDIES) theta_sweep sigma_sweep) study-matched_stage
+	$(call momentum_bound,$(OUT),$(OUT)/momentum_mu/runs)
+momentum-bound: $(OUT)/momentum/bound.json
+record-momentum:
+	$(call record_studies,$(MOMENTUM_STUDIES),$(MOMENTUM_RECORD),momentum-bound)
+# doc/model.md's blocks of the momentum bound and of the paper's findings at its transport stage,
+# from the records (Docs.MomentumBoundIsTheRecords, Docs.StageTableIsTheRecords)
+doc-momentum-bound: report-recorded
+	$(call splice_doc_block,$(RECORDED_OUT)/momentum/bound.md,momentum-bound,doc/model.md)
+	$(call splice_doc_block,$(RECORDED_OUT)/matched_stage/stage.md,stage-table,doc/model.md)
+.PHONY: momentum-bound record-momentum doc-momentum-bound
 
 # the paper's laws use both sweeps together: Theta laws from theta_sweep's
 # sigma groups, sigma laws from sigma_sweep's Theta groups
@@ -189,16 +233,21 @@ define write_report
 	  $(foreach r,$(COMPARE_READINGS),$(r)=$(1)/calibration/$(r)/calibration/runs) > /dev/null
 	$(CHECK) --bands reference_data/paper_bands.json --report $(1)/REPORT.md \
 	  --title "Reproduction of Aubert, Langlois & Allemand (2016)" \
-	  --figures figures/captions.txt $(addprefix --runs $(1)/,$(addsuffix /runs,$(PAPER_STUDIES))) \
+	  --figures figures/captions.txt $(addprefix --runs $(1)/,$(addsuffix /runs,$(PAPER_STUDIES) $(STAGE_STUDIES))) \
 	  --lead "$(2)" \
 	  --first-screen reference_data/first_screen.json --findings reference_data/calibration_findings.json \
 	  --findings-runs $(1)/sigma_sweep/runs,$(1)/theta_sweep/runs --first-screen-md $(1)/first_screen.md \
+	  --stage-fits $(1)/matched_stage/fits.json --stage-runs $(1)/matched_stage/runs \
+	  --stage-md $(1)/matched_stage/stage.md \
+	  --momentum-bound $(1)/momentum/bound.json \
 	  --verdict reference_data/report_verdict.md --append $(1)/paper/findings.md --append $(1)/paper/budget.md \
+	  --append $(1)/momentum/section.md \
 	  paper=$(1)/paper/fits.json roughness=$(1)/roughness/fits.json
 	$(BUILD)/analysis/bedload-html $(1)/REPORT.md $(1)/report.html "Reproduction of Aubert, Langlois & Allemand (2016)"
 	@echo "wrote $(1)/REPORT.md and $(1)/report.html"
 endef
-report: figures $(OUT)/roughness/fits.json $(addprefix cal-,$(COMPARE_READINGS))
+report: figures $(OUT)/roughness/fits.json $(addprefix cal-,$(COMPARE_READINGS)) study-matched_stage \
+  $(OUT)/momentum/bound.json
 	$(call write_report,$(OUT),Generated by make all ($(if $(FIDELITY),fidelity $(FIDELITY),each study's own fidelity)$(if $(READING),; reading $(READING): $(STUDY_SETS))). Figures: $(OUT)/figures/. Fits: $(OUT)/paper/fits.json.)
 
 # The report and every figure from the recorded campaign (reference_data/summaries: the
@@ -206,13 +255,17 @@ report: figures $(OUT)/roughness/fits.json $(addprefix cal-,$(COMPARE_READINGS))
 # calibration scenes of COMPARE_READINGS), with no simulation: the fits are redone, the figures
 # drawn, the report written into RECORDED_OUT, laid out as out/ is.
 RECORDED_OUT ?= out/recorded
-RECORDED_STUDIES = $(RECORD_STUDIES) fig03 fig05
+RECORDED_STUDIES = $(RECORD_STUDIES) fig03 fig05 matched_stage
 report-recorded: build
 	@for s in $(RECORDED_STUDIES) figure_data $(addprefix calibration/,$(COMPARE_READINGS)); do \
 	  test -d $(RECORD_DIR)/$$s || { echo "no $(RECORD_DIR)/$$s: make all, then make record-summaries"; exit 1; }; done
 	rm -rf $(RECORDED_OUT)
 	@mkdir -p $(RECORDED_OUT)/paper $(RECORDED_OUT)/roughness $(RECORDED_OUT)/longterm $(RECORDED_OUT)/figures/data
 	@for s in $(RECORDED_STUDIES); do mkdir -p $(RECORDED_OUT)/$$s; ln -s $(CURDIR)/$(RECORD_DIR)/$$s $(RECORDED_OUT)/$$s/runs; done
+	@for s in $(THRESHOLD_STUDIES); do mkdir -p $(RECORDED_OUT)/$$s; \
+	  ln -s $(CURDIR)/$(THRESHOLD_RECORD)/$$s $(RECORDED_OUT)/$$s/runs; done
+	@for s in $(MOMENTUM_STUDIES); do mkdir -p $(RECORDED_OUT)/$$s; \
+	  ln -s $(CURDIR)/$(MOMENTUM_RECORD)/$$s $(RECORDED_OUT)/$$s/runs; done
 	@for r in $(COMPARE_READINGS); do mkdir -p $(RECORDED_OUT)/calibration/$$r/calibration; \
 	  ln -s $(CURDIR)/$(RECORD_DIR)/calibration/$$r $(RECORDED_OUT)/calibration/$$r/calibration/runs; done
 	cp $(RECORD_DIR)/figure_data/*.dat $(RECORDED_OUT)/figures/data/
@@ -223,9 +276,16 @@ report-recorded: build
 	$(FIT) longterm $(RECORDED_OUT)/paper/fits.json $(RECORDED_OUT)/theta_sweep/runs $(RECORDED_OUT)/sigma_sweep/runs \
 	  --conditions reference_data/hydrograph_example.csv --out $(RECORDED_OUT)/longterm/example.json \
 	  --table $(RECORDED_OUT)/longterm/example.dat > /dev/null 2>> $(RECORDED_OUT)/fits.log
+	@mkdir -p $(RECORDED_OUT)/thresholds
+	$(FIT) thresholds $(THRESHOLD_RECORD) --out $(RECORDED_OUT)/thresholds/thresholds.json > /dev/null
+	$(FIT) $(RECORDED_OUT)/matched_stage/runs --theta-c-from $(RECORDED_OUT)/thresholds/thresholds.json \
+	  --out $(RECORDED_OUT)/matched_stage/fits.json --tables $(RECORDED_OUT)/matched_stage/tables \
+	  --keep-going 2>> $(RECORDED_OUT)/fits.log
+	$(call momentum_bound,$(RECORDED_OUT),$(MOMENTUM_RECORD)/momentum_mu)
 	@for f in $(FIGURES) $(SCENE_FIGURES) longterm; do \
 	  $(GNUPLOT) -e "out='$(RECORDED_OUT)'" figures/$$f.gp && $(GNUPLOT) -e "out='$(RECORDED_OUT)'; pdf=1" figures/$$f.gp || exit 1; done
-	@echo "drew $(words $(FIGURES) $(SCENE_FIGURES) longterm) figures in $(RECORDED_OUT)/figures/"
+	$(call draw_figure,matched_stage,; tables='$(RECORDED_OUT)/matched_stage/tables'; out='$(RECORDED_OUT)')
+	@echo "drew $(words $(FIGURES) $(SCENE_FIGURES) longterm matched_stage) figures in $(RECORDED_OUT)/figures/"
 	$(call write_report,$(RECORDED_OUT),Drawn from the records in $(RECORD_DIR) (no simulation: the fits redone and the figures drawn from the recorded summaries and data files): $(shell cat $(RECORD_DIR)/RECORDED 2>/dev/null). Figures: $(RECORDED_OUT)/figures/.)
 .PHONY: report-recorded
 # README.md's verdict is the first screen the records give (Docs.ReadmeVerdictIsTheRecordsFirstScreen)
@@ -313,7 +373,7 @@ RECORD_DIR := reference_data/summaries
 RECORD_STUDIES := theta_sweep sigma_sweep roughness_chi roughness_hb
 # studies recorded apart (not by make all): a re-record keeps them as they are, and the physics
 # test (Fits.RecordedSummariesCarryTheEnginesPhysics) says when they are of another engine
-RECORD_KEPT := matched_stage mask_test time_step_bias thresholds
+RECORD_KEPT := matched_stage mask_test time_step_bias thresholds momentum
 # (no prerequisites: it records what the last make all left in OUT, and must
 # not re-expand the studies at another fidelity)
 record-summaries:

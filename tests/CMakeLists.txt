@@ -247,6 +247,17 @@ add_test(NAME Pipeline.FirstScreenFollowsTheRecord
                  ${CMAKE_BINARY_DIR}/recorded)
 set_tests_properties(Pipeline.FirstScreenFollowsTheRecord PROPERTIES LABELS pipeline
                      FIXTURES_REQUIRED recorded_report)
+# doc/model.md's blocks that the recorded report computes: the findings at the paper's transport
+# stage and the momentum bound; and every recorded run within that bound
+add_test(NAME Docs.StageTableIsTheRecords
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/recorded_blocks.sh stage ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/recorded)
+add_test(NAME Docs.MomentumBoundIsTheRecords
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/recorded_blocks.sh bound ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/recorded)
+set_tests_properties(Docs.StageTableIsTheRecords Docs.MomentumBoundIsTheRecords PROPERTIES
+                     LABELS pipeline FIXTURES_REQUIRED recorded_report)
+add_test(NAME Physics.RecordedRunsLieWithinTheMomentumBound
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/momentum_bound.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(Physics.RecordedRunsLieWithinTheMomentumBound PROPERTIES LABELS physics)
 # the figures' data tables against the summaries and fits they come from (tests/test_fit_inputs.cpp)
 add_test(NAME FigureTables.MatchTheirSources COMMAND test_fit_inputs --gtest_filter=FigureTables.*)
 set_tests_properties(FigureTables.MatchTheirSources PROPERTIES LABELS pipeline FIXTURES_REQUIRED recorded_report
@@ -284,3 +295,13 @@ set_tests_properties(Docs.TimeStepBiasTableIsTheRecords Docs.ThresholdTableIsThe
 add_executable(test_threshold_study test_threshold_study.cpp)
 target_link_libraries(test_threshold_study PRIVATE bedload_analysis GTest::gtest GTest::gtest_main)
 gtest_discover_tests(test_threshold_study PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+
+# the paper's items moved to its transport stage (analysis/lib/matched_stage.cpp)
+add_executable(test_matched_stage test_matched_stage.cpp)
+target_link_libraries(test_matched_stage PRIVATE bedload_analysis GTest::gtest GTest::gtest_main)
+gtest_discover_tests(test_matched_stage PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+
+# the momentum bound on hand-made runs (analysis/lib/momentum_bound.cpp)
+add_executable(test_momentum_bound test_momentum_bound.cpp)
+target_link_libraries(test_momentum_bound PRIVATE bedload_analysis bedload_engine GTest::gtest GTest::gtest_main)
+gtest_discover_tests(test_momentum_bound PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)

@@ -37,6 +37,8 @@ changed)
     "$build/analysis/bedload-check" --bands "$src/reference_data/paper_bands.json" --report "$work/R.md" \
       --first-screen "$src/reference_data/first_screen.json" \
       --findings "$src/reference_data/calibration_findings.json" --findings-runs "$1" \
+      --stage-fits "$out/matched_stage/fits.json" --stage-runs "$src/reference_data/summaries/matched_stage" \
+      --momentum-bound "$out/momentum/bound.json" \
       --first-screen-md "$2" paper="$out/paper/fits.json" 2> /dev/null
   }
   screen "$src/reference_data/summaries/sigma_sweep,$src/reference_data/summaries/theta_sweep" "$work/a.md"

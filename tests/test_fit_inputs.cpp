@@ -961,7 +961,8 @@ void fig09_15() {
       const double ex = r->theta - tc;
       if (!(ex > 0 && r->q > 0)) continue;
       const double F = r->phi / (r->g * r->q * ex);
-      const double Fe = F * std::hypot(r->phie / r->phi, r->qe / r->q);
+      // absolute, so that a bed that delivers nothing (Φ_E = 0) has a finite error
+      const double Fe = std::hypot(r->phie / (r->g * r->q * ex), F * r->qe / r->q);
       data[title].push_back({r->sigma, F, Fe, r->cover, r->cover_err});
     }
   expect_blocks("paper/tables/cover_function.dat", data);
@@ -1075,7 +1076,7 @@ void fig13() {
     double F = std::nan(""), Fe = std::nan("");
     if (ex > 0 && r.q > 0) {
       F = r.phi / (r.g * r.q * ex);
-      Fe = F * std::hypot(r.phie / r.phi, r.qe / r.q);
+      Fe = std::hypot(r.phie / (r.g * r.q * ex), F * r.qe / r.q);
     }
     want.push_back({r.theta, ex, r.sigma, r.chi, r.h_b, r.q, r.qe, r.phi, r.phie, r.cover,
                     r.cover_err, F, Fe, per_year(r.phi), per_year(r.phie)});

@@ -285,6 +285,15 @@ TEST(Fits, MeyerPeterMullerMatchesItsFormula) {
   EXPECT_GT(laws::mpm(0.04, 0.012, s), 0.0);
 }
 
+TEST(Fits, CoverFunctionErrorIsFiniteWhereNothingReachesTheBedrock) {
+  // F = Φ_E / (g Q_s ex): error from both, in quadrature; at Φ_E = 0 the relative form is 0/0
+  const double g = 9.8, ex = 0.05, q = 20, qe = 2, phi = 30, phie = 3;
+  const double F = laws::cover_function(phi, q, ex, g);
+  EXPECT_NEAR(laws::cover_function_err(phi, phie, q, qe, ex, g), F * std::hypot(0.1, 0.1), 1e-12);
+  EXPECT_DOUBLE_EQ(laws::cover_function_err(0, 0.5, q, qe, ex, g), 0.5 / (g * q * ex));
+  EXPECT_DOUBLE_EQ(laws::cover_function_err(0, 0, q, qe, ex, g), 0.0);
+}
+
 TEST(Fits, IncisionReproducesThePapersExample) {
   const laws::Rock rock;
   EXPECT_NEAR(laws::eps_v(rock), 4.9e8, 1.0);

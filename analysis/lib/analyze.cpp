@@ -388,7 +388,7 @@ class Chain {
       double F = std::nan(""), Fe = std::nan("");
       if (ex > 0 && r.q_s > 0) {
         F = laws::cover_function(r.phi_e, r.q_s, ex, r.g);
-        Fe = F * std::sqrt(std::pow(r.phi_e_err / r.phi_e, 2) + std::pow(r.q_s_err / r.q_s, 2));
+        Fe = laws::cover_function_err(r.phi_e, r.phi_e_err, r.q_s, r.q_s_err, ex, r.g);
       }
       const double inc = laws::incision_rate(r.phi_e, opt_.rock) * laws::kSecondsPerYear;
       const double inc_e = laws::incision_rate(r.phi_e_err, opt_.rock) * laws::kSecondsPerYear;
@@ -482,7 +482,7 @@ class Chain {
         if (ex > 0 && r.q_s > 0) {
           const double F = laws::cover_function(r.phi_e, r.q_s, ex, r.g);
           const double Fe =
-              F * std::sqrt(std::pow(r.phi_e_err / r.phi_e, 2) + std::pow(r.q_s_err / r.q_s, 2));
+              laws::cover_function_err(r.phi_e, r.phi_e_err, r.q_s, r.q_s_err, ex, r.g);
           f.x.push_back(r.sigma);
           f.y.push_back(F);
           f.err.push_back(Fe);

@@ -129,10 +129,15 @@ std::vector<CheckRow> check_bands(const json& bands, const std::map<std::string,
                                                                   : std::nan("");
     auto it = fits.find(r.study);
     std::string why, invalid;
+    const bool found =
+        it != fits.end() && lookup(item, it->second, r.value, r.stderr_, why, invalid);
+    // a value compared in other units (at a matched stage, a slope per unit Θc)
+    r.value *= item.value("scale", 1.0);
+    r.stderr_ *= item.value("scale", 1.0);
     if (it == fits.end()) {
       r.verdict = "missing";
       r.detail = "study '" + r.study + "' was not run";
-    } else if (!lookup(item, it->second, r.value, r.stderr_, why, invalid)) {
+    } else if (!found) {
       r.verdict = "missing";
       r.detail = why;
     } else if (!invalid.empty()) {

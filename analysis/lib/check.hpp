@@ -10,7 +10,10 @@
 //   "parameter": "slope",                           // with "fit"; parameters or derived values
 //   "paper": 0.012, "source": "Sect. 3.1",
 //   "band": [0.006, 0.018]  |  "paper_error": 0.03 // pass if within 3 sqrt(e^2 + ours^2)
-//   "band_why": "..." } ] }
+//   "band_why": "...",
+//   "scale": 1.0,                                   // optional: value and error times this
+//   "per_theta": true } ] }                         // optional: a value per unit Θ (at a
+//                                                   // matched stage it is scaled by Θc)
 #pragma once
 
 #include <map>

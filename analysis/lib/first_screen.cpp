@@ -60,37 +60,61 @@ std::string off_by(const ScreenItem& item) {
   return number_text(item.value / item.paper, 2) + " × the paper's";
 }
 
+namespace {
+
+// one item of the spec by its reference, "missing" when the tables do not hold it
+ScreenItem lookup_item(const std::string& ref, const std::vector<CheckRow>& bands,
+                       const std::vector<ScoreRow>& findings,
+                       const std::vector<CheckRow>& stage_bands,
+                       const std::vector<ScoreRow>& stage_findings) {
+  const auto colon = ref.find(':');
+  const std::string table = ref.substr(0, colon), id = ref.substr(colon + 1);
+  const bool stage = table.rfind("stage-", 0) == 0;
+  const std::string kind = stage ? table.substr(6) : table;
+  if (colon == std::string::npos || (kind != "bands" && kind != "findings"))
+    throw std::invalid_argument("first screen item '" + ref +
+                                "': must be bands:ID, findings:ID, stage-bands:ID or "
+                                "stage-findings:ID");
+  ScreenItem item;
+  item.verdict = "missing";
+  item.detail = "no such item among the " + table;
+  item.paper = std::nan("");
+  if (kind == "bands") {
+    for (const auto& c : stage ? stage_bands : bands)
+      if (c.id == id) item = screen_item(c);
+  } else {
+    for (const auto& f : stage ? stage_findings : findings)
+      if (f.id == id) item = screen_item(f);
+  }
+  item.ref = ref;
+  return item;
+}
+
+}  // namespace
+
 std::vector<ScreenRow> first_screen(const json& spec, const std::vector<CheckRow>& bands,
-                                    const std::vector<ScoreRow>& findings) {
+                                    const std::vector<ScoreRow>& findings,
+                                    const std::vector<CheckRow>& stage_bands,
+                                    const std::vector<ScoreRow>& stage_findings) {
   std::vector<ScreenRow> rows;
   for (const json& r : spec.at("rows")) {
     ScreenRow row;
     row.finding = r.at("finding").get<std::string>();
-    for (const json& ref_j : r.at("items")) {
-      const std::string ref = ref_j.get<std::string>();
-      const auto colon = ref.find(':');
-      const std::string table = ref.substr(0, colon), id = ref.substr(colon + 1);
-      if (colon == std::string::npos || (table != "bands" && table != "findings"))
-        throw std::invalid_argument("first screen item '" + ref +
-                                    "': must be bands:ID or findings:ID");
-      ScreenItem item;
-      item.ref = ref;
-      item.verdict = "missing";
-      item.detail = "no such item among the " + table;
-      item.paper = std::nan("");
-      if (table == "bands") {
-        for (const auto& c : bands)
-          if (c.id == id) item = screen_item(c);
-      } else {
-        for (const auto& f : findings)
-          if (f.id == id) item = screen_item(f);
-      }
-      row.items.push_back(item);
-    }
+    for (const json& ref : r.at("items"))
+      row.items.push_back(
+          lookup_item(ref.get<std::string>(), bands, findings, stage_bands, stage_findings));
     row.word = finding_word(row.items);
     rows.push_back(row);
   }
   return rows;
+}
+
+void mark_beyond_momentum(std::vector<ScreenRow>& rows, const json& bound) {
+  for (auto& row : rows)
+    for (auto& item : row.items)
+      for (const json& b : bound.at("by_ref"))
+        if (b.at("ref").get<std::string>() == item.ref && b.at("factor").get<double>() > 1)
+          item.beyond_momentum = b["factor"].get<double>();
 }
 
 std::string first_screen_markdown(const std::vector<ScreenRow>& rows) {
@@ -107,7 +131,11 @@ std::string first_screen_markdown(const std::vector<ScreenRow>& rows) {
       else
         s << number_text(i.value, 3) << " ± " << number_text(i.err, 2);
       const std::string off = off_by(i);
-      s << " | " << i.verdict << (off.empty() ? "" : ", " + off) << " |\n";
+      const std::string beyond =
+          i.beyond_momentum > 1 ? "; beyond the flow's momentum (" +
+                                      number_text(i.beyond_momentum, 2) + " × the most it carries)"
+                                : "";
+      s << " | " << i.verdict << (off.empty() ? "" : ", " + off) << beyond << " |\n";
     }
   }
   return s.str();

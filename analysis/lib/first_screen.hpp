@@ -22,6 +22,9 @@ namespace analysis {
 struct ScreenItem {
   std::string ref, what, verdict, detail;
   double paper = 0, value = 0, err = 0;
+  // the paper's value over the most a flow forced by stress can carry (lib/momentum_bound.hpp),
+  // where that is above 1; 0 where no bound is computed or the paper's value lies within it
+  double beyond_momentum = 0;
 };
 
 struct ScreenRow {
@@ -42,10 +45,18 @@ std::string finding_word(const std::vector<ScreenItem>& items);
 // value, or a paper value of zero).
 std::string off_by(const ScreenItem& item);
 
-// The rows of the spec, each item looked up by "bands:ID" or "findings:ID"; an item the tables do
-// not hold is "missing" (the spec names it, so a typo shows on the screen, never vanishes).
+// The rows of the spec, each item looked up by "bands:ID" or "findings:ID", or at the paper's
+// transport stage by "stage-bands:ID" or "stage-findings:ID" (lib/matched_stage.hpp); an item the
+// tables do not hold is "missing" (the spec names it, so a typo shows on the screen, never
+// vanishes).
 std::vector<ScreenRow> first_screen(const nlohmann::json& spec, const std::vector<CheckRow>& bands,
-                                    const std::vector<ScoreRow>& findings);
+                                    const std::vector<ScoreRow>& findings,
+                                    const std::vector<CheckRow>& stage_bands = {},
+                                    const std::vector<ScoreRow>& stage_findings = {});
+
+// Marks each item whose ref the bound's by_ref list names with a factor above 1 ("beyond the
+// flow's momentum"); bound: bedload-fit momentum-bound's JSON.
+void mark_beyond_momentum(std::vector<ScreenRow>& rows, const nlohmann::json& bound);
 
 // The first screen as a Markdown table: a line per item, the finding's word on its first line.
 std::string first_screen_markdown(const std::vector<ScreenRow>& rows);

@@ -33,6 +33,13 @@ double cover_function(double phi_e, double q_s, double excess, double g) {
   return phi_e / (g * q_s * excess);
 }
 
+double cover_function_err(double phi_e, double phi_e_err, double q_s, double q_s_err,
+                          double excess, double g) {
+  // absolute, not relative, so that a bed that delivers nothing (Φ_E = 0) has a finite error
+  const double scale = g * q_s * excess;
+  return std::hypot(phi_e_err / scale, phi_e / scale * q_s_err / q_s);
+}
+
 double cover_tail(double sigma, double a, double phi_prime, double sigma0) {
   return a * std::exp(-phi_prime * sigma / (3 * sigma0));
 }

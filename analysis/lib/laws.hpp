@@ -30,6 +30,9 @@ double tool_cover(double sigma, double psi, double p, double gamma);
 
 // Eq. 32: F = Phi_E / (g Q_s (Theta - Theta_c)).
 double cover_function(double phi_e, double q_s, double excess, double g);
+// F's standard error from Φ_E's and Q_s's (finite where Φ_E = 0)
+double cover_function_err(double phi_e, double phi_e_err, double q_s, double q_s_err,
+                          double excess, double g);
 
 // Eq. 33: A exp(-phi' sigma / (3 sigma0)).
 double cover_tail(double sigma, double a, double phi_prime, double sigma0);

@@ -7,6 +7,7 @@
 #include "core/atomic_file.hpp"
 #include "lib/check.hpp"
 #include "lib/first_screen.hpp"
+#include "lib/matched_stage.hpp"
 #include "lib/score.hpp"
 #include "lib/summaries.hpp"
 #include "tools/tool_args.hpp"
@@ -23,7 +24,15 @@ const char* const kHelp =
     "[--lead TEXT] "
     "[--first-screen SPEC.json --findings FINDINGS.json --findings-runs DIR[,DIR] "
     "[--first-screen-md F.md]] "
+    "[--stage-fits FITS.json --stage-runs DIR [--stage-md F.md]] [--momentum-bound BOUND.json] "
     "STUDY=FITS.json ...\n"
+    "--stage-fits/--stage-runs: the matched-stage study (its fits, made with the threshold\n"
+    "study's Theta_c, and its summaries): every band and finding moved to the Theta with the\n"
+    "paper's (Theta - Theta_c)/Theta_c and scored there (lib/matched_stage.hpp), as a section\n"
+    "of its own and as the first screen's stage-bands:ID and stage-findings:ID items;\n"
+    "--stage-md writes that section alone too (doc/model.md's block).\n"
+    "--momentum-bound: bedload-fit momentum-bound's JSON; items it finds beyond the flow's\n"
+    "momentum say so, with the factor.\n"
     "--first-screen: the paper's headline findings on top, each a few items of the bands "
     "and\n"
     "of the findings (scored on the summaries in --findings-runs), and the word each "
@@ -53,6 +62,7 @@ const char* const kHelp =
 struct Options {
   std::string bands_path, report, title = "Reproduction report", preamble, figures_path;
   std::string verdict_path, lead, screen_path, findings_path, findings_runs, screen_md;
+  std::string stage_fits, stage_runs, stage_md, momentum_bound;
   bool strict = false;
   std::map<std::string, json> fits;
   std::vector<std::string> run_dirs, appendices;
@@ -70,7 +80,11 @@ Options parse_options(const std::vector<std::string>& a) {
                                                       {"--first-screen", &o.screen_path},
                                                       {"--findings", &o.findings_path},
                                                       {"--findings-runs", &o.findings_runs},
-                                                      {"--first-screen-md", &o.screen_md}};
+                                                      {"--first-screen-md", &o.screen_md},
+                                                      {"--stage-fits", &o.stage_fits},
+                                                      {"--stage-runs", &o.stage_runs},
+                                                      {"--stage-md", &o.stage_md},
+                                                      {"--momentum-bound", &o.momentum_bound}};
   for (size_t i = 0; i < a.size(); ++i) {
     if (const auto it = values.find(a[i]); it != values.end()) {
       *it->second = value_arg(a, i);
@@ -119,19 +133,62 @@ std::string demoted(const std::string& path, const char* option) {
   return out;
 }
 
+std::vector<std::string> comma_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream list(text);
+  for (std::string d; std::getline(list, d, ',');) out.push_back(d);
+  return out;
+}
+
+// the bands and findings scored at the paper's transport stage (empty without --stage-fits)
+struct StageTables {
+  std::vector<analysis::CheckRow> bands;
+  std::vector<analysis::ScoreRow> findings;
+  std::vector<analysis::ScreenRow> rows;  // the section's table
+  std::string section;                    // the report's section
+};
+
+// the bound's marks on a table's items (none without --momentum-bound)
+void mark(const Options& o, std::vector<analysis::ScreenRow>& rows) {
+  if (!o.momentum_bound.empty())
+    analysis::mark_beyond_momentum(rows, read_json_file(o.momentum_bound));
+}
+
+StageTables stage_tables(const Options& o, const json& bands) {
+  StageTables t;
+  if (o.stage_fits.empty() && o.stage_runs.empty()) return t;
+  if (o.stage_fits.empty() || o.stage_runs.empty() || o.findings_path.empty())
+    throw std::invalid_argument("--stage-fits needs --stage-runs and --findings");
+  const json fits = read_json_file(o.stage_fits);
+  const analysis::Table runs = analysis::read_summaries(comma_list(o.stage_runs));
+  std::vector<double> thetas;
+  for (const auto& r : runs.runs) thetas.push_back(r.theta);
+  const analysis::StageMap m = analysis::stage_map(bands, fits, thetas);
+  std::vector<std::string> dropped;
+  const json sb = analysis::bands_at_stage(bands, m, &dropped);
+  const json sf = analysis::findings_at_stage(read_json_file(o.findings_path), m, &dropped);
+  t.bands = analysis::check_bands(sb, {{"paper", fits}});
+  t.findings = analysis::score_reading(sf, runs);
+  t.rows = analysis::stage_rows(m, sb, t.bands, sf, t.findings);
+  mark(o, t.rows);
+  t.section = analysis::stage_section_markdown(m, t.rows, dropped);
+  if (!o.stage_md.empty()) bedload::write_file_atomic(o.stage_md, t.section);
+  return t;
+}
+
 // the first screen under its heading ("" without --first-screen); --first-screen-md gets the
 // table alone (README.md's block)
-std::string first_screen_text(const Options& o, const std::vector<analysis::CheckRow>& rows) {
+std::string first_screen_text(const Options& o, const std::vector<analysis::CheckRow>& rows,
+                              const StageTables& stage) {
   if (o.screen_path.empty()) return "";
   if (o.findings_path.empty() || o.findings_runs.empty())
     throw std::invalid_argument("--first-screen needs --findings and --findings-runs");
-  std::vector<std::string> dirs;
-  std::stringstream list(o.findings_runs);
-  for (std::string d; std::getline(list, d, ',');) dirs.push_back(d);
-  const auto scored =
-      analysis::score_reading(read_json_file(o.findings_path), analysis::read_summaries(dirs));
-  const std::string table = analysis::first_screen_markdown(
-      analysis::first_screen(read_json_file(o.screen_path), rows, scored));
+  const auto scored = analysis::score_reading(
+      read_json_file(o.findings_path), analysis::read_summaries(comma_list(o.findings_runs)));
+  auto screen = analysis::first_screen(read_json_file(o.screen_path), rows, scored, stage.bands,
+                                       stage.findings);
+  mark(o, screen);
+  const std::string table = analysis::first_screen_markdown(screen);
   if (!o.screen_md.empty()) bedload::write_file_atomic(o.screen_md, table + "\n");
   return "## What reproduces, what does not\n\n" + table + "\n";
 }
@@ -193,14 +250,18 @@ int main(int argc, char** argv) {
     if (!bin) throw std::invalid_argument(o.bands_path + ": cannot open");
     const json bands = json::parse(bin, nullptr, true, true);
     const auto rows = analysis::check_bands(bands, o.fits);
+    const StageTables stage = stage_tables(o, bands);
     const std::string preamble =
         o.preamble + readings_and_engines(o.fits) +
         (bands.contains("source") ? "\n\nBands: " + bands["source"].get<std::string>() : "");
     // what the page is drawn from (one line, on top), then the first screen and the verdict
     const std::string verdict =
-        (o.lead.empty() ? "" : "*" + o.lead + "*\n\n") + first_screen_text(o, rows) +
+        (o.lead.empty() ? "" : "*" + o.lead + "*\n\n") + first_screen_text(o, rows, stage) +
         (o.verdict_path.empty() ? "" : demoted(o.verdict_path, "--verdict"));
     std::string text = analysis::report_markdown(rows, o.title, preamble, verdict);
+    if (!stage.section.empty())
+      text += "\n## At the paper's transport stage\n\n" + stage.section +
+              "\n![The paper's laws at its transport stage](figures/matched_stage.png)\n";
     if (!o.figures_path.empty()) text += "\n" + figures_text(o.figures_path, rows);
     if (!o.run_dirs.empty()) text += "\n" + compute_cost(o.run_dirs);
     for (const auto& path : o.appendices) text += "\n" + demoted(path, "--append");

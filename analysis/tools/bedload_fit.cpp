@@ -18,6 +18,7 @@
 #include "lib/analyze.hpp"
 #include "lib/convergence.hpp"
 #include "lib/longterm.hpp"
+#include "lib/momentum_bound.hpp"
 #include "lib/regress.hpp"
 #include "lib/threshold_study.hpp"
 #include "lib/time_step_bias.hpp"
@@ -49,6 +50,8 @@ usage:
               [--out F.json] [--table F.dat] [--markdown F.md]
   bedload-fit thresholds SUMMARY_OR_DIR... [--out F.json] [--markdown F.md]
               [--stage-template STUDY.json --stages S1,S2,... --stage-out STUDY.json]
+  bedload-fit momentum-bound SCENES_DIR --bands BANDS.json [--runs SUMMARY_OR_DIR ...]
+              [--theta-c-from THRESHOLDS.json] [--out F.json] [--markdown F.md] [--strict]
   bedload-fit longterm FITS.json SUMMARY_OR_DIR...
               (--conditions F.csv | --theta-lognormal MEDIAN,GSD
                [--sigma S | --sigma-lognormal MEDIAN,GSD | --sigma-tied A,B]) [--bins N]
@@ -75,6 +78,13 @@ then the bedrock's (sigma <= 0.6) and the cover's thresholds combined over
 sigma, and whether the two longest run lengths agree within one standard
 error; --out is readable by --theta-c-from (the bedrock's, from rest);
 --stage-out writes the stage template's study with Theta = Theta_c (1 + stage).
+momentum-bound: what a flow forced by stress can carry at a given Theta
+(doc/model.md): mu_eff, the drag a carried pebble needs over its immersed weight,
+from the scenes' summaries (pipeline/studies/momentum_mu.json); then every run
+of --runs (momentum balance, forcing by stress) against the bound, and the
+paper's sigma0 and sigma_m (from BANDS.json) at its Theta and, with
+--theta-c-from, at the matched stage, each with its factor beyond the bound.
+--strict: exit 1 when a run lies beyond the bound.
 incision-table: I(Theta, sigma) in m/yr with its error on a regular grid
 (law route), for a landscape-evolution model (CSV and HDF5, with units,
 reading and engine).
@@ -441,6 +451,55 @@ int thresholds_command(const Args& a) {
   return 0;
 }
 
+// the bedrock's threshold from rest in a fits or thresholds document (--theta-c-from)
+double theta_c_from(const std::string& path) {
+  const json f = read_json_file(path);
+  for (const auto& fam : f.at("families"))
+    if (fam.contains("theta_c")) return fam["theta_c"]["value"].get<double>();
+  throw std::invalid_argument(path + " (--theta-c-from): holds no theta_c");
+}
+
+// momentum-bound: the scenes' mu_eff, the runs against the bound, the paper's findings beyond it
+int momentum_bound_command(const Args& a) {
+  std::string out, markdown_path, bands_path;
+  std::vector<std::string> scenes, runs;
+  double theta_c_model = 0;
+  bool strict = false;
+  for (size_t i = 1; i < a.size(); ++i) {
+    if (a[i] == "--out")
+      out = value_arg(a, i);
+    else if (a[i] == "--markdown")
+      markdown_path = value_arg(a, i);
+    else if (a[i] == "--bands")
+      bands_path = value_arg(a, i);
+    else if (a[i] == "--runs")
+      runs.push_back(value_arg(a, i));
+    else if (a[i] == "--theta-c-from")
+      theta_c_model = theta_c_from(value_arg(a, i));
+    else if (a[i] == "--strict")
+      strict = true;
+    else if (is_option(a[i]))
+      throw std::invalid_argument("unknown option " + a[i]);
+    else
+      scenes.push_back(a[i]);
+  }
+  if (scenes.empty() || bands_path.empty())
+    throw std::invalid_argument("momentum-bound needs the scenes' summaries and --bands");
+  const analysis::MomentumScale scale = analysis::momentum_scale(analysis::read_summaries(scenes));
+  const auto tested = runs.empty() ? std::vector<analysis::RunAgainstBound>{}
+                                   : analysis::runs_against_bound(
+                                         scale, analysis::read_summaries(runs));
+  const auto paper =
+      analysis::paper_against_bound(scale, read_json_file(bands_path), theta_c_model);
+  if (!out.empty()) write_atomic(out, analysis::bound_json(scale, tested, paper).dump(2) + "\n");
+  const std::string md = analysis::bound_markdown(scale, tested, paper);
+  if (!markdown_path.empty()) write_atomic(markdown_path, md);
+  std::cout << md;
+  int beyond = 0;
+  for (const auto& r : tested) beyond += !r.within;
+  return strict && beyond ? 1 : 0;
+}
+
 // the fits of the paper's laws to run summaries
 int fit_command(const Args& a) {
   RockArgs rock;
@@ -456,15 +515,9 @@ int fit_command(const Args& a) {
       tables_dir = value_arg(a, i);
     else if (a[i] == "--theta-c")
       opt.theta_c = number_arg(a, i);
-    else if (a[i] == "--theta-c-from") {
-      const json f = read_json_file(value_arg(a, i));
-      for (const auto& fam : f.at("families"))
-        if (fam.contains("theta_c")) {
-          opt.theta_c = fam["theta_c"]["value"].get<double>();
-          break;
-        }
-      if (!opt.theta_c) throw std::invalid_argument(a[i] + ": holds no theta_c");
-    } else if (a[i] == "--tail-sigma-min")
+    else if (a[i] == "--theta-c-from")
+      opt.theta_c = theta_c_from(value_arg(a, i));
+    else if (a[i] == "--tail-sigma-min")
       opt.tail_sigma_min = number_arg(a, i);
     else if (a[i] == "--exp-cover-phi")
       opt.exp_cover_phi = number_arg(a, i);
@@ -521,6 +574,7 @@ int main(int argc, char** argv) {
     if (a[0] == "convergence") return convergence_command(a);
     if (a[0] == "bias") return bias_command(a);
     if (a[0] == "thresholds") return thresholds_command(a);
+    if (a[0] == "momentum-bound") return momentum_bound_command(a);
     if (a[0] == "longterm" || a[0] == "incision-table") return longterm_command(a);
     return fit_command(a);
   } catch (const std::invalid_argument& e) {
