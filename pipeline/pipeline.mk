@@ -419,7 +419,11 @@ $(abspath $(FIT)) incision-table out/paper/fits.json out/theta_sweep/runs out/si
   --csv out/paper/incision_table.csv --h5 out/paper/incision_table.h5 2>> log && \
 $(abspath $(FIT)) longterm out/paper/fits.json out/theta_sweep/runs out/sigma_sweep/runs \
   --conditions hydrograph_example.csv --out out/longterm/example.json \
-  --table out/longterm/example.dat > /dev/null 2>> log
+  --table out/longterm/example.dat > /dev/null 2>> log && \
+mkdir -p out/thresholds out/matched_stage && ln -s $(CURDIR)/$(RECORD_DIR)/matched_stage out/matched_stage/runs && \
+$(abspath $(FIT)) thresholds $(CURDIR)/$(THRESHOLD_RECORD) --out out/thresholds/thresholds.json > /dev/null && \
+$(abspath $(FIT)) out/matched_stage/runs --theta-c-from out/thresholds/thresholds.json \
+  --out out/matched_stage/fits.json --tables out/matched_stage/tables --keep-going 2>> log
 endef
 RECORD_OUTPUTS := $(RECORD_DIR)/outputs
 fit-regression: build
@@ -428,11 +432,13 @@ fit-regression: build
 	$(FIT) regress $(RECORD_DIR)/paper_fits.json $$d/out/paper/fits.json; \
 	$(FIT) regress $(RECORD_DIR)/roughness_fits.json $$d/out/roughness/fits.json; \
 	$(FIT) regress $(RECORD_OUTPUTS)/longterm_example.json $$d/out/longterm/example.json; \
+	$(FIT) regress $(RECORD_DIR)/matched_stage_fits.json $$d/out/matched_stage/fits.json; \
+	diff -r $(RECORD_OUTPUTS)/matched_stage_tables $$d/out/matched_stage/tables; \
 	diff -r $(RECORD_OUTPUTS)/paper_tables $$d/out/paper/tables; \
 	diff -r $(RECORD_OUTPUTS)/roughness_tables $$d/out/roughness/tables; \
 	diff $(RECORD_OUTPUTS)/incision_table.csv $$d/out/paper/incision_table.csv; \
 	diff $(RECORD_OUTPUTS)/longterm_example.dat $$d/out/longterm/example.dat; \
-	echo "fit-regression: fits, tables, incision table and long-term example as recorded"
+	echo "fit-regression: fits (the sweeps', the roughness', the matched stage's), tables, incision table and long-term example as recorded"
 # the fit outputs of the record, from the record itself (after make record-summaries, or
 # when the record holds summaries only, or after a change of the analysis): the analysis as
 # it stands, on the recorded runs, the two fits documents included
@@ -446,7 +452,9 @@ record-fit-outputs: build
 	cp $$d/out/longterm/example.dat $(RECORD_OUTPUTS)/longterm_example.dat; \
 	cp $$d/out/paper/fits.json $(RECORD_DIR)/paper_fits.json; \
 	cp $$d/out/roughness/fits.json $(RECORD_DIR)/roughness_fits.json; \
-	echo "$(RECORD_OUTPUTS) and the two fits documents: the fit outputs of the record (review and commit)"
+	cp -r $$d/out/matched_stage/tables $(RECORD_OUTPUTS)/matched_stage_tables; \
+	cp $$d/out/matched_stage/fits.json $(RECORD_DIR)/matched_stage_fits.json; \
+	echo "$(RECORD_OUTPUTS) and the three fits documents: the fit outputs of the record (review and commit)"
 .PHONY: record-summaries fit-regression record-fit-outputs
 
 # speed against error: runs differing in one knob, compared with the reference
