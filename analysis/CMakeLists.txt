@@ -2,7 +2,7 @@
 # report (lib/), and the command-line tools over it (tools/), which link no
 # engine code beyond bedload_io (whole-file writes, HDF5 arrays).
 # Includes are written from this folder ("lib/laws.hpp") and from engine/ ("core/...").
-add_library(bedload_analysis STATIC lib/fit.cpp lib/laws.cpp lib/summaries.cpp lib/analyze.cpp lib/check.cpp lib/first_screen.cpp lib/matched_stage.cpp lib/momentum_bound.cpp lib/law_registry.cpp
+add_library(bedload_analysis STATIC lib/fit.cpp lib/laws.cpp lib/summaries.cpp lib/analyze.cpp lib/check.cpp lib/first_screen.cpp lib/matched_stage.cpp lib/momentum_bound.cpp lib/seed_scatter.cpp lib/law_registry.cpp
             lib/convergence.cpp lib/time_step_bias.cpp lib/threshold_study.cpp lib/score.cpp lib/ensemble.cpp lib/markdown_html.cpp lib/regress.cpp
             lib/longterm.cpp lib/fidelity_table.cpp lib/fit_domain.cpp)
 target_include_directories(bedload_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

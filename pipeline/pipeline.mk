@@ -158,6 +158,15 @@ doc-momentum-bound: report-recorded
 	$(call splice_doc_block,$(RECORDED_OUT)/matched_stage/stage.md,stage-table,doc/model.md)
 .PHONY: momentum-bound record-momentum doc-momentum-bound
 
+# the runs' claimed errors against the scatter of seeds at the same scene, over the record's
+# studies with several seeds (doc/numerics.md; Docs.SeedScatterIsTheRecords)
+SCATTER_RECORD := matched_stage thresholds time_step_bias momentum/momentum_mu
+doc-seed-scatter: build
+	@mkdir -p $(OUT)
+	$(FIT) scatter $(addprefix $(RECORD_DIR)/,$(SCATTER_RECORD)) --markdown $(OUT)/seed_scatter.md > /dev/null
+	$(call splice_doc_block,$(OUT)/seed_scatter.md,seed-scatter,doc/numerics.md)
+.PHONY: doc-seed-scatter
+
 # the paper's laws use both sweeps together: Theta laws from theta_sweep's
 # sigma groups, sigma laws from sigma_sweep's Theta groups
 $(OUT)/paper/fits.json: study-theta_sweep study-sigma_sweep

@@ -288,8 +288,10 @@ add_test(NAME Docs.ThresholdTableIsTheRecords
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/generated_tables.sh thresholds ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 add_test(NAME Docs.ErrorModelIsTheRecords
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/generated_tables.sh model ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+add_test(NAME Docs.SeedScatterIsTheRecords
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/generated_tables.sh scatter ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(Docs.TimeStepBiasTableIsTheRecords Docs.ThresholdTableIsTheRecords
-                     Docs.ErrorModelIsTheRecords PROPERTIES LABELS unit)
+                     Docs.ErrorModelIsTheRecords Docs.SeedScatterIsTheRecords PROPERTIES LABELS unit)
 
 # the threshold study's table on hand-made runs of known thresholds (analysis/lib/threshold_study.cpp)
 add_executable(test_threshold_study test_threshold_study.cpp)
@@ -305,3 +307,8 @@ gtest_discover_tests(test_matched_stage PROPERTIES LABELS unit DISCOVERY_TIMEOUT
 add_executable(test_momentum_bound test_momentum_bound.cpp)
 target_link_libraries(test_momentum_bound PRIVATE bedload_analysis bedload_engine GTest::gtest GTest::gtest_main)
 gtest_discover_tests(test_momentum_bound PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+
+# claimed errors against the seeds' scatter on hand-made runs (analysis/lib/seed_scatter.cpp)
+add_executable(test_seed_scatter test_seed_scatter.cpp)
+target_link_libraries(test_seed_scatter PRIVATE bedload_analysis GTest::gtest GTest::gtest_main)
+gtest_discover_tests(test_seed_scatter PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)

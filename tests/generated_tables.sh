@@ -4,6 +4,7 @@
 #   generated_tables.sh bias SOURCE_DIR BUILD_DIR        doc/speed.md's time-step bias table
 #   generated_tables.sh thresholds SOURCE_DIR BUILD_DIR  doc/model.md's threshold table
 #   generated_tables.sh model SOURCE_DIR BUILD_DIR       reference_data/error_model.json
+#   generated_tables.sh scatter SOURCE_DIR BUILD_DIR     doc/numerics.md's errors against seeds
 # Exit 1 with the difference and the make target that rewrites the block, 0 when it holds.
 set -eu
 mode=$1 src=$2 build=$3
@@ -27,7 +28,12 @@ model)
     exit 1
   fi
   echo "reference_data/error_model.json is the recorded bias studies' table"; exit 0 ;;
-*) echo "usage: generated_tables.sh bias|thresholds|model SOURCE_DIR BUILD_DIR"; exit 2 ;;
+scatter)
+  doc=$src/doc/numerics.md name=seed-scatter target=doc-seed-scatter
+  rec=$src/reference_data/summaries
+  "$fit" scatter "$rec/matched_stage" "$rec/thresholds" "$rec/time_step_bias" \
+    "$rec/momentum/momentum_mu" --markdown "$work/table.md" > /dev/null ;;
+*) echo "usage: generated_tables.sh bias|thresholds|model|scatter SOURCE_DIR BUILD_DIR"; exit 2 ;;
 esac
 awk -v n="$name" '$0 == "<!-- " n ":end -->" { on = 0 } on { print } $0 == "<!-- " n ":begin -->" { on = 1 }' \
   "$doc" > "$work/block.md"

@@ -131,7 +131,7 @@ TEST(MomentumBound, ThePapersSigma0AndPeakAgainstTheBound) {
         {{"id", "sigma_m@0.1"}, {"paper", 0.5}, {"fit", {{"where", {{"theta", 0.1}}}}}}}}};
   const auto p = analysis::paper_against_bound(s, bands, 0.024);
   // at the paper's Θ 0.1: σ0 = 20 × 0.088 = 1.76 against 0.15/μ; at the matched stage, Θ = 0.2
-  ASSERT_EQ(p.size(), 5u);
+  ASSERT_EQ(p.size(), 4u);
   EXPECT_EQ(p[0].ref, "bands:sigma0_slope");
   EXPECT_NEAR(p[0].paper, 1.76, 1e-12);
   EXPECT_NEAR(p[0].factor, 1.76 / s.sigma_max(0.1), 1e-12);
@@ -139,7 +139,14 @@ TEST(MomentumBound, ThePapersSigma0AndPeakAgainstTheBound) {
   EXPECT_EQ(p[2].ref, "stage-bands:sigma0_slope");
   EXPECT_NEAR(p[2].theta, 0.2, 1e-12);
   EXPECT_NEAR(p[2].factor, 1.76 / s.sigma_max(0.2), 1e-12);
-  EXPECT_EQ(p[4].ref, "stage-findings:Qs_vs_MPM@0.1") << "the scenes give a flux at Θ 0.2";
-  const auto best = analysis::smallest_per_ref(p);
-  EXPECT_EQ(best.size(), 5u);
+  EXPECT_EQ(p[3].ref, "stage-bands:sigma_m@0.1");
+  EXPECT_EQ(analysis::smallest_per_ref(p).size(), 4u);
+  // the report marks only what lies beyond by more than the margin: a run whose Q_s is 3 times
+  // a lone pebble's ceiling makes the margin 3
+  analysis::BoundSummary t;
+  EXPECT_DOUBLE_EQ(analysis::decisive_margin(t), 1.0);
+  t.q_ratio_max = 3;
+  EXPECT_DOUBLE_EQ(analysis::decisive_margin(t), 3.0);
+  const json j = analysis::bound_json(s, {}, p);
+  for (const json& b : j.at("by_ref")) EXPECT_GT(b.at("factor").get<double>(), 1.0);
 }

@@ -211,10 +211,6 @@ std::vector<PaperAgainstBound> paper_against_bound(const MomentumScale& s, const
     const double t = theta_c_model * tp / theta_c;  // Θc(model) (1 + stage)
     add("stage-bands:sigma0_slope", "σ0 = a (Θ − Θc), Eq. 24", tp, t, sigma0, s.sigma_max(t));
     add("stage-bands:" + id, "σm, Table 2", tp, t, sm, s.sigma_max(t));
-    const double q1 = s.q1(t);
-    if (std::isfinite(q1))
-      add("stage-findings:Qs_vs_MPM@" + id.substr(8), "Q_t as MPM with the threshold (Sect. 4.1)",
-          tp, t, laws::mpm(t, theta_c_model, s.scene), q1 * s.sigma_max(t));
   }
   return out;
 }
@@ -253,6 +249,8 @@ BoundSummary summarise_runs(const std::vector<RunAgainstBound>& runs, const Mome
   t.closest_mu = s.mu(t.closest.theta_taken);
   return t;
 }
+
+double decisive_margin(const BoundSummary& t) { return std::max(1.0, t.q_ratio_max); }
 
 json bound_json(const MomentumScale& s, const std::vector<RunAgainstBound>& runs,
                 const std::vector<PaperAgainstBound>& paper) {
@@ -315,10 +313,13 @@ json bound_json(const MomentumScale& s, const std::vector<RunAgainstBound>& runs
                           {"paper", p.paper},
                           {"bound", p.bound},
                           {"factor", p.factor}});
-  // what the report marks: each first-screen item's smallest factor
+  // what the report marks: each first-screen item's smallest factor, where it exceeds the margin
+  j["margin"] = decisive_margin(t);
   j["by_ref"] = json::array();
   for (const auto& p : smallest_per_ref(paper))
-    j["by_ref"].push_back({{"ref", p.ref}, {"factor", p.factor}, {"theta_paper", p.theta_paper}});
+    if (p.factor > decisive_margin(t))
+      j["by_ref"].push_back(
+          {{"ref", p.ref}, {"factor", p.factor}, {"theta_paper", p.theta_paper}});
   return j;
 }
 
@@ -359,14 +360,19 @@ std::string bound_markdown(const MomentumScale& s, const std::vector<RunAgainstB
     << ". A lone pebble's Q_s and Φ_E per unit σ times min(σ, σ_max) are not bounds: the runs "
        "reach "
     << number_text(t.q_ratio_max, 3) << " and " << number_text(t.phi_ratio_max, 3)
-    << " times them.\n\n| the paper's | at its Θ | read at Θ | paper | at most | factor |\n"
+    << " times them: a carried pebble can outrun a lone one, so that σ0 (a flux over a lone "
+       "pebble's) can exceed the carried supply by as much; a paper's value counts as beyond the "
+       "bound only by more than "
+    << number_text(decisive_margin(t), 3)
+    << " × σ_max.\n\n| the paper's | at its Θ | read at Θ | paper | at most | factor |\n"
        "|---|---|---|---|---|---|\n";
   for (const auto& p : paper)
     m << "| " << p.what << " | " << number_text(p.theta_paper, 3) << " | "
       << number_text(p.theta, 4) << " | " << number_text(p.paper, 3) << " | "
       << number_text(p.bound, 3) << " | "
-      << (p.factor > 1 ? "**" + number_text(p.factor, 2) + "× beyond**"
-                       : number_text(p.factor, 2) + " (within)")
+      << (p.factor > decisive_margin(t) ? "**" + number_text(p.factor, 2) + "× beyond**"
+          : p.factor > 1 ? number_text(p.factor, 2) + " (beyond, within the margin)"
+                         : number_text(p.factor, 2) + " (within)")
       << " |\n";
   return m.str();
 }

@@ -73,6 +73,11 @@ struct BoundSummary {
 };
 BoundSummary summarise_runs(const std::vector<RunAgainstBound>& runs, const MomentumScale& s);
 
+// How far beyond σ_max a paper's value must lie to count: 1, or the largest Q_s of the tested
+// runs over a lone pebble's flux times min(σ, σ_max) if larger. σ0 is a flux over a lone
+// pebble's (Eq. 23), which carried pebbles that outrun a lone one exceed by up to that factor.
+double decisive_margin(const BoundSummary& t);
+
 // Every run of a momentum-conserving flow (others are not bounded so: skipped) against the
 // bound, at the stress its bed took: Θ under forcing by stress; under forcing by velocity the
 // stress the forcing gave (shields_total), which is what a velocity-forced flow can raise.
@@ -88,11 +93,9 @@ struct PaperAgainstBound {
 
 // The paper's σ0 = a (Θ − Θc) (Eq. 24, a and Θc its bands' values) and σ_m (its
 // bands' "about 0.5") at each Θ of its σ_m items, read at the paper's Θ and, when
-// theta_c_model > 0, at the matched stage (Θ = Θc(model)(1 + stage)); and there its Q_t as
-// Meyer-Peter and Müller with the threshold (Sect. 4.1) where the scenes give a carried
-// pebble's flux. refs name the first screen's items: "bands:sigma_m@0.083",
-// "stage-bands:sigma_m@0.083", "bands:sigma0_slope" (one per Θ: the screen takes the smallest
-// factor of a ref), "stage-findings:Qs_vs_MPM@0.083".
+// theta_c_model > 0, at the matched stage (Θ = Θc(model)(1 + stage)). refs name the first
+// screen's items: "bands:sigma_m@0.083", "stage-bands:sigma_m@0.083", "bands:sigma0_slope" (one
+// per Θ: the screen takes the smallest factor of a ref).
 std::vector<PaperAgainstBound> paper_against_bound(const MomentumScale& s,
                                                    const nlohmann::json& bands,
                                                    double theta_c_model);

@@ -20,6 +20,7 @@
 #include "lib/longterm.hpp"
 #include "lib/momentum_bound.hpp"
 #include "lib/regress.hpp"
+#include "lib/seed_scatter.hpp"
 #include "lib/threshold_study.hpp"
 #include "lib/time_step_bias.hpp"
 #include "tools/tool_args.hpp"
@@ -50,6 +51,7 @@ usage:
               [--out F.json] [--table F.dat] [--markdown F.md]
   bedload-fit thresholds SUMMARY_OR_DIR... [--out F.json] [--markdown F.md]
               [--stage-template STUDY.json --stages S1,S2,... --stage-out STUDY.json]
+  bedload-fit scatter SUMMARY_OR_DIR... [--markdown F.md]
   bedload-fit momentum-bound SCENES_DIR --bands BANDS.json [--runs SUMMARY_OR_DIR ...]
               [--theta-c-from THRESHOLDS.json] [--out F.json] [--markdown F.md] [--strict]
   bedload-fit longterm FITS.json SUMMARY_OR_DIR...
@@ -78,6 +80,10 @@ then the bedrock's (sigma <= 0.6) and the cover's thresholds combined over
 sigma, and whether the two longest run lengths agree within one standard
 error; --out is readable by --theta-c-from (the bedrock's, from rest);
 --stage-out writes the stage template's study with Theta = Theta_c (1 + stage).
+scatter: each run's claimed error against the seeds' scatter: for every two runs
+of a study that differ only in their seed, z = (x_a - x_b) / sqrt(e_a^2 + e_b^2)
+in Q_s, Phi_E and C; rms z per study and regime (1 when the errors hold the
+seeds' scatter; a normal z has median |z| 0.674).
 momentum-bound: what a flow forced by stress can carry at a given Theta
 (doc/model.md): mu_eff, the drag a carried pebble needs over its immersed weight,
 from the scenes' summaries (pipeline/studies/momentum_mu.json); then every run
@@ -451,6 +457,26 @@ int thresholds_command(const Args& a) {
   return 0;
 }
 
+// scatter: the runs' claimed errors against the scatter of seeds
+int scatter_command(const Args& a) {
+  std::string markdown_path;
+  std::vector<std::string> in;
+  for (size_t i = 1; i < a.size(); ++i) {
+    if (a[i] == "--markdown")
+      markdown_path = value_arg(a, i);
+    else if (is_option(a[i]))
+      throw std::invalid_argument("unknown option " + a[i]);
+    else
+      in.push_back(a[i]);
+  }
+  if (in.empty()) throw std::invalid_argument("scatter needs run summaries");
+  const std::string md =
+      analysis::seed_scatter_markdown(analysis::seed_scatter(analysis::read_summaries(in)));
+  if (!markdown_path.empty()) write_atomic(markdown_path, md);
+  std::cout << md;
+  return 0;
+}
+
 // the bedrock's threshold from rest in a fits or thresholds document (--theta-c-from)
 double theta_c_from(const std::string& path) {
   const json f = read_json_file(path);
@@ -575,6 +601,7 @@ int main(int argc, char** argv) {
     if (a[0] == "bias") return bias_command(a);
     if (a[0] == "thresholds") return thresholds_command(a);
     if (a[0] == "momentum-bound") return momentum_bound_command(a);
+    if (a[0] == "scatter") return scatter_command(a);
     if (a[0] == "longterm" || a[0] == "incision-table") return longterm_command(a);
     return fit_command(a);
   } catch (const std::invalid_argument& e) {
