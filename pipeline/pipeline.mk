@@ -59,12 +59,12 @@ all: build report $(INCISION_TABLE) longterm-example $(if $(filter 1,$(STRICT)),
 # runs at each of the STAGES)
 PROGRESS_STUDIES := $(if $(filter all,$(MAKECMDGOALS)),$(PAPER_STUDIES) $(THRESHOLD_STUDIES) $(MOMENTUM_STUDIES),$(patsubst study-%,%,$(filter study-%,$(MAKECMDGOALS))))
 STAGE_RUNS_PLANNED = $(if $(filter all,$(MAKECMDGOALS)),$$(( $(words $(subst $(comma), ,$(STAGES))) * \
-  $$($(BEDLOAD) plan pipeline/templates/matched_stage.json $(STUDY_SETS) | sed -E 's/.*: ([0-9]+) runs.*/\1/') )),0)
+  $$($(BEDLOAD) plan pipeline/templates/matched_stage.json $(STUDY_SETS) | head -1 | sed -E 's/.*: ([0-9]+) runs.*/\1/') )),0)
 progress-start: build
 ifneq ($(PROGRESS_STUDIES),)
 	@mkdir -p $(OUT); total=$(STAGE_RUNS_PLANNED); \
 	for s in $(addprefix pipeline/studies/,$(addsuffix .json,$(filter-out matched_stage,$(PROGRESS_STUDIES)))); do \
-	  n=$$($(BEDLOAD) plan $$s $(STUDY_SETS) | sed -E 's/.*: ([0-9]+) runs.*/\1/'); total=$$((total + n)); done; \
+	  n=$$($(BEDLOAD) plan $$s $(STUDY_SETS) | head -1 | sed -E 's/.*: ([0-9]+) runs.*/\1/'); total=$$((total + n)); done; \
 	sh pipeline/progress.sh $(OUT) --start $$total $(PROGRESS_STUDIES) $(if $(filter all,$(MAKECMDGOALS)),matched_stage); \
 	echo "make $(MAKECMDGOALS): $$total runs planned ($(if $(FIDELITY),fidelity $(FIDELITY),each study's own fidelity)$(if $(READING), with the reading $(READING))) into $(OUT); progress after each run"
 else

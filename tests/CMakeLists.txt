@@ -255,6 +255,9 @@ add_test(NAME Docs.MomentumBoundIsTheRecords
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/recorded_blocks.sh bound ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/recorded)
 set_tests_properties(Docs.StageTableIsTheRecords Docs.MomentumBoundIsTheRecords PROPERTIES
                      LABELS pipeline FIXTURES_REQUIRED recorded_report)
+add_test(NAME Pipeline.MakeAllCountsTheRunsItPlans
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/progress_plan.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(Pipeline.MakeAllCountsTheRunsItPlans PROPERTIES LABELS pipeline RUN_SERIAL TRUE)
 add_test(NAME Physics.RecordedRunsLieWithinTheMomentumBound
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/momentum_bound.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(Physics.RecordedRunsLieWithinTheMomentumBound PROPERTIES LABELS physics)
