@@ -3,12 +3,15 @@
 # (pipeline/run_study.mk) so that `make test` never expands a study.
 #
 #   make all                  everything, each study at its own fidelity (standard: dt 2e-6 s,
-#                             10 s runs); time on 2 cores measured in README ("make all")
+#                             10 s runs), the threshold, matched-stage and momentum studies too;
+#                             time on 2 cores in README ("make all")
 #   make all FIDELITY=NAME    the same chain at another preset (fast, long, paper)
 #   make study-NAME           one study's runs and fits
 #   make thresholds           the threshold study (from rest and moving, three run lengths):
 #                             the bedrock's and the cover's thresholds, and the matched-stage
 #                             study's Theta from them (make study-matched_stage runs it)
+#   make momentum-bound       what a flow forced by stress can carry: mu_eff on scenes of its
+#                             own, the runs against it, the paper's findings beyond it
 #   make speed-error          the time step's bias on paired seeds, and the other scans
 #   make fig07                one figure (and what it needs)
 #   make quick                the CI study, end to end, checked against its baselines
