@@ -168,7 +168,17 @@ doc-seed-scatter: build
 	@mkdir -p $(OUT)
 	$(FIT) scatter $(addprefix $(RECORD_DIR)/,$(SCATTER_RECORD)) --markdown $(OUT)/seed_scatter.md > /dev/null
 	$(call splice_doc_block,$(OUT)/seed_scatter.md,seed-scatter,doc/numerics.md)
-.PHONY: doc-seed-scatter
+# one run's own scatter, from twins on the same bed and start (dt 1e-5 and 0.99e-5 s), against the
+# error each summary claims (doc/numerics.md; Docs.EstimatorTwinsAreTheRecords)
+TWINS_RECORD = $(RECORD_DIR)/estimator_twins
+record-estimator-twins:
+	$(call record_studies,estimator_twins,$(OUT)/twins.record,study-estimator_twins)
+	rm -rf $(TWINS_RECORD) && mv $(OUT)/twins.record/estimator_twins $(TWINS_RECORD) && rm -rf $(OUT)/twins.record
+doc-estimator-twins: build
+	@mkdir -p $(OUT)
+	$(FIT) bias $(TWINS_RECORD) --knob time.dt --reference 1e-5 --markdown $(OUT)/estimator_twins.md > /dev/null
+	$(call splice_doc_block,$(OUT)/estimator_twins.md,estimator-twins,doc/numerics.md)
+.PHONY: doc-seed-scatter record-estimator-twins doc-estimator-twins
 
 # the paper's laws use both sweeps together: Theta laws from theta_sweep's
 # sigma groups, sigma laws from sigma_sweep's Theta groups
@@ -385,7 +395,7 @@ RECORD_DIR := reference_data/summaries
 RECORD_STUDIES := theta_sweep sigma_sweep roughness_chi roughness_hb
 # studies recorded apart (not by make all): a re-record keeps them as they are, and the physics
 # test (Fits.RecordedSummariesCarryTheEnginesPhysics) says when they are of another engine
-RECORD_KEPT := matched_stage mask_test time_step_bias thresholds momentum
+RECORD_KEPT := matched_stage mask_test time_step_bias thresholds momentum estimator_twins
 # (no prerequisites: it records what the last make all left in OUT, and must
 # not re-expand the studies at another fidelity)
 record-summaries:

@@ -293,8 +293,11 @@ add_test(NAME Docs.ErrorModelIsTheRecords
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/generated_tables.sh model ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 add_test(NAME Docs.SeedScatterIsTheRecords
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/generated_tables.sh scatter ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+add_test(NAME Docs.EstimatorTwinsAreTheRecords
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/generated_tables.sh twins ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(Docs.TimeStepBiasTableIsTheRecords Docs.ThresholdTableIsTheRecords
-                     Docs.ErrorModelIsTheRecords Docs.SeedScatterIsTheRecords PROPERTIES LABELS unit)
+                     Docs.ErrorModelIsTheRecords Docs.SeedScatterIsTheRecords
+                     Docs.EstimatorTwinsAreTheRecords PROPERTIES LABELS unit)
 
 # the threshold study's table on hand-made runs of known thresholds (analysis/lib/threshold_study.cpp)
 add_executable(test_threshold_study test_threshold_study.cpp)

@@ -5,6 +5,7 @@
 #   generated_tables.sh thresholds SOURCE_DIR BUILD_DIR  doc/model.md's threshold table
 #   generated_tables.sh model SOURCE_DIR BUILD_DIR       reference_data/error_model.json
 #   generated_tables.sh scatter SOURCE_DIR BUILD_DIR     doc/numerics.md's errors against seeds
+#   generated_tables.sh twins SOURCE_DIR BUILD_DIR       doc/numerics.md's one run's scatter
 # Exit 1 with the difference and the make target that rewrites the block, 0 when it holds.
 set -eu
 mode=$1 src=$2 build=$3
@@ -33,7 +34,11 @@ scatter)
   rec=$src/reference_data/summaries
   "$fit" scatter "$rec/matched_stage" "$rec/thresholds" "$rec/time_step_bias" \
     "$rec/momentum/momentum_mu" --markdown "$work/table.md" > /dev/null ;;
-*) echo "usage: generated_tables.sh bias|thresholds|model|scatter SOURCE_DIR BUILD_DIR"; exit 2 ;;
+twins)
+  doc=$src/doc/numerics.md name=estimator-twins target=doc-estimator-twins
+  "$fit" bias "$src/reference_data/summaries/estimator_twins" --knob time.dt --reference 1e-5 \
+    --markdown "$work/table.md" > /dev/null ;;
+*) echo "usage: generated_tables.sh bias|thresholds|model|scatter|twins SOURCE_DIR BUILD_DIR"; exit 2 ;;
 esac
 awk -v n="$name" '$0 == "<!-- " n ":end -->" { on = 0 } on { print } $0 == "<!-- " n ":begin -->" { on = 1 }' \
   "$doc" > "$work/block.md"

@@ -11,7 +11,7 @@ trap 'rm -rf "$work"' EXIT
 "$build/analysis/bedload-fit" thresholds "$rec/thresholds" --out "$work/thresholds.json" > /dev/null
 runs=""
 for d in theta_sweep sigma_sweep roughness_chi roughness_hb fig03 fig05 matched_stage thresholds \
-         time_step_bias calibration mask_test momentum/momentum_velocity; do
+         time_step_bias calibration mask_test estimator_twins momentum/momentum_velocity; do
   test -d "$rec/$d" || { echo "no $rec/$d"; exit 1; }
   runs="$runs --runs $rec/$d"
 done
