@@ -250,9 +250,9 @@ set_tests_properties(Pipeline.FirstScreenFollowsTheRecord PROPERTIES LABELS pipe
 # doc/model.md's blocks that the recorded report computes: the findings at the paper's transport
 # stage and the momentum bound; and every recorded run within that bound
 add_test(NAME Docs.StageTableIsTheRecords
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/recorded_blocks.sh stage ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/recorded)
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/generated_tables.sh stage ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 add_test(NAME Docs.MomentumBoundIsTheRecords
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/recorded_blocks.sh bound ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/recorded)
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/generated_tables.sh bound ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(Docs.StageTableIsTheRecords Docs.MomentumBoundIsTheRecords PROPERTIES
                      LABELS pipeline FIXTURES_REQUIRED recorded_report)
 add_test(NAME Pipeline.MakeAllCountsTheRunsItPlans

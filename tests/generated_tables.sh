@@ -6,6 +6,10 @@
 #   generated_tables.sh model SOURCE_DIR BUILD_DIR       reference_data/error_model.json
 #   generated_tables.sh scatter SOURCE_DIR BUILD_DIR     doc/numerics.md's errors against seeds
 #   generated_tables.sh twins SOURCE_DIR BUILD_DIR       doc/numerics.md's one run's scatter
+#   generated_tables.sh stage SOURCE_DIR BUILD_DIR       doc/model.md's findings at the paper's
+#                                                        transport stage, as BUILD_DIR/recorded's
+#                                                        report computed them (make report-recorded)
+#   generated_tables.sh bound SOURCE_DIR BUILD_DIR       doc/model.md's momentum bound, the same
 # Exit 1 with the difference and the make target that rewrites the block, 0 when it holds.
 set -eu
 mode=$1 src=$2 build=$3
@@ -38,7 +42,13 @@ twins)
   doc=$src/doc/numerics.md name=estimator-twins target=doc-estimator-twins
   "$fit" bias "$src/reference_data/summaries/estimator_twins" --knob time.dt --reference 1e-5 \
     --markdown "$work/table.md" > /dev/null ;;
-*) echo "usage: generated_tables.sh bias|thresholds|model|scatter|twins SOURCE_DIR BUILD_DIR"; exit 2 ;;
+stage|bound)
+  doc=$src/doc/model.md target=doc-momentum-bound
+  if [ "$mode" = stage ]; then name=stage-table file=$build/recorded/matched_stage/stage.md
+  else name=momentum-bound file=$build/recorded/momentum/bound.md; fi
+  test -s "$file" || { echo "no $file (make report-recorded)"; exit 1; }
+  cp "$file" "$work/table.md" ;;
+*) echo "usage: generated_tables.sh bias|thresholds|model|scatter|twins|stage|bound SOURCE_DIR BUILD_DIR"; exit 2 ;;
 esac
 awk -v n="$name" '$0 == "<!-- " n ":end -->" { on = 0 } on { print } $0 == "<!-- " n ":begin -->" { on = 1 }' \
   "$doc" > "$work/block.md"

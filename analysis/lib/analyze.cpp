@@ -651,6 +651,13 @@ class Chain {
 // The steps in order: inputs, then per family the threshold of motion, the
 // per-run tables, the laws in Theta (Eqs. 22, 25), the laws in sigma (Eqs.
 // 23, 27, 32-33) and those across Theta (Eq. 24, Fig. 8, Fig. 11 inset).
+std::optional<double> first_theta_c(const json& fits) {
+  for (const auto& fam : fits.at("families"))
+    if (fam.contains("theta_c") && fam["theta_c"].contains("value"))
+      return fam["theta_c"]["value"].get<double>();
+  return std::nullopt;
+}
+
 Output analyze(const Table& t, const Options& opt) { return Chain(t, opt).run(); }
 
 }  // namespace analysis

@@ -28,4 +28,9 @@ struct Output {
 
 Output analyze(const Table& t, const Options& opt);
 
+// The first family's threshold in a fits document (or the threshold study's, which has the same
+// form): what --theta-c-from reads and what a study fitted with it carries; none if no family has
+// one.
+std::optional<double> first_theta_c(const nlohmann::json& fits);
+
 }  // namespace analysis

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/number_text.hpp"
+#include "lib/analyze.hpp"
 
 namespace analysis {
 
@@ -30,11 +31,7 @@ StageMap stage_map(const json& bands, const json& stage_fits,
   StageMap m;
   for (const json& item : bands.at("items"))
     if (item.value("id", "") == "theta_c") m.theta_c_paper = item.at("paper").get<double>();
-  for (const json& fam : stage_fits.at("families"))
-    if (fam.contains("theta_c") && fam["theta_c"].contains("value")) {
-      m.theta_c_model = fam["theta_c"]["value"].get<double>();
-      break;
-    }
+  m.theta_c_model = first_theta_c(stage_fits).value_or(0.0);
   if (!(m.theta_c_paper > 0))
     throw std::invalid_argument("the bands hold no theta_c item with the paper's threshold");
   if (!(m.theta_c_model > 0))

@@ -63,6 +63,7 @@ struct Options {
   std::string bands_path, report, title = "Reproduction report", preamble, figures_path;
   std::string verdict_path, lead, screen_path, findings_path, findings_runs, screen_md;
   std::string stage_fits, stage_runs, stage_md, momentum_bound;
+  json bound;  // --momentum-bound's document, read once (null without it)
   bool strict = false;
   std::map<std::string, json> fits;
   std::vector<std::string> run_dirs, appendices;
@@ -105,6 +106,7 @@ Options parse_options(const std::vector<std::string>& a) {
   }
   if (o.bands_path.empty() || o.report.empty())
     throw std::invalid_argument("--bands and --report are required");
+  if (!o.momentum_bound.empty()) o.bound = read_json_file(o.momentum_bound);
   return o;
 }
 
@@ -150,8 +152,7 @@ struct StageTables {
 
 // the bound's marks on a table's items (none without --momentum-bound)
 void mark(const Options& o, std::vector<analysis::ScreenRow>& rows) {
-  if (!o.momentum_bound.empty())
-    analysis::mark_beyond_momentum(rows, read_json_file(o.momentum_bound));
+  if (!o.bound.is_null()) analysis::mark_beyond_momentum(rows, o.bound);
 }
 
 StageTables stage_tables(const Options& o, const json& bands) {

@@ -479,9 +479,7 @@ int scatter_command(const Args& a) {
 
 // the bedrock's threshold from rest in a fits or thresholds document (--theta-c-from)
 double theta_c_from(const std::string& path) {
-  const json f = read_json_file(path);
-  for (const auto& fam : f.at("families"))
-    if (fam.contains("theta_c")) return fam["theta_c"]["value"].get<double>();
+  if (const auto tc = analysis::first_theta_c(read_json_file(path))) return *tc;
   throw std::invalid_argument(path + " (--theta-c-from): holds no theta_c");
 }
 
